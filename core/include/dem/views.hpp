@@ -1,0 +1,69 @@
+// Read-only views of particles and contacts. Invalidated by the next advance() or add_*().
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "dem/ids.hpp"
+
+namespace dem {
+
+/// Particle state in memory order (which changes at re-sorts); `id` gives the stable ids.
+struct ParticleView {
+  std::span<const std::uint32_t> id;
+  std::span<const double> pos_x, pos_y, pos_z;        ///< [m]
+  std::span<const double> vel_x, vel_y, vel_z;        ///< [m/s]
+  std::span<const double> omega_x, omega_y, omega_z;  ///< [rad/s]
+  std::span<const double> force_x, force_y, force_z;  ///< last total force incl. gravity [N]
+  std::span<const double> radius;                     ///< [m]
+  std::span<const double> mass;                       ///< [kg]
+  std::span<const std::uint32_t> material;
+  [[nodiscard]] std::size_t size() const { return id.size(); }
+};
+
+enum class ContactKind : std::uint8_t { particle_particle = 0, particle_wall = 1 };
+
+/// One live contact (overlap > 0 at the last force evaluation) as the last step computed it.
+/// The normal points from particle `a` towards `b` (towards the wall for a wall contact).
+struct ContactView {
+  std::uint64_t contact_id = 0;  ///< unique for the world's life, assigned at first touch
+  ContactKind kind = ContactKind::particle_particle;
+  ParticleId a{};
+  ParticleId b{};      ///< partner particle (pair contacts)
+  WallId wall{};       ///< the wall (wall contacts)
+  std::uint32_t feature = 0;  ///< wall feature (0 for analytic walls)
+  double overlap = 0;         ///< delta [m]
+  double overlap_max = 0;     ///< delta_max of this contact so far [m]
+  Vec3 normal{};              ///< unit normal a -> b
+  double normal_force = 0;    ///< F_n >= 0 [N] (repulsive)
+  Vec3 tangential_force{};    ///< on a [N]
+  Vec3 relative_velocity{};   ///< v_a - v_b at the contact point [m/s]
+  std::uint64_t start_step = 0;
+  double max_normal_force = 0;  ///< [N]
+  double impact_speed = 0;      ///< normal approach speed at first touch [m/s]
+  double dissipated_work = 0;   ///< work the contact force has taken out so far [J]
+};
+
+/// A contact that began or ended in the last step. End events carry the contact's final
+/// statistics (end_step = the step at which the overlap was first found <= 0).
+struct ContactEvent {
+  enum class Type : std::uint8_t { begin, end } type = Type::begin;
+  ContactView contact;
+  std::uint64_t step = 0;
+};
+
+/// A particle whose centre left the domain box; removed from the world and recorded here.
+struct LostParticle {
+  ParticleId id{};
+  std::uint64_t step = 0;
+  Vec3 position{};  ///< [m]
+  Vec3 velocity{};  ///< [m/s]
+};
+
+/// Wall-clock time spent per phase since the world was created [s].
+struct PhaseTimes {
+  double neighbour_upkeep = 0, pair_contacts = 0, wall_contacts = 0, integration = 0;
+  std::uint64_t steps = 0, rebuilds = 0;
+};
+
+}  // namespace dem

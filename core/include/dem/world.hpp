@@ -1,0 +1,104 @@
+// The embedding API: create a world, add materials, walls and particles, advance, read views.
+// No xsimd, TBB or Eigen types appear here. Every call is noexcept and reports errors as values.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "dem/config.hpp"
+#include "dem/ids.hpp"
+#include "dem/status.hpp"
+#include "dem/views.hpp"
+#include "dem/walls.hpp"
+
+namespace dem {
+
+/// The outcome of advance(): how many steps ran and why it stopped.
+struct StepStatus {
+  Status status;                  ///< ok, or why the advance stopped early
+  std::uint64_t steps_done = 0;   ///< steps completed in this call
+  std::uint64_t lost_particles = 0;  ///< particles that left the domain during this call
+  [[nodiscard]] bool ok() const { return status.ok(); }
+};
+
+class World;
+
+/// Called every `every_n_steps` steps after the step completed; and once per step with that
+/// step's contact begin/end events (sorted by contact kind and stable ids) if any.
+struct Observer {
+  std::uint64_t every_n_steps = 1;
+  std::function<void(const World&)> on_step;
+  std::function<void(const World&, std::span<const ContactEvent>)> on_contact_events;
+};
+
+struct SphereDef {
+  Vec3 position{};    ///< [m]
+  double radius = 0;  ///< [m] > 0
+  Vec3 velocity{};    ///< [m/s]
+  Vec3 angular_velocity{};  ///< [rad/s]
+  MaterialId material{};
+};
+
+class World {
+ public:
+  static Result<World> create(const WorldConfig& config) noexcept;
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+  ~World();
+
+  Result<MaterialId> add_material(const MaterialDef& def) noexcept;
+  /// Overrides the law between two materials (default: the mean of the two materials' laws).
+  Status set_contact_law(MaterialId a, MaterialId b, const ContactLaw& law) noexcept;
+
+  Result<WallId> add_plane_wall(const PlaneWallDef& def) noexcept;
+  Result<WallId> add_cylinder_wall(const CylinderWallDef& def) noexcept;
+  Result<WallId> add_disk_wall(const DiskWallDef& def) noexcept;
+
+  Result<ParticleId> add_sphere(const SphereDef& def) noexcept;
+  /// Adds spheres at rest; returns the id of the first (ids are consecutive).
+  Result<ParticleId> add_spheres(std::span<const Vec3> positions, std::span<const double> radii,
+                                 MaterialId material) noexcept;
+
+  /// Sets a particle's velocity [m/s] and angular velocity [rad/s] (e.g. a test or a restart).
+  Status set_velocity(ParticleId id, const Vec3& velocity, const Vec3& angular_velocity) noexcept;
+
+  /// Advances by `steps` time steps; stops early on a non-finite state.
+  StepStatus advance_steps(std::uint64_t steps) noexcept;
+  /// Advances by round(duration / time_step) steps.
+  StepStatus advance(double duration) noexcept;
+
+  void add_observer(Observer observer) noexcept;
+
+  [[nodiscard]] ParticleView particles() const noexcept;
+  /// Live contacts of the last force evaluation, pair contacts first, each sorted by stable ids.
+  [[nodiscard]] std::vector<ContactView> contacts() const;
+  [[nodiscard]] std::span<const LostParticle> lost_particles() const noexcept;
+  /// Index of a particle in particles() (memory order), or -1 if it is not in the world.
+  [[nodiscard]] std::int64_t index_of(ParticleId id) const noexcept;
+
+  [[nodiscard]] std::uint64_t step() const noexcept;
+  [[nodiscard]] double time() const noexcept;  ///< step() * time_step() [s]
+  /// The time step [s]; resolves the automatic step if it is not resolved yet (0 if no particle).
+  [[nodiscard]] double time_step() const noexcept;
+  /// Steps per stiffest quarter-period at the current step (unloading K2 or tangential mode).
+  [[nodiscard]] double steps_per_quarter_period() const noexcept;
+  [[nodiscard]] std::vector<std::string> warnings() const;
+  [[nodiscard]] PhaseTimes phase_times() const noexcept;
+  /// Hash of positions, velocities and angular velocities in stable-id order (bit patterns).
+  [[nodiscard]] std::uint64_t state_hash() const noexcept;
+  [[nodiscard]] std::string kernel_path_name() const;
+
+  struct Impl;
+
+ private:
+  explicit World(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Build facts: version, compiler, baseline ISA flags, precision and the compiled kernel paths.
+std::string build_info();
+
+}  // namespace dem

@@ -1,0 +1,35 @@
+// Uniform cell grid over the domain box. Particles are sorted by (cell, id); only occupied cells
+// are stored (a sorted key list), so a mostly empty vessel costs nothing per empty cell.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "particle_store.hpp"
+
+namespace dem::detail {
+
+struct CellGrid {
+  double origin[3] = {0, 0, 0};
+  double cell_size = 1.0;  ///< >= the largest candidate distance [m]
+  std::int64_t dims[3] = {1, 1, 1};
+  std::vector<std::uint64_t> cell_key;    ///< occupied cells, ascending
+  std::vector<std::uint32_t> cell_start;  ///< first particle of each occupied cell; size + 1
+};
+
+/// Sets the grid for the domain box and the given cell size.
+void configure_grid(CellGrid& grid, const double lo[3], const double hi[3], double cell_size);
+
+/// Cell key of a point (clamped into the grid).
+std::uint64_t cell_key_of(const CellGrid& grid, double x, double y, double z);
+
+/// Memory order sorted by (cell key, id): returns the permutation (new position -> old index).
+std::vector<std::uint32_t> sorted_order(const CellGrid& grid, const ParticleStore& store);
+
+/// Fills the occupied-cell list of a store already sorted by sorted_order().
+void index_cells(CellGrid& grid, const ParticleStore& store);
+
+/// Candidate pairs with centre distance < r_a + r_b + extra; a has the lower stable id.
+void candidate_pairs(const CellGrid& grid, const ParticleStore& store, double extra,
+                     std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b);
+
+}  // namespace dem::detail

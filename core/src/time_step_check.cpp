@@ -1,0 +1,94 @@
+// The law table and the time-step check: the stiffest mode over all material pairs in use and
+// the smallest particle, i.e. the unloading branch K2 and the tangential-rotational mode.
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "validate.hpp"
+#include "world_impl.hpp"
+
+namespace dem {
+
+Status World::Impl::rebuild_law_table() {
+  const std::size_t n = materials.size();
+  law_table.resize(n * n);
+  for (std::size_t i = 0; i < n * n; ++i) {
+    const ContactLaw& l = pair_laws[i];
+    if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);
+        !s.ok())
+      return s;
+    kernels::LawRecord& r = law_table[i];
+    r.k_load = l.k_load;
+    r.k_unload = l.k_load / (l.restitution * l.restitution);  // eq. 4: K2 = K1 / e^2
+    r.plastic_fraction = 1.0 - r.k_load / r.k_unload;          // delta_0 = delta_max (1 - K1/K2)
+    r.damping_load = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_load);
+    r.damping_unload = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_unload);
+    r.k_tangential = l.tangential_stiffness_ratio * l.k_load;
+    r.inv_k_tangential = 1.0 / r.k_tangential;
+    r.damping_tangential = 2.0 * l.tangential_damping_ratio * std::sqrt(r.k_tangential);
+    r.friction = l.friction;
+  }
+  tables_dirty = false;
+  return Status::success();
+}
+
+namespace {
+struct QuarterPeriods {
+  double unloading = INFINITY, tangential = INFINITY;
+};
+
+QuarterPeriods quarter_periods(const World::Impl& w) {
+  QuarterPeriods q;
+  const std::size_t n = w.materials.size();
+  if (w.store.size() == 0 || n == 0) return q;
+  double m_min = INFINITY;
+  std::vector<char> particle_material(n, 0), wall_material(n, 0);
+  for (std::size_t i = 0; i < w.store.size(); ++i) {
+    m_min = std::min(m_min, w.store.mass[i]);
+    particle_material[w.store.material[i]] = 1;
+  }
+  for (const auto& wall : w.walls) wall_material[wall.material.value] = 1;
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!particle_material[a]) continue;
+    for (std::size_t b = 0; b < n; ++b) {
+      if (!particle_material[b] && !wall_material[b]) continue;
+      const ContactLaw& l = w.pair_laws[a * n + b];
+      const double k2 = l.k_load / (l.restitution * l.restitution);
+      const double kt = l.tangential_stiffness_ratio * l.k_load;
+      const double m_eff = 0.5 * m_min;  // the smallest pair; wall contacts (m_eff = m) are slower
+      q.unloading = std::min(q.unloading, 0.5 * M_PI * std::sqrt(m_eff / k2));
+      q.tangential = std::min(q.tangential, 0.5 * M_PI / std::sqrt(3.5 * kt / m_eff));
+    }
+  }
+  return q;
+}
+}  // namespace
+
+double World::Impl::quarter_period_min() const {
+  const QuarterPeriods q = quarter_periods(*this);
+  return std::min(q.unloading, q.tangential);
+}
+
+Status World::Impl::check_time_step() {
+  const QuarterPeriods q = quarter_periods(*this);
+  const double steps = std::min(q.unloading, q.tangential) / dt;
+  if (!std::isfinite(steps)) return Status::success();
+  std::ostringstream m;
+  m.precision(4);
+  m << "time step " << dt << " s gives " << steps << " steps per stiffest quarter-period (unloading K2: "
+    << q.unloading << " s = " << q.unloading / dt << " steps; tangential-rotational: " << q.tangential
+    << " s = " << q.tangential / dt << " steps)";
+  if (steps < 3.0 && !config.allow_coarse_time_step)
+    return Status::error(StatusCode::time_step_too_large,
+                         m.str() + "; at least 3 are required (set config.allow_coarse_time_step to override)");
+  if (steps < 8.0) {
+    const std::string text = m.str() + "; below 8 the restitution and friction lose accuracy";
+    if (std::find(warnings.begin(), warnings.end(), text) == warnings.end()) {
+      warnings.push_back(text);
+      if (config.log) config.log(LogLevel::warning, text);
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace dem

@@ -1,0 +1,86 @@
+#include "validate.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace dem::detail {
+
+Status check_range(std::string_view name, double value, double lo, Bound lo_kind, double hi, Bound hi_kind) {
+  const bool above = lo_kind == Bound::open ? value > lo : value >= lo;
+  const bool below = hi_kind == Bound::open ? value < hi : value <= hi;
+  if (std::isfinite(value) && above && below) return Status::success();
+  std::ostringstream m;
+  m.precision(17);
+  m << "parameter '" << name << "' = " << value << " is outside the allowed range "
+    << (lo_kind == Bound::open ? "(" : "[") << lo << ", " << hi << (hi_kind == Bound::open ? ")" : "]");
+  return Status::error(StatusCode::invalid_parameter, m.str());
+}
+
+Status check_finite_vec(std::string_view name, const Vec3& v, double max_abs) {
+  const std::string n(name);
+  for (auto [c, x] : {std::pair{".x", v.x}, std::pair{".y", v.y}, std::pair{".z", v.z}}) {
+    Status s = check_range(n + c, x, -max_abs, Bound::closed, max_abs, Bound::closed);
+    if (!s.ok()) return s;
+  }
+  return Status::success();
+}
+
+Status check_direction(std::string_view name, const Vec3& v) {
+  Status s = check_finite_vec(name, v, 1e12);
+  if (!s.ok()) return s;
+  if (!(v.x * v.x + v.y * v.y + v.z * v.z > 1e-24))
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter '" + std::string(name) + "' must be a non-zero vector (|v| > 1e-12)");
+  return Status::success();
+}
+
+Status validate(const WorldConfig& c) {
+  Status s = check_finite_vec("config.domain_min", c.domain_min, 1e6);
+  if (s.ok()) s = check_finite_vec("config.domain_max", c.domain_max, 1e6);
+  if (!s.ok()) return s;
+  const double lo[3] = {c.domain_min.x, c.domain_min.y, c.domain_min.z};
+  const double hi[3] = {c.domain_max.x, c.domain_max.y, c.domain_max.z};
+  const char* axis[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d)
+    if (!(hi[d] > lo[d]))
+      return Status::error(StatusCode::invalid_parameter,
+                           std::string("parameter 'config.domain_max.") + axis[d] + "' must exceed 'config.domain_min." +
+                               axis[d] + "'");
+  if (s = check_finite_vec("config.gravity", c.gravity, 1e4); !s.ok()) return s;
+  if (s = check_range("config.time_step", c.time_step, 0.0, Bound::closed, 1.0, Bound::closed); !s.ok()) return s;
+  if (s = check_range("config.steps_per_quarter_period", c.steps_per_quarter_period, 3.0, Bound::closed, 1e6,
+                      Bound::closed);
+      !s.ok())
+    return s;
+  if (c.skin >= 0.0 || !std::isfinite(c.skin))
+    if (s = check_range("config.skin", c.skin, 0.0, Bound::closed, 1.0, Bound::closed); !s.ok()) return s;
+  if (s = check_range("config.interaction_range", c.interaction_range, 0.0, Bound::closed, 1.0, Bound::closed);
+      !s.ok())
+    return s;
+  return check_range("config.thread_count", c.thread_count, 1, Bound::closed, 1024, Bound::closed);
+}
+
+Status validate(std::string_view prefix, const ContactLaw& law) {
+  const std::string p(prefix);
+  Status s = check_range(p + ".k_load", law.k_load, 0.0, Bound::open, 1e12, Bound::closed);
+  if (s.ok()) s = check_range(p + ".restitution", law.restitution, 0.0, Bound::open, 1.0, Bound::closed);
+  if (s.ok()) s = check_range(p + ".friction", law.friction, 0.0, Bound::closed, 100.0, Bound::closed);
+  if (s.ok())
+    s = check_range(p + ".tangential_stiffness_ratio", law.tangential_stiffness_ratio, 0.0, Bound::open, 100.0,
+                    Bound::closed);
+  if (s.ok())
+    s = check_range(p + ".normal_damping_ratio", law.normal_damping_ratio, 0.0, Bound::closed, 10.0, Bound::closed);
+  if (s.ok())
+    s = check_range(p + ".tangential_damping_ratio", law.tangential_damping_ratio, 0.0, Bound::closed, 10.0,
+                    Bound::closed);
+  return s;
+}
+
+Status validate(const MaterialDef& m) {
+  Status s = check_range("material.density", m.density, 0.0, Bound::open, 1e5, Bound::closed);
+  if (!s.ok()) return s;
+  return validate("material.contact", m.contact);
+}
+
+}  // namespace dem::detail

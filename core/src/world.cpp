@@ -1,0 +1,304 @@
+// World: creation, materials, walls, particles, views and hashes. The step is in world_step.cpp.
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <new>
+#include <thread>
+
+#include <tbb/info.h>
+
+#include "validate.hpp"
+#include "world_impl.hpp"
+
+namespace dem {
+
+using detail::Bound;
+using detail::check_range;
+
+namespace {
+template <class F>
+auto guarded(F&& f) noexcept -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::bad_alloc&) {
+    return Status::error(StatusCode::out_of_memory, "out of memory");
+  } catch (const std::exception& e) {
+    return Status::error(StatusCode::internal_error, e.what());
+  }
+}
+
+Vec3 normalised(const Vec3& v) {
+  const double n = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  return {v.x / n, v.y / n, v.z / n};
+}
+
+Status check_material(const World::Impl& w, std::string_view name, MaterialId m) {
+  if (m.value < w.materials.size()) return Status::success();
+  return Status::error(StatusCode::invalid_parameter,
+                       "parameter '" + std::string(name) + "' = " + std::to_string(m.value) +
+                           " names no material (allowed [0, " + std::to_string(w.materials.size()) + "))");
+}
+
+Status check_wall_count(const World::Impl& w) {
+  if (w.walls.size() < 256) return Status::success();
+  return Status::error(StatusCode::invalid_state, "at most 256 walls per world");
+}
+
+ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
+  auto mean = [](double x, double y) { return 0.5 * (x + y); };
+  return {mean(a.k_load, b.k_load),
+          mean(a.restitution, b.restitution),
+          mean(a.friction, b.friction),
+          mean(a.tangential_stiffness_ratio, b.tangential_stiffness_ratio),
+          mean(a.normal_damping_ratio, b.normal_damping_ratio),
+          mean(a.tangential_damping_ratio, b.tangential_damping_ratio)};
+}
+}  // namespace
+
+World::World(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+World::~World() = default;
+
+Result<World> World::create(const WorldConfig& config) noexcept {
+  return guarded([&]() -> Result<World> {
+    if (Status s = detail::validate(config); !s.ok()) return s;
+    auto impl = std::make_unique<Impl>();
+    impl->config = config;
+    const int hw = std::max(1, tbb::info::default_concurrency());
+    const int threads = std::min(config.thread_count, hw);
+    if (threads > 1) impl->arena = std::make_unique<tbb::task_arena>(threads);
+    return World(std::move(impl));
+  });
+}
+
+Result<MaterialId> World::add_material(const MaterialDef& def) noexcept {
+  return guarded([&]() -> Result<MaterialId> {
+    if (Status s = detail::validate(def); !s.ok()) return s;
+    Impl& w = *impl_;
+    const std::size_t n = w.materials.size();
+    std::vector<ContactLaw> laws((n + 1) * (n + 1));
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) laws[i * (n + 1) + j] = w.pair_laws[i * n + j];
+    for (std::size_t i = 0; i < n; ++i)
+      laws[i * (n + 1) + n] = laws[n * (n + 1) + i] = mean_law(w.materials[i].contact, def.contact);
+    laws[n * (n + 1) + n] = def.contact;
+    w.materials.push_back(def);
+    w.pair_laws = std::move(laws);
+    w.tables_dirty = true;
+    return MaterialId{static_cast<std::uint32_t>(n)};
+  });
+}
+
+Status World::set_contact_law(MaterialId a, MaterialId b, const ContactLaw& law) noexcept {
+  return guarded([&]() -> Status {
+    Impl& w = *impl_;
+    if (Status s = check_material(w, "set_contact_law.a", a); !s.ok()) return s;
+    if (Status s = check_material(w, "set_contact_law.b", b); !s.ok()) return s;
+    if (Status s = detail::validate("contact_law", law); !s.ok()) return s;
+    const std::size_t n = w.materials.size();
+    w.pair_laws[a.value * n + b.value] = w.pair_laws[b.value * n + a.value] = law;
+    w.tables_dirty = true;
+    return Status::success();
+  });
+}
+
+Result<WallId> World::add_plane_wall(const PlaneWallDef& d) noexcept {
+  return guarded([&]() -> Result<WallId> {
+    Impl& w = *impl_;
+    Status s = check_wall_count(w);
+    if (s.ok()) s = detail::check_finite_vec("plane.point", d.point, 1e6);
+    if (s.ok()) s = detail::check_direction("plane.normal", d.normal);
+    if (s.ok()) s = detail::check_finite_vec("plane.velocity", d.velocity, 1e4);
+    if (s.ok()) s = check_material(w, "plane.material", d.material);
+    if (!s.ok()) return s;
+    const Vec3 n = normalised(d.normal);
+    WallRecord r{{kernels::WallKind::plane, {d.point.x, d.point.y, d.point.z}, {n.x, n.y, n.z}, 0.0, 0.0, 0.0,
+                  {d.velocity.x, d.velocity.y, d.velocity.z}},
+                 d.material};
+    w.walls.push_back(r);
+    w.rebuild_needed = true;
+    w.forces_valid = false;
+    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+  });
+}
+
+Result<WallId> World::add_cylinder_wall(const CylinderWallDef& d) noexcept {
+  return guarded([&]() -> Result<WallId> {
+    Impl& w = *impl_;
+    Status s = check_wall_count(w);
+    if (s.ok()) s = detail::check_finite_vec("cylinder.base", d.base, 1e6);
+    if (s.ok()) s = detail::check_direction("cylinder.axis", d.axis);
+    if (s.ok()) s = check_range("cylinder.radius", d.radius, 0.0, Bound::open, 1e3, Bound::closed);
+    if (s.ok()) s = check_range("cylinder.height", d.height, 0.0, Bound::open, 1e3, Bound::closed);
+    if (s.ok()) s = check_range("cylinder.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
+    if (s.ok()) s = check_material(w, "cylinder.material", d.material);
+    if (!s.ok()) return s;
+    const Vec3 n = normalised(d.axis);
+    WallRecord r{{kernels::WallKind::cylinder, {d.base.x, d.base.y, d.base.z}, {n.x, n.y, n.z}, d.radius, d.height,
+                  d.angular_velocity, {0.0, 0.0, 0.0}},
+                 d.material};
+    w.walls.push_back(r);
+    w.rebuild_needed = true;
+    w.forces_valid = false;
+    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+  });
+}
+
+Result<WallId> World::add_disk_wall(const DiskWallDef& d) noexcept {
+  return guarded([&]() -> Result<WallId> {
+    Impl& w = *impl_;
+    Status s = check_wall_count(w);
+    if (s.ok()) s = detail::check_finite_vec("disk.center", d.center, 1e6);
+    if (s.ok()) s = detail::check_direction("disk.normal", d.normal);
+    if (s.ok()) s = check_range("disk.radius", d.radius, 0.0, Bound::open, 1e3, Bound::closed);
+    if (s.ok()) s = check_range("disk.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
+    if (s.ok()) s = detail::check_finite_vec("disk.velocity", d.velocity, 1e4);
+    if (s.ok()) s = check_material(w, "disk.material", d.material);
+    if (!s.ok()) return s;
+    const Vec3 n = normalised(d.normal);
+    WallRecord r{{kernels::WallKind::disk, {d.center.x, d.center.y, d.center.z}, {n.x, n.y, n.z}, d.radius, 0.0,
+                  d.angular_velocity, {d.velocity.x, d.velocity.y, d.velocity.z}},
+                 d.material};
+    w.walls.push_back(r);
+    w.rebuild_needed = true;
+    w.forces_valid = false;
+    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+  });
+}
+
+Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
+  return guarded([&]() -> Result<ParticleId> {
+    Impl& w = *impl_;
+    const WorldConfig& c = w.config;
+    Status s = check_range("sphere.radius", d.radius, 0.0, Bound::open, 1.0, Bound::closed);
+    if (s.ok()) s = check_range("sphere.position.x", d.position.x, c.domain_min.x, Bound::closed, c.domain_max.x, Bound::closed);
+    if (s.ok()) s = check_range("sphere.position.y", d.position.y, c.domain_min.y, Bound::closed, c.domain_max.y, Bound::closed);
+    if (s.ok()) s = check_range("sphere.position.z", d.position.z, c.domain_min.z, Bound::closed, c.domain_max.z, Bound::closed);
+    if (s.ok()) s = detail::check_finite_vec("sphere.velocity", d.velocity, 1e4);
+    if (s.ok()) s = detail::check_finite_vec("sphere.angular_velocity", d.angular_velocity, 1e7);
+    if (s.ok()) s = check_material(w, "sphere.material", d.material);
+    if (!s.ok()) return s;
+    if (w.next_particle_id == ~std::uint32_t{0})
+      return Status::error(StatusCode::invalid_state, "particle id space exhausted (2^32 - 1 ids)");
+    detail::ParticleStore& p = w.store;
+    const double mass = w.materials[d.material.value].density * (4.0 / 3.0) * M_PI * d.radius * d.radius * d.radius;
+    p.pos_x.push_back(d.position.x); p.pos_y.push_back(d.position.y); p.pos_z.push_back(d.position.z);
+    p.vel_x.push_back(d.velocity.x); p.vel_y.push_back(d.velocity.y); p.vel_z.push_back(d.velocity.z);
+    p.omega_x.push_back(d.angular_velocity.x); p.omega_y.push_back(d.angular_velocity.y);
+    p.omega_z.push_back(d.angular_velocity.z);
+    p.force_x.push_back(0.0); p.force_y.push_back(0.0); p.force_z.push_back(0.0);
+    p.torque_x.push_back(0.0); p.torque_y.push_back(0.0); p.torque_z.push_back(0.0);
+    p.radius.push_back(d.radius);
+    p.mass.push_back(mass);
+    p.inv_mass.push_back(1.0 / mass);
+    p.inv_inertia.push_back(1.0 / (0.4 * mass * d.radius * d.radius));
+    p.ref_x.push_back(d.position.x); p.ref_y.push_back(d.position.y); p.ref_z.push_back(d.position.z);
+    p.material.push_back(d.material.value);
+    const std::uint32_t id = w.next_particle_id++;
+    p.id.push_back(id);
+    w.index_of_id.push_back(static_cast<std::int64_t>(p.size() - 1));
+    w.rebuild_needed = true;
+    w.forces_valid = false;
+    w.tables_dirty = true;  // the smallest particle may have changed: re-check the time step
+    return ParticleId{id};
+  });
+}
+
+Result<ParticleId> World::add_spheres(std::span<const Vec3> positions, std::span<const double> radii,
+                                      MaterialId material) noexcept {
+  if (positions.size() != radii.size())
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter 'radii' must have as many entries as 'positions' (" +
+                             std::to_string(radii.size()) + " vs " + std::to_string(positions.size()) + ")");
+  if (positions.empty()) return Status::error(StatusCode::invalid_parameter, "parameter 'positions' is empty");
+  Result<ParticleId> first = Status::error(StatusCode::internal_error, "unreachable");
+  for (std::size_t i = 0; i < positions.size(); ++i) {
+    Result<ParticleId> r = add_sphere({positions[i], radii[i], {}, {}, material});
+    if (!r.ok()) {
+      Status s = r.status();
+      s.message = "sphere " + std::to_string(i) + ": " + s.message;
+      return s;
+    }
+    if (i == 0) first = r;
+  }
+  return first;
+}
+
+Status World::set_velocity(ParticleId id, const Vec3& v, const Vec3& w) noexcept {
+  const std::int64_t i = index_of(id);
+  if (i < 0)
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter 'id' = " + std::to_string(id.value) + " names no particle in the world");
+  if (Status s = detail::check_finite_vec("velocity", v, 1e4); !s.ok()) return s;
+  if (Status s = detail::check_finite_vec("angular_velocity", w, 1e7); !s.ok()) return s;
+  detail::ParticleStore& p = impl_->store;
+  const auto k = static_cast<std::size_t>(i);
+  p.vel_x[k] = v.x; p.vel_y[k] = v.y; p.vel_z[k] = v.z;
+  p.omega_x[k] = w.x; p.omega_y[k] = w.y; p.omega_z[k] = w.z;
+  return Status::success();
+}
+
+void World::add_observer(Observer o) noexcept {
+  try {
+    o.every_n_steps = std::max<std::uint64_t>(1, o.every_n_steps);
+    impl_->observers.push_back(std::move(o));
+  } catch (...) {
+  }
+}
+
+ParticleView World::particles() const noexcept {
+  const detail::ParticleStore& p = impl_->store;
+  return {p.id,      p.pos_x,   p.pos_y,   p.pos_z,   p.vel_x,   p.vel_y,  p.vel_z, p.omega_x,
+          p.omega_y, p.omega_z, p.force_x, p.force_y, p.force_z, p.radius, p.mass,  p.material};
+}
+
+std::span<const LostParticle> World::lost_particles() const noexcept { return impl_->lost; }
+
+std::int64_t World::index_of(ParticleId id) const noexcept {
+  return id.value < impl_->index_of_id.size() ? impl_->index_of_id[id.value] : -1;
+}
+
+std::uint64_t World::step() const noexcept { return impl_->step; }
+double World::time() const noexcept { return static_cast<double>(impl_->step) * time_step(); }
+
+double World::time_step() const noexcept {
+  const Impl& w = *impl_;
+  if (w.dt > 0.0) return w.dt;
+  if (w.config.time_step > 0.0) return w.config.time_step;
+  if (w.store.size() == 0 || w.materials.empty()) return 0.0;
+  return w.quarter_period_min() / w.config.steps_per_quarter_period;
+}
+
+double World::steps_per_quarter_period() const noexcept {
+  const double dt = time_step();
+  return dt > 0.0 && impl_->store.size() > 0 ? impl_->quarter_period_min() / dt : 0.0;
+}
+
+std::vector<std::string> World::warnings() const { return impl_->warnings; }
+PhaseTimes World::phase_times() const noexcept { return impl_->phase; }
+std::string World::kernel_path_name() const { return "reference"; }
+
+std::uint64_t World::state_hash() const noexcept {
+  const Impl& w = *impl_;
+  const detail::ParticleStore& p = w.store;
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a over 64-bit words
+  auto mix = [&h](std::uint64_t v) {
+    for (int b = 0; b < 8; ++b) {
+      h ^= (v >> (8 * b)) & 0xffu;
+      h *= 1099511628211ull;
+    }
+  };
+  for (std::size_t id = 0; id < w.index_of_id.size(); ++id) {
+    const std::int64_t i = w.index_of_id[id];
+    if (i < 0) continue;
+    mix(id);
+    for (const auto* col : {&p.pos_x, &p.pos_y, &p.pos_z, &p.vel_x, &p.vel_y, &p.vel_z, &p.omega_x, &p.omega_y,
+                            &p.omega_z})
+      mix(std::bit_cast<std::uint64_t>((*col)[static_cast<std::size_t>(i)]));
+  }
+  return h;
+}
+
+}  // namespace dem
