@@ -25,6 +25,9 @@ struct StepStatus {
 };
 
 class World;
+namespace detail {
+struct WorldTestAccess;  // white-box access for the engine's own tests only
+}
 
 /// Called every `every_n_steps` steps after the step completed; and once per step with that
 /// step's contact begin/end events (sorted by contact kind and stable ids) if any.
@@ -94,6 +97,7 @@ class World {
   struct Impl;
 
  private:
+  friend struct detail::WorldTestAccess;
   explicit World(std::unique_ptr<Impl> impl);
   std::unique_ptr<Impl> impl_;
 };
