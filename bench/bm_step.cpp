@@ -1,0 +1,46 @@
+// The whole step on a dense bed of 12,000 pellets with walls: ns per particle-step, by phase.
+#include <benchmark/benchmark.h>
+
+#include "scenes.hpp"
+
+namespace {
+
+void BM_DenseBedStep(benchmark::State& state) {
+  dem::bench::DenseBedSpec spec;
+  spec.threads = static_cast<int>(state.range(0));
+  spec.path = state.range(1) == 0 ? dem::KernelPath::reference : dem::KernelPath::automatic;
+  spec.settle_steps = 2000;
+  dem::World w = dem::bench::make_dense_bed(spec);
+  const dem::PhaseTimes before = w.phase_times();
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    const dem::StepStatus s = w.advance_steps(50);
+    if (!s.ok()) {
+      state.SkipWithError(s.status.message.c_str());
+      break;
+    }
+    steps += s.steps_done;
+  }
+  const dem::PhaseTimes after = w.phase_times();
+  const double ps = static_cast<double>(steps) * static_cast<double>(w.particles().size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(ps));
+  auto ns = [&](double t1, double t0) { return 1e9 * (t1 - t0) / ps; };
+  state.counters["ns_neighbour"] = ns(after.neighbour_upkeep, before.neighbour_upkeep);
+  state.counters["ns_pairs"] = ns(after.pair_contacts, before.pair_contacts);
+  state.counters["ns_walls"] = ns(after.wall_contacts, before.wall_contacts);
+  state.counters["ns_integration"] = ns(after.integration, before.integration);
+  state.counters["ns_total"] = benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["steps_per_rebuild"] =
+      static_cast<double>(after.steps - before.steps) / std::max<double>(1.0, static_cast<double>(after.rebuilds - before.rebuilds));
+  const auto contacts = w.contacts();
+  std::size_t pairs = 0;
+  for (const auto& c : contacts) pairs += c.kind == dem::ContactKind::particle_particle;
+  state.counters["contacts_per_particle"] = static_cast<double>(pairs) / static_cast<double>(w.particles().size());
+  state.SetLabel(w.kernel_path_name());
+}
+BENCHMARK(BM_DenseBedStep)->ArgNames({"threads", "simd"})->Args({1, 0})->Args({1, 1})->Args({2, 0})->Args({2, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
