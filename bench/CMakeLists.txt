@@ -4,6 +4,6 @@ target_link_libraries(dem_bench_step PRIVATE dem::dem benchmark::benchmark)
 
 if(DEM_BUILD_TESTS)
   # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted).
-  add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/simd:0)
+  add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/isa:0)
   set_tests_properties(Bench.StepRunsOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
 endif()

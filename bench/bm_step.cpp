@@ -8,7 +8,9 @@ namespace {
 void BM_DenseBedStep(benchmark::State& state) {
   dem::bench::DenseBedSpec spec;
   spec.threads = static_cast<int>(state.range(0));
-  spec.path = state.range(1) == 0 ? dem::KernelPath::reference : dem::KernelPath::automatic;
+  const dem::KernelPath paths[] = {dem::KernelPath::reference, dem::KernelPath::sse2, dem::KernelPath::avx2,
+                                   dem::KernelPath::avx512};
+  spec.path = paths[state.range(1)];
   spec.settle_steps = 2000;
   dem::World w = dem::bench::make_dense_bed(spec);
   const dem::PhaseTimes before = w.phase_times();
@@ -38,7 +40,8 @@ void BM_DenseBedStep(benchmark::State& state) {
   state.counters["contacts_per_particle"] = static_cast<double>(pairs) / static_cast<double>(w.particles().size());
   state.SetLabel(w.kernel_path_name());
 }
-BENCHMARK(BM_DenseBedStep)->ArgNames({"threads", "simd"})->Args({1, 0})->Args({1, 1})->Args({2, 0})->Args({2, 1})
+// isa: 0 reference, 1 sse2, 2 avx2, 3 avx512 (clamped to what the CPU has; the label says which ran)
+BENCHMARK(BM_DenseBedStep)->ArgNames({"threads", "isa"})->ArgsProduct({{1, 2}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -14,6 +14,15 @@ void ContactSlots::resize(std::size_t n) {
   vr_x.resize(n); vr_y.resize(n); vr_z.resize(n);
 }
 
+kernels::SlotColumns ContactSlots::columns() {
+  return {a.data(),        b.data(),          law.data(),     active.data(),   overlap_max.data(),
+          spring_x.data(), spring_y.data(),   spring_z.data(), start_step.data(), max_normal_force.data(),
+          impact_speed.data(), work.data(),   overlap.data(), nx.data(),       ny.data(),
+          nz.data(),       normal_force.data(), fa_x.data(),  fa_y.data(),     fa_z.data(),
+          ta_x.data(),     ta_y.data(),       ta_z.data(),    tb_x.data(),     tb_y.data(),
+          tb_z.data(),     vr_x.data(),       vr_y.data(),    vr_z.data()};
+}
+
 void ContactSlots::copy_history(std::size_t to, const ContactSlots& s, std::size_t from) {
   active[to] = s.active[from];
   contact_id[to] = s.contact_id[from];

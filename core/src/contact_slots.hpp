@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "aligned_vector.hpp"
+#include "pass_args.hpp"
 
 namespace dem::detail {
 
@@ -36,13 +37,14 @@ struct ContactSlots {
 
   [[nodiscard]] std::size_t size() const { return key.size(); }
   void resize(std::size_t n);
+  /// Raw column pointers for the passes.
+  kernels::SlotColumns columns();
   /// Copies the history of slot `from` of `src` into slot `to` of this.
   void copy_history(std::size_t to, const ContactSlots& src, std::size_t from);
 };
 
-/// Per-particle adjacency (CSR): the slots a particle takes part in, in a fixed order given by
-/// stable ids (pair slots by partner id, wall slots by key). Entries of pair adjacency are
-/// slot << 1 | role (role 1 = the particle is `b`).
+/// Per-particle adjacency (CSR) of pair slots, sorted by partner id; entries are slot << 1 | role
+/// (role 1 = the particle is `b`). Built at each rebuild; used to carry history by key.
 struct Adjacency {
   std::vector<std::uint32_t> start;  ///< size n + 1
   std::vector<std::uint32_t> entry;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <new>
+#include <cstdlib>
 #include <thread>
 
 #include <tbb/info.h>
@@ -66,6 +67,25 @@ Result<World> World::create(const WorldConfig& config) noexcept {
     if (Status s = detail::validate(config); !s.ok()) return s;
     auto impl = std::make_unique<Impl>();
     impl->config = config;
+    // kernel path: an explicit choice, else DEM_ISA, else the CPU's best; clamped to the CPU
+    const kernels::Isa best = kernels::best_supported_isa();
+    kernels::Isa want = best;
+    switch (config.kernel_path) {
+      case KernelPath::reference: want = kernels::Isa::reference; break;
+      case KernelPath::sse2: want = kernels::Isa::sse2; break;
+      case KernelPath::avx2: want = kernels::Isa::avx2; break;
+      case KernelPath::avx512: want = kernels::Isa::avx512; break;
+      case KernelPath::automatic:
+        if (const char* env = std::getenv("DEM_ISA"); env != nullptr && *env != '\0') {
+          if (!kernels::parse_isa(env, want))
+            return Status::error(StatusCode::invalid_parameter,
+                                 std::string("environment variable 'DEM_ISA' = '") + env +
+                                     "' is not one of reference, sse2, avx2, avx512");
+        }
+        break;
+    }
+    impl->isa = static_cast<int>(want) <= static_cast<int>(best) ? want : best;
+    impl->kernels = kernels::table_for(impl->isa);
     const int hw = std::max(1, tbb::info::default_concurrency());
     const int threads = std::min(config.thread_count, hw);
     if (threads > 1) impl->arena = std::make_unique<tbb::task_arena>(threads);
@@ -278,7 +298,7 @@ double World::steps_per_quarter_period() const noexcept {
 
 std::vector<std::string> World::warnings() const { return impl_->warnings; }
 PhaseTimes World::phase_times() const noexcept { return impl_->phase; }
-std::string World::kernel_path_name() const { return "reference"; }
+std::string World::kernel_path_name() const { return impl_->kernels->name; }
 
 std::uint64_t World::state_hash() const noexcept {
   const Impl& w = *impl_;

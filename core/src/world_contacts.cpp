@@ -15,6 +15,8 @@ constexpr std::uint64_t wall_key(std::uint32_t id, std::uint32_t wall, std::uint
   return (std::uint64_t{id} << 32) | (std::uint64_t{wall} << 24) | feature;
 }
 
+constexpr std::size_t kWallChunk = 4096;
+
 template <class Column>
 void permute(Column& c, const std::vector<std::uint32_t>& order) {
   Column out(order.size());
@@ -106,15 +108,22 @@ void World::Impl::rebuild() {
     pair_slots.law[s] = p.material[ca[s]] * static_cast<std::uint32_t>(nmat) + p.material[cb[s]];
     pair_slots.key[s] = pair_key(p.id[ca[s]], p.id[cb[s]]);
   }
+  // wall slots are wall-major (one wall's geometry per chunk), particles ascending within a wall
   std::vector<std::uint32_t> wa, wb;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
-      const kernels::WallTouch t = kernels::wall_touch_reference(walls_now[wi], p.pos_x[i], p.pos_y[i], p.pos_z[i], p.radius[i]);
+  wall_chunks.clear();
+  for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
+    const std::size_t first = wa.size();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const kernels::WallTouch t =
+          kernels::wall_touch_reference(walls_now[wi], p.pos_x[i], p.pos_y[i], p.pos_z[i], p.radius[i], extra);
       if (t.overlap > -extra) {
         wa.push_back(static_cast<std::uint32_t>(i));
         wb.push_back(static_cast<std::uint32_t>(wi));
       }
     }
+    for (std::size_t c = first; c < wa.size(); c += kWallChunk)
+      wall_chunks.push_back({static_cast<std::uint32_t>(wi), c, std::min(wa.size(), c + kWallChunk)});
+  }
   wall_slots.resize(wa.size());
   for (std::size_t s = 0; s < wa.size(); ++s) {
     wall_slots.a[s] = wa[s];
@@ -123,7 +132,7 @@ void World::Impl::rebuild() {
     wall_slots.key[s] = wall_key(p.id[wa[s]], wb[s], 0);
   }
 
-  // 4. adjacency in a fixed order: pair slots by partner id, wall slots by key (particle-major)
+  // 4. pair adjacency by partner id (to find a contact's new slot from its key)
   const std::size_t n = p.size();
   auto& pa = pair_adjacency;
   pa.start.assign(n + 1, 0);
@@ -147,13 +156,6 @@ void World::Impl::rebuild() {
   for (std::size_t i = 0; i < n; ++i)
     std::sort(pa.entry.begin() + pa.start[i], pa.entry.begin() + pa.start[i + 1],
               [&](std::uint32_t l, std::uint32_t r) { return partner_id(l) < partner_id(r); });
-  auto& wadj = wall_adjacency;
-  wadj.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < wa.size(); ++s) ++wadj.start[wa[s] + 1];
-  for (std::size_t i = 0; i < n; ++i) wadj.start[i + 1] += wadj.start[i];
-  wadj.entry.resize(wa.size());
-  for (std::size_t s = 0; s < wa.size(); ++s) wadj.entry[s] = static_cast<std::uint32_t>(s);  // particle-major
-
   // 5. carry the history of live contacts by key; a live contact with no slot has separated
   for (std::size_t s = 0; s < old_pairs.size(); ++s) {
     if (!old_pairs.active[s]) continue;
@@ -177,10 +179,16 @@ void World::Impl::rebuild() {
     const std::uint64_t k = old_walls.key[s];
     const std::int64_t ia = index_of_id[k >> 32];
     bool carried = false;
-    if (ia >= 0) {
-      for (std::uint32_t e = wadj.start[ia]; e < wadj.start[ia + 1]; ++e) {
-        if (wall_slots.key[wadj.entry[e]] == k) {
-          wall_slots.copy_history(wadj.entry[e], old_walls, s);
+    if (ia >= 0) {  // wall-major slots, particle index ascending within a wall: binary search
+      const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+      auto first = std::lower_bound(wb.begin(), wb.end(), wall);
+      auto last = std::upper_bound(first, wb.end(), wall);
+      const auto lo = wa.begin() + (first - wb.begin()), hi = wa.begin() + (last - wb.begin());
+      const auto it = std::lower_bound(lo, hi, static_cast<std::uint32_t>(ia));
+      for (auto jt = it; jt != hi && *jt == static_cast<std::uint32_t>(ia); ++jt) {
+        const auto slot = static_cast<std::size_t>(jt - wa.begin());
+        if (wall_slots.key[slot] == k) {
+          wall_slots.copy_history(slot, old_walls, s);
           carried = true;
           break;
         }
@@ -198,22 +206,21 @@ void World::Impl::rebuild() {
 }
 
 void World::Impl::finish_events() {
-  auto collect = [&](detail::ContactSlots& s, std::vector<std::vector<std::uint32_t>>& began,
-                     std::vector<std::vector<std::uint32_t>>& ended, bool wall) {
-    std::vector<std::uint32_t> b;
-    for (auto& v : began) b.insert(b.end(), v.begin(), v.end()), v.clear();
-    std::sort(b.begin(), b.end(), [&](std::uint32_t l, std::uint32_t r) { return s.key[l] < s.key[r]; });
-    for (std::uint32_t i : b) {
+  auto collect = [&](detail::ContactSlots& s, std::vector<BlockLists>& blocks, bool wall) {
+    std::vector<std::uint32_t> began;
+    for (BlockLists& b : blocks) began.insert(began.end(), b.began.begin(), b.began.begin() + b.n_began);
+    std::sort(began.begin(), began.end(), [&](std::uint32_t l, std::uint32_t r) { return s.key[l] < s.key[r]; });
+    for (std::uint32_t i : began) {
       s.contact_id[i] = next_contact_id++;
       events.push_back({ContactEvent::Type::begin, view_of(s, i, wall), step});
     }
-    for (auto& v : ended) {
-      for (std::uint32_t i : v) events.push_back({ContactEvent::Type::end, view_of(s, i, wall), step});
-      v.clear();
+    for (BlockLists& b : blocks) {
+      for (std::size_t k = 0; k < b.n_ended; ++k) events.push_back({ContactEvent::Type::end, view_of(s, b.ended[k], wall), step});
+      b.n_began = b.n_ended = 0;
     }
   };
-  collect(pair_slots, block_began_pairs, block_ended_pairs, false);
-  collect(wall_slots, block_began_walls, block_ended_walls, true);
+  collect(pair_slots, pair_blocks, false);
+  collect(wall_slots, wall_blocks, true);
   std::sort(events.begin(), events.end(), [](const ContactEvent& l, const ContactEvent& r) {
     if (l.contact.kind != r.contact.kind) return l.contact.kind < r.contact.kind;
     if (l.contact.a != r.contact.a) return l.contact.a < r.contact.a;

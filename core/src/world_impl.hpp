@@ -13,7 +13,7 @@
 #include "dem/world.hpp"
 #include "neighbour_search.hpp"
 #include "particle_store.hpp"
-#include "pass_args.hpp"
+#include "kernel_table.hpp"
 
 namespace dem {
 
@@ -36,7 +36,24 @@ struct World::Impl {
 
   detail::ParticleStore store;
   detail::ContactSlots pair_slots, wall_slots;
-  detail::Adjacency pair_adjacency, wall_adjacency;
+  detail::Adjacency pair_adjacency;  ///< static per rebuild, for carrying history
+  /// Wall slots are wall-major; each chunk is one wall's slots, at most one block long.
+  struct WallChunk {
+    std::uint32_t wall;
+    std::size_t begin, end;
+  };
+  std::vector<WallChunk> wall_chunks;
+  /// Per-block outputs of the filters: touching slots, begun and ended contacts.
+  struct BlockLists {
+    std::vector<std::uint32_t> touching, began, ended;
+    std::size_t n_touching = 0, n_began = 0, n_ended = 0;
+  };
+  std::vector<BlockLists> pair_blocks, wall_blocks;
+  /// Per-step contact adjacency of touching slots: entries slot << 2 | tag (0 pair as a,
+  /// 1 pair as b, 2 wall), each particle's entries sorted by partner id, then wall key.
+  std::vector<std::uint32_t> touch_start, touch_entry, scratch_fill;
+  const kernels::KernelTable* kernels = nullptr;
+  kernels::Isa isa = kernels::Isa::reference;
   detail::CellGrid grid;
   std::vector<std::int64_t> index_of_id;  ///< stable id -> memory index, -1 when gone
   std::uint32_t next_particle_id = 0;
@@ -54,12 +71,12 @@ struct World::Impl {
   std::uint64_t rebuild_step = 0;      ///< step of the last neighbour rebuild
 
   std::unique_ptr<tbb::task_arena> arena;
-  std::vector<std::vector<std::uint32_t>> block_began_pairs, block_ended_pairs, block_began_walls, block_ended_walls;
 
   // ---- world_step.cpp ----
   Status prepare();                     ///< resolve dt, tables, first forces
   Status step_once();
-  void kick(double half_dt);
+  bool kick(double half_dt);           ///< true if a velocity became non-finite
+  void sum_contact_forces();
   double drift_and_max_displacement2(); ///< returns max |x - x_ref|^2
   void evaluate_forces();
   Status check_finite();

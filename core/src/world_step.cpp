@@ -99,111 +99,167 @@ Status World::Impl::prepare() {
     rebuild();
     phase.neighbour_upkeep += seconds_since(t0);
     evaluate_forces();
+    finish_events();  // contacts present at set-up begin at this step
     forces_valid = true;
   }
   return Status::success();
 }
 
-void World::Impl::kick(double half_dt) {
+bool World::Impl::kick(double half_dt) {
   detail::ParticleStore& p = store;
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const double a = half_dt * p.inv_mass[i], b = half_dt * p.inv_inertia[i];
-      p.vel_x[i] = p.vel_x[i] + a * p.force_x[i];
-      p.vel_y[i] = p.vel_y[i] + a * p.force_y[i];
-      p.vel_z[i] = p.vel_z[i] + a * p.force_z[i];
-      p.omega_x[i] = p.omega_x[i] + b * p.torque_x[i];
-      p.omega_y[i] = p.omega_y[i] + b * p.torque_y[i];
-      p.omega_z[i] = p.omega_z[i] + b * p.torque_z[i];
-    }
+  const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  std::vector<char> bad(nblocks, 0);
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    const kernels::KickArgs k{p.vel_x.data(),   p.vel_y.data(),    p.vel_z.data(),    p.omega_x.data(),
+                              p.omega_y.data(), p.omega_z.data(),  p.force_x.data(),  p.force_y.data(),
+                              p.force_z.data(), p.torque_x.data(), p.torque_y.data(), p.torque_z.data(),
+                              p.inv_mass.data(), p.inv_inertia.data(), half_dt, begin, end};
+    bad[blk] = kernels->kick(k) ? 1 : 0;
   });
+  for (char b : bad)
+    if (b) return true;
+  return false;
 }
 
 double World::Impl::drift_and_max_displacement2() {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
   std::vector<double> block_max(nblocks, 0.0);
-  const double h = dt;
   for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    double m = 0.0;
-    for (std::size_t i = begin; i < end; ++i) {
-      p.pos_x[i] = p.pos_x[i] + h * p.vel_x[i];
-      p.pos_y[i] = p.pos_y[i] + h * p.vel_y[i];
-      p.pos_z[i] = p.pos_z[i] + h * p.vel_z[i];
-      const double dx = p.pos_x[i] - p.ref_x[i], dy = p.pos_y[i] - p.ref_y[i], dz = p.pos_z[i] - p.ref_z[i];
-      const double d2 = dx * dx + dy * dy + dz * dz;
-      m = d2 > m ? d2 : m;
-      // a centre outside the domain forces a rebuild, which removes and records the particle
-      const bool outside = !(p.pos_x[i] >= config.domain_min.x && p.pos_x[i] <= config.domain_max.x &&
-                             p.pos_y[i] >= config.domain_min.y && p.pos_y[i] <= config.domain_max.y &&
-                             p.pos_z[i] >= config.domain_min.z && p.pos_z[i] <= config.domain_max.z);
-      m = outside ? INFINITY : m;
-    }
-    block_max[blk] = m;
+    const kernels::DriftArgs d{p.pos_x.data(),
+                               p.pos_y.data(),
+                               p.pos_z.data(),
+                               p.vel_x.data(),
+                               p.vel_y.data(),
+                               p.vel_z.data(),
+                               p.ref_x.data(),
+                               p.ref_y.data(),
+                               p.ref_z.data(),
+                               dt,
+                               {config.domain_min.x, config.domain_min.y, config.domain_min.z},
+                               {config.domain_max.x, config.domain_max.y, config.domain_max.z},
+                               begin,
+                               end};
+    block_max[blk] = kernels->drift(d);
   });
   double m = 0.0;
   for (double b : block_max) m = b > m ? b : m;  // max is order-independent
   return m;
 }
 
+namespace {
+void prepare_blocks(std::vector<World::Impl::BlockLists>& blocks, std::size_t n) {
+  if (blocks.size() < n) blocks.resize(n);
+  for (auto& b : blocks) {
+    if (b.touching.size() < kSlotBlock) {
+      b.touching.resize(kSlotBlock);
+      b.began.resize(kSlotBlock);
+      b.ended.resize(kSlotBlock);
+    }
+    b.n_touching = b.n_began = b.n_ended = 0;
+  }
+}
+}  // namespace
+
 void World::Impl::evaluate_forces() {
   const detail::ParticleStore& p = store;
-  kernels::PassArgs base{};
-  base.particles = {p.pos_x.data(), p.pos_y.data(), p.pos_z.data(), p.vel_x.data(), p.vel_y.data(),
-                    p.vel_z.data(), p.omega_x.data(), p.omega_y.data(), p.omega_z.data(), p.radius.data(),
-                    p.mass.data(), p.id.data()};
-  base.laws = law_table.data();
-  base.walls = walls_now.data();
-  base.dt = dt;
-  base.step = step;
-
-  auto run_pass = [&](detail::ContactSlots& slots, auto pass, std::vector<std::vector<std::uint32_t>>& began,
-                      std::vector<std::vector<std::uint32_t>>& ended) {
-    const std::size_t nblocks = (slots.size() + kSlotBlock - 1) / kSlotBlock;
-    began.resize(std::max(began.size(), nblocks));
-    ended.resize(std::max(ended.size(), nblocks));
-    for_blocks(slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-      kernels::PassArgs a = base;
-      a.slots = &slots;
-      a.begin = begin;
-      a.end = end;
-      a.began = &began[blk];
-      a.ended = &ended[blk];
-      pass(a);
-    });
-  };
+  const kernels::ParticleColumns columns{p.pos_x.data(), p.pos_y.data(), p.pos_z.data(), p.vel_x.data(),
+                                         p.vel_y.data(), p.vel_z.data(), p.omega_x.data(), p.omega_y.data(),
+                                         p.omega_z.data(), p.radius.data(), p.mass.data()};
+  // pairs: filter then law, block by block (each block owns its slots and its lists)
   auto t0 = Clock::now();
-  run_pass(pair_slots, kernels::pair_pass_reference, block_began_pairs, block_ended_pairs);
+  const kernels::SlotColumns pair_columns = pair_slots.columns();
+  const std::size_t pair_nblocks = (pair_slots.size() + kSlotBlock - 1) / kSlotBlock;
+  prepare_blocks(pair_blocks, pair_nblocks);
+  for_blocks(pair_slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    BlockLists& out = pair_blocks[blk];
+    kernels::FilterArgs f{columns, pair_columns, nullptr, step, begin, end, out.touching.data(), 0,
+                          out.began.data(), 0, out.ended.data(), 0};
+    kernels->pair_filter(f);
+    out.n_touching = f.n_touching;
+    out.n_began = f.n_began;
+    out.n_ended = f.n_ended;
+    kernels->pair_law({columns, pair_columns, law_table.data(), walls_now.data(), dt, out.touching.data(), out.n_touching});
+  });
   phase.pair_contacts += seconds_since(t0);
+
+  // walls: one chunk = one wall's slots (the filter broadcasts that wall's geometry)
   t0 = Clock::now();
-  run_pass(wall_slots, kernels::wall_pass_reference, block_began_walls, block_ended_walls);
+  const kernels::SlotColumns wall_columns = wall_slots.columns();
+  prepare_blocks(wall_blocks, wall_chunks.size());
+  for_blocks(wall_chunks.size(), 1, [&](std::size_t blk, std::size_t, std::size_t) {
+    const WallChunk& c = wall_chunks[blk];
+    BlockLists& out = wall_blocks[blk];
+    kernels::FilterArgs f{columns, wall_columns, &walls_now[c.wall], step, c.begin, c.end, out.touching.data(), 0,
+                          out.began.data(), 0, out.ended.data(), 0};
+    kernels->wall_filter(f);
+    out.n_touching = f.n_touching;
+    out.n_began = f.n_began;
+    out.n_ended = f.n_ended;
+    kernels->wall_law({columns, wall_columns, law_table.data(), walls_now.data(), dt, out.touching.data(), out.n_touching});
+  });
   phase.wall_contacts += seconds_since(t0);
 
-  // per-particle sums in the fixed adjacency order (partner id, then wall key), then gravity
   t0 = Clock::now();
+  sum_contact_forces();
+  phase.integration += seconds_since(t0);
+}
+
+void World::Impl::sum_contact_forces() {
   detail::ParticleStore& q = store;
+  const std::size_t n = q.size();
+  // 1. this step's adjacency of touching contacts (counting sort by particle)
+  touch_start.assign(n + 1, 0);
+  for (const BlockLists& blk : pair_blocks)
+    for (std::size_t k = 0; k < blk.n_touching; ++k) {
+      const std::uint32_t s = blk.touching[k];
+      ++touch_start[pair_slots.a[s] + 1];
+      ++touch_start[pair_slots.b[s] + 1];
+    }
+  for (const BlockLists& blk : wall_blocks)
+    for (std::size_t k = 0; k < blk.n_touching; ++k) ++touch_start[wall_slots.a[blk.touching[k]] + 1];
+  for (std::size_t i = 0; i < n; ++i) touch_start[i + 1] += touch_start[i];
+  touch_entry.resize(touch_start[n]);
+  std::vector<std::uint32_t>& fill = scratch_fill;
+  fill.assign(touch_start.begin(), touch_start.end() - 1);
+  for (const BlockLists& blk : pair_blocks)
+    for (std::size_t k = 0; k < blk.n_touching; ++k) {
+      const std::uint32_t s = blk.touching[k];
+      touch_entry[fill[pair_slots.a[s]]++] = s << 2;
+      touch_entry[fill[pair_slots.b[s]]++] = (s << 2) | 1u;
+    }
+  for (const BlockLists& blk : wall_blocks)
+    for (std::size_t k = 0; k < blk.n_touching; ++k) {
+      const std::uint32_t s = blk.touching[k];
+      touch_entry[fill[wall_slots.a[s]]++] = (s << 2) | 2u;
+    }
+  // 2. a fixed order per particle, given by stable ids: pair partners by id, then walls by key
+  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
+    const std::uint32_t s = e >> 2, tag = e & 3u;
+    if (tag == 2u) return (std::uint64_t{1} << 63) | (wall_slots.key[s] & 0xffffffffu);
+    return tag == 0u ? (pair_slots.key[s] & 0xffffffffu) : (pair_slots.key[s] >> 32);
+  };
+  for (std::size_t i = 0; i < n; ++i)
+    if (touch_start[i + 1] - touch_start[i] > 1)
+      std::sort(touch_entry.begin() + touch_start[i], touch_entry.begin() + touch_start[i + 1],
+                [&](std::uint32_t l, std::uint32_t r) { return order_key(l) < order_key(r); });
+  // 3. the sums, then gravity
   const detail::ContactSlots& ps = pair_slots;
   const detail::ContactSlots& ws = wall_slots;
   const Vec3 g = config.gravity;
-  for_blocks(q.size(), kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
     for (std::size_t i = begin; i < end; ++i) {
       double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-      for (std::uint32_t e = pair_adjacency.start[i]; e < pair_adjacency.start[i + 1]; ++e) {
-        const std::uint32_t entry = pair_adjacency.entry[e], s = entry >> 1;
-        if (!ps.active[s]) continue;
-        if (entry & 1u) {
-          fx = fx - ps.fa_x[s]; fy = fy - ps.fa_y[s]; fz = fz - ps.fa_z[s];
-          tx = tx + ps.tb_x[s]; ty = ty + ps.tb_y[s]; tz = tz + ps.tb_z[s];
+      for (std::uint32_t e = touch_start[i]; e < touch_start[i + 1]; ++e) {
+        const std::uint32_t entry = touch_entry[e], s = entry >> 2, tag = entry & 3u;
+        const detail::ContactSlots& c = tag == 2u ? ws : ps;
+        if (tag == 1u) {
+          fx = fx - c.fa_x[s]; fy = fy - c.fa_y[s]; fz = fz - c.fa_z[s];
+          tx = tx + c.tb_x[s]; ty = ty + c.tb_y[s]; tz = tz + c.tb_z[s];
         } else {
-          fx = fx + ps.fa_x[s]; fy = fy + ps.fa_y[s]; fz = fz + ps.fa_z[s];
-          tx = tx + ps.ta_x[s]; ty = ty + ps.ta_y[s]; tz = tz + ps.ta_z[s];
+          fx = fx + c.fa_x[s]; fy = fy + c.fa_y[s]; fz = fz + c.fa_z[s];
+          tx = tx + c.ta_x[s]; ty = ty + c.ta_y[s]; tz = tz + c.ta_z[s];
         }
-      }
-      for (std::uint32_t e = wall_adjacency.start[i]; e < wall_adjacency.start[i + 1]; ++e) {
-        const std::uint32_t s = wall_adjacency.entry[e];
-        if (!ws.active[s]) continue;
-        fx = fx + ws.fa_x[s]; fy = fy + ws.fa_y[s]; fz = fz + ws.fa_z[s];
-        tx = tx + ws.ta_x[s]; ty = ty + ws.ta_y[s]; tz = tz + ws.ta_z[s];
       }
       q.force_x[i] = fx + q.mass[i] * g.x;
       q.force_y[i] = fy + q.mass[i] * g.y;
@@ -211,7 +267,6 @@ void World::Impl::evaluate_forces() {
       q.torque_x[i] = tx; q.torque_y[i] = ty; q.torque_z[i] = tz;
     }
   });
-  phase.integration += seconds_since(t0);
 }
 
 Status World::Impl::check_finite() {
@@ -250,6 +305,8 @@ Status World::Impl::step_once() {
   const double max_d2 = drift_and_max_displacement2();
   phase.integration += seconds_since(t0);
   ++step;
+  if (max_d2 == INFINITY)  // a centre left the domain, or is NaN: the latter is an error, not a loss
+    if (Status s = check_finite(); !s.ok()) return s;
   update_walls_now();
 
   t0 = Clock::now();
@@ -265,8 +322,8 @@ Status World::Impl::step_once() {
 
   evaluate_forces();
   t0 = Clock::now();
-  kick(0.5 * dt);
-  Status s = check_finite();
+  const bool non_finite = kick(0.5 * dt);
+  Status s = non_finite ? check_finite() : Status::success();
   phase.integration += seconds_since(t0);
   ++phase.steps;
   finish_events();

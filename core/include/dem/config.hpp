@@ -10,9 +10,11 @@ namespace dem {
 
 enum class LogLevel { info, warning };
 
-/// Which implementation of the contact and particle passes runs. `automatic` picks the fastest
-/// compiled path the CPU supports; `reference` is the plain scalar oracle.
-enum class KernelPath { automatic, reference };
+/// Which implementation of the contact and particle passes runs. `automatic` takes the
+/// environment variable DEM_ISA (reference | sse2 | avx2 | avx512) if set, else the best path
+/// the CPU supports; an explicit choice is clamped to what the CPU supports. `reference` is the
+/// plain scalar oracle; every path gives the same bits.
+enum class KernelPath { automatic, reference, sse2, avx2, avx512 };
 
 struct WorldConfig {
   /// Axis-aligned box that bounds the domain [m]. Particles whose centre leaves it are removed,
