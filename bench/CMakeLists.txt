@@ -1,9 +1,14 @@
 find_package(benchmark REQUIRED CONFIG)
 add_executable(dem_bench_step bm_step.cpp)
 target_link_libraries(dem_bench_step PRIVATE dem::dem benchmark::benchmark)
+# per-pass benchmarks reach into the engine's private headers
+add_executable(dem_bench_passes bm_passes.cpp)
+target_include_directories(dem_bench_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
+target_link_libraries(dem_bench_passes PRIVATE dem::dem TBB::tbb benchmark::benchmark)
 
 if(DEM_BUILD_TESTS)
   # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted).
   add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/isa:0)
-  set_tests_properties(Bench.StepRunsOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
+  add_test(NAME Bench.PassesRunOnce COMMAND dem_bench_passes --benchmark_min_time=0.01)
+  set_tests_properties(Bench.StepRunsOnce Bench.PassesRunOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
 endif()

@@ -32,8 +32,8 @@ void BM_DenseBedStep(benchmark::State& state) {
   state.counters["ns_walls"] = ns(after.wall_contacts, before.wall_contacts);
   state.counters["ns_integration"] = ns(after.integration, before.integration);
   state.counters["ns_total"] = benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.counters["steps_per_rebuild"] =
-      static_cast<double>(after.steps - before.steps) / std::max<double>(1.0, static_cast<double>(after.rebuilds - before.rebuilds));
+  state.counters["steps_per_rebuild"] = static_cast<double>(after.steps - before.steps) /
+                                        std::max<double>(1.0, static_cast<double>(after.rebuilds - before.rebuilds));
   const auto contacts = w.contacts();
   std::size_t pairs = 0;
   for (const auto& c : contacts) pairs += c.kind == dem::ContactKind::particle_particle;
@@ -41,8 +41,11 @@ void BM_DenseBedStep(benchmark::State& state) {
   state.SetLabel(w.kernel_path_name());
 }
 // isa: 0 reference, 1 sse2, 2 avx2, 3 avx512 (clamped to what the CPU has; the label says which ran)
-BENCHMARK(BM_DenseBedStep)->ArgNames({"threads", "isa"})->ArgsProduct({{1, 2}, {0, 1, 2, 3}})
-    ->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_DenseBedStep)
+    ->ArgNames({"threads", "isa"})
+    ->ArgsProduct({{1, 2}, {0, 1, 2, 3}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -15,10 +15,10 @@ struct DenseBedSpec {
   std::size_t particles = 12000;
   int threads = 1;
   KernelPath path = KernelPath::automatic;
-  double plate_rpm = 300.0;      ///< the disk turns, so the bed keeps moving
+  double plate_rpm = 300.0;        ///< the disk turns, so the bed keeps moving
   std::uint64_t settle_steps = 0;  ///< steps run before the world is handed out
   std::uint64_t seed = 1;
-  double polydispersity = 0.1;   ///< radii uniform in r (1 +- this)
+  double polydispersity = 0.1;  ///< radii uniform in r (1 +- this)
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {

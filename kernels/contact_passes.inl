@@ -8,11 +8,6 @@ inline typename P::V gather(const double* base, const typename P::I& idx) {
   return P::gather(base, idx);
 }
 
-template <class P>
-inline void scatter(double* base, const typename P::I& idx, const typename P::V& v) {
-  P::scatter(base, idx, v);
-}
-
 /// The indices p[0 .. n) as lanes; a short tail repeats its last entry.
 template <class P>
 inline typename P::I lane_indices(const std::uint32_t* p, std::size_t n) {
@@ -22,127 +17,120 @@ inline typename P::I lane_indices(const std::uint32_t* p, std::size_t n) {
   return P::load_index(pad);
 }
 
-/// First touch: a fresh history. The impact speed is set by the first law evaluation (NaN marks it).
-inline void begin_contact(const SlotColumns& s, std::uint32_t i, std::uint64_t step) {
-  s.active[i] = 1;
-  s.overlap_max[i] = 0.0;
-  s.spring_x[i] = s.spring_y[i] = s.spring_z[i] = 0.0;
-  s.start_step[i] = step;
-  s.max_normal_force[i] = 0.0;
-  s.work[i] = 0.0;
-  s.impact_speed[i] = __builtin_nan("");
+alignas(64) inline constexpr std::uint32_t kZeroIndices[16] = {};
+alignas(64) inline constexpr std::uint32_t kLaneOffsets[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+
+/// Sorts slot i into began / ended, given whether it touches now.
+inline void classify(FilterArgs& f, std::size_t i, bool touching) {
+  const std::int32_t row = f.slots.row[i];
+  if (touching && row < 0) f.began[f.n_began++] = static_cast<std::uint32_t>(i);
+  if (!touching && row >= 0) f.ended[f.n_ended++] = static_cast<std::uint32_t>(row);
 }
 
-inline void classify(FilterArgs& f, std::uint32_t i, bool touching) {
-  const SlotColumns& s = f.slots;
-  if (touching) {
-    if (!s.active[i]) {
-      begin_contact(s, i, f.step);
-      f.began[f.n_began++] = i;
-    }
-    f.touching[f.n_touching++] = i;
-  } else if (s.active[i]) {
-    s.active[i] = 0;
-    f.ended[f.n_ended++] = i;
-  }
+/// Runs classify over the lanes of one batch when any lane touches or has a live contact.
+template <class P>
+inline void classify_batch(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch) {
+  bool any_live = false;
+  for (std::size_t l = 0; l < n; ++l) any_live = any_live || f.slots.row[i + l] >= 0;
+  if (!P::any(touch) && !any_live) return;
+  alignas(64) double t[P::width];
+  P::mask_lanes(touch, t);
+  for (std::size_t l = 0; l < n; ++l) classify(f, i + l, t[l] != 0.0);
 }
+
+/// Pair geometry: a -> b, overlap = r_a + r_b - |x_b - x_a|.
+template <class P>
+struct PairGeometry {
+  using V = typename P::V;
+  V dx, dy, dz, d2, rsum;
+  PairGeometry(const ParticleColumns& p, const typename P::I& ia, const typename P::I& ib)
+      : dx(gather<P>(p.pos_x, ib) - gather<P>(p.pos_x, ia)),
+        dy(gather<P>(p.pos_y, ib) - gather<P>(p.pos_y, ia)),
+        dz(gather<P>(p.pos_z, ib) - gather<P>(p.pos_z, ia)),
+        d2(dx * dx + dy * dy + dz * dz),
+        rsum(gather<P>(p.radius, ia) + gather<P>(p.radius, ib)) {}
+  /// coincident centres have no normal: no force
+  typename P::M touching() const { return (d2 < rsum * rsum) & (d2 > P::broadcast(0.0)); }
+};
 
 template <class P>
 void pair_filter(FilterArgs& f) {
-  using V = typename P::V;
-  using M = typename P::M;
   constexpr std::size_t W = P::width;
-  const ParticleColumns& p = f.particles;
-  const SlotColumns& s = f.slots;
   for (std::size_t i = f.begin; i < f.end; i += W) {
     const std::size_t n = f.end - i < W ? f.end - i : W;
-    const typename P::I ia = lane_indices<P>(s.a + i, n), ib = lane_indices<P>(s.b + i, n);
-    bool any_active = false;
-    for (std::size_t l = 0; l < n; ++l) any_active = any_active || s.active[i + l];
-    const V dx = gather<P>(p.pos_x, ib) - gather<P>(p.pos_x, ia);
-    const V dy = gather<P>(p.pos_y, ib) - gather<P>(p.pos_y, ia);
-    const V dz = gather<P>(p.pos_z, ib) - gather<P>(p.pos_z, ia);
-    const V d2 = dx * dx + dy * dy + dz * dz;
-    const V rsum = gather<P>(p.radius, ia) + gather<P>(p.radius, ib);
-    // coincident centres have no normal: no force
-    const M touch = (d2 < rsum * rsum) & (d2 > P::broadcast(0.0));
-    if (!P::any(touch) && !any_active) continue;
-    alignas(64) double t[W];
-    P::mask_lanes(touch, t);
-    for (std::size_t l = 0; l < n; ++l) classify(f, static_cast<std::uint32_t>(i + l), t[l] != 0.0);
+    const PairGeometry<P> g(f.particles, lane_indices<P>(f.slots.a + i, n), lane_indices<P>(f.slots.b + i, n));
+    classify_batch<P>(f, i, n, g.touching());
   }
 }
+
+inline constexpr std::uint32_t kWallStride = sizeof(WallGeometry) / sizeof(double);
+static_assert(sizeof(WallGeometry) == 13 * sizeof(double));
+
+/// Each lane's wall; `scaled` holds wall index * kWallStride.
+template <class P>
+struct WallLanes {
+  using V = typename P::V;
+  V kind, px, py, pz, ax, ay, az, radius, height, angular_velocity, vx, vy, vz;
+  WallLanes(const WallGeometry* walls, const typename P::I& scaled) {
+    const double* w = &walls[0].kind;
+    kind = gather<P>(w + 0, scaled);
+    px = gather<P>(w + 1, scaled); py = gather<P>(w + 2, scaled); pz = gather<P>(w + 3, scaled);
+    ax = gather<P>(w + 4, scaled); ay = gather<P>(w + 5, scaled); az = gather<P>(w + 6, scaled);
+    radius = gather<P>(w + 7, scaled);
+    height = gather<P>(w + 8, scaled);
+    angular_velocity = gather<P>(w + 9, scaled);
+    vx = gather<P>(w + 10, scaled); vy = gather<P>(w + 11, scaled); vz = gather<P>(w + 12, scaled);
+  }
+};
 
 template <class V>
 struct WallTouchLanes {
   V overlap, nx, ny, nz;
 };
 
-/// Overlap (> 0 touching; -1 outside the wall's extent) and unit normal particle -> wall.
+/// Overlap (> 0 touching; -1 outside the wall's extent) and unit normal particle -> wall, per
+/// lane's wall kind. `margin` widens finite walls (used to find candidates).
 template <class P>
-inline WallTouchLanes<typename P::V> wall_touch(const WallGeometry& w, const typename P::V& x,
+inline WallTouchLanes<typename P::V> wall_touch(const WallLanes<P>& w, const typename P::V& x,
                                                 const typename P::V& y, const typename P::V& z,
-                                                const typename P::V& r, double margin) {
+                                                const typename P::V& r, const typename P::V& margin) {
   using V = typename P::V;
   using M = typename P::M;
-  const V ax = P::broadcast(w.axis[0]), ay = P::broadcast(w.axis[1]), az = P::broadcast(w.axis[2]);
-  const V rx = x - P::broadcast(w.point[0]), ry = y - P::broadcast(w.point[1]), rz = z - P::broadcast(w.point[2]);
-  const V s = rx * ax + ry * ay + rz * az;  // along the axis / normal
-  const V none = P::broadcast(-1.0), zero = P::broadcast(0.0);
-  WallTouchLanes<V> t{none, zero - ax, zero - ay, zero - az};
-  if (w.kind == WallKind::plane) {
-    t.overlap = r - s;
-    return t;
-  }
-  const V qx = rx - s * ax, qy = ry - s * ay, qz = rz - s * az;
+  const V zero = P::broadcast(0.0), none = P::broadcast(-1.0);
+  const V rx = x - w.px, ry = y - w.py, rz = z - w.pz;
+  const V s = rx * w.ax + ry * w.ay + rz * w.az;  // along the axis / normal
+  const V qx = rx - s * w.ax, qy = ry - s * w.ay, qz = rz - s * w.az;
   const V q2 = qx * qx + qy * qy + qz * qz;
-  if (w.kind == WallKind::disk) {
-    const double reach = w.radius + margin;
-    t.overlap = vselect(q2 <= P::broadcast(reach * reach), r - s, none);
-    return t;
-  }
-  // cylinder, inner side
+  // plane: r - s; disk: the same where the centre projects inside the radius
+  const V reach = w.radius + margin;
+  const V overlap_disk = vselect(q2 <= reach * reach, r - s, none);
+  // cylinder, inner side: |q| + r - R inside the axial extent (no normal on the axis)
   const V q = vsqrt(q2);
-  const M has_normal = q > zero;  // on the axis: no defined normal (and far from the wall)
-  const M in_extent = (s >= P::broadcast(-margin)) & (s <= P::broadcast(w.height + margin)) & has_normal;
+  const M has_normal = q > zero;
+  const M in_extent = (s >= zero - margin) & (s <= w.height + margin) & has_normal;
   const V safe_q = vselect(has_normal, q, P::broadcast(1.0));
-  t.overlap = vselect(in_extent, q + r - P::broadcast(w.radius), none);
-  t.nx = qx / safe_q;
-  t.ny = qy / safe_q;
-  t.nz = qz / safe_q;
+  const V overlap_cylinder = vselect(in_extent, q + r - w.radius, none);
+  const M is_plane = w.kind == P::broadcast(kWallPlane), is_cylinder = w.kind == P::broadcast(kWallCylinder);
+  WallTouchLanes<V> t;
+  t.overlap = vselect(is_plane, r - s, vselect(is_cylinder, overlap_cylinder, overlap_disk));
+  t.nx = vselect(is_cylinder, qx / safe_q, zero - w.ax);
+  t.ny = vselect(is_cylinder, qy / safe_q, zero - w.ay);
+  t.nz = vselect(is_cylinder, qz / safe_q, zero - w.az);
   return t;
 }
 
 template <class P>
 void wall_filter(FilterArgs& f) {
-  using V = typename P::V;
-  using M = typename P::M;
   constexpr std::size_t W = P::width;
   const ParticleColumns& p = f.particles;
-  const SlotColumns& s = f.slots;
   for (std::size_t i = f.begin; i < f.end; i += W) {
     const std::size_t n = f.end - i < W ? f.end - i : W;
-    const typename P::I ia = lane_indices<P>(s.a + i, n);
-    bool any_active = false;
-    for (std::size_t l = 0; l < n; ++l) any_active = any_active || s.active[i + l];
-    const WallTouchLanes<V> t = wall_touch<P>(*f.wall, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
-                                              gather<P>(p.pos_z, ia), gather<P>(p.radius, ia), 0.0);
-    const M touch = t.overlap > P::broadcast(0.0);
-    if (!P::any(touch) && !any_active) continue;
-    alignas(64) double m[W], ov[W], nx[W], ny[W], nz[W];
-    P::mask_lanes(touch, m);
-    P::to_lanes(ov, t.overlap);
-    P::to_lanes(nx, t.nx);
-    P::to_lanes(ny, t.ny);
-    P::to_lanes(nz, t.nz);
-    for (std::size_t l = 0; l < n; ++l) {
-      const auto slot = static_cast<std::uint32_t>(i + l);
-      if (m[l] != 0.0) {  // the law reads the geometry from here
-        s.overlap[slot] = ov[l];
-        s.nx[slot] = nx[l]; s.ny[slot] = ny[l]; s.nz[slot] = nz[l];
-      }
-      classify(f, slot, m[l] != 0.0);
-    }
+    const typename P::I ia = lane_indices<P>(f.slots.a + i, n);
+    const WallLanes<P> w(f.walls, P::scale_index(lane_indices<P>(f.slots.b + i, n), kWallStride));
+    const WallTouchLanes<typename P::V> t = wall_touch<P>(w, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
+                                                          gather<P>(p.pos_z, ia), gather<P>(p.radius, ia),
+                                                          P::broadcast(0.0));
+    classify_batch<P>(f, i, n, t.overlap > P::broadcast(0.0));
   }
 }
 
@@ -155,132 +143,133 @@ inline LawLanes<typename P::V> gather_law(const LawRecord* laws, const typename 
           gather<P>(base + 6, scaled), gather<P>(base + 7, scaled), gather<P>(base + 8, scaled)};
 }
 
-/// A double field of each lane's wall; `scaled` holds wall index * (sizeof(WallGeometry) / 8).
 template <class P>
-inline typename P::V gather_wall(const WallGeometry* walls, std::size_t byte_offset, const typename P::I& scaled) {
-  return gather<P>(reinterpret_cast<const double*>(reinterpret_cast<const char*>(walls) + byte_offset), scaled);
+inline ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
+  return {P::load(c.overlap_max + r), P::load(c.spring_x + r), P::load(c.spring_y + r), P::load(c.spring_z + r)};
 }
-inline constexpr std::uint32_t kWallStride = sizeof(WallGeometry) / sizeof(double);
-static_assert(sizeof(WallGeometry) % sizeof(double) == 0);
 
 /// Everything after the law: total force on a, torques about the shared contact point, the
-/// statistics, and the stores of the first n lanes.
+/// statistics; stored to rows [r, r + W) (the caller pads short tails, see law_rows).
 template <class P>
-inline void finish_slots(const SlotColumns& s, const typename P::I& slot,
-                         const ContactKinematics<typename P::V>& k, const ContactForce<typename P::V>& f,
-                         const ContactHistory<typename P::V>& h, const typename P::V& lever_a,
-                         const typename P::V& lever_b, const typename P::V& dt) {
+inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKinematics<typename P::V>& k,
+                        const ContactForce<typename P::V>& f, const ContactHistory<typename P::V>& h,
+                        const typename P::V& lever_a, const typename P::V& lever_b, const typename P::V& dt) {
   using V = typename P::V;
   const V fx = f.tx - f.normal * k.nx, fy = f.ty - f.normal * k.ny, fz = f.tz - f.normal * k.nz;
   // torque = lever * (n x F_t) on both bodies
   const V cx = k.ny * f.tz - k.nz * f.ty, cy = k.nz * f.tx - k.nx * f.tz, cz = k.nx * f.ty - k.ny * f.tx;
-  const V impact = gather<P>(s.impact_speed, slot);
-  const V max_fn = vmax(gather<P>(s.max_normal_force, slot), f.normal);
-  const V work = gather<P>(s.work, slot) - (fx * k.vx + fy * k.vy + fz * k.vz) * dt;
-  scatter<P>(s.impact_speed, slot, vselect(P::is_nan(impact), f.approach_speed, impact));
-  scatter<P>(s.max_normal_force, slot, max_fn);
-  scatter<P>(s.work, slot, work);
-  scatter<P>(s.overlap_max, slot, h.overlap_max);
-  scatter<P>(s.spring_x, slot, h.sx);
-  scatter<P>(s.spring_y, slot, h.sy);
-  scatter<P>(s.spring_z, slot, h.sz);
-  scatter<P>(s.overlap, slot, k.overlap);
-  scatter<P>(s.nx, slot, k.nx);
-  scatter<P>(s.ny, slot, k.ny);
-  scatter<P>(s.nz, slot, k.nz);
-  scatter<P>(s.normal_force, slot, f.normal);
-  scatter<P>(s.fa_x, slot, fx);
-  scatter<P>(s.fa_y, slot, fy);
-  scatter<P>(s.fa_z, slot, fz);
-  scatter<P>(s.ta_x, slot, lever_a * cx);
-  scatter<P>(s.ta_y, slot, lever_a * cy);
-  scatter<P>(s.ta_z, slot, lever_a * cz);
-  scatter<P>(s.tb_x, slot, lever_b * cx);
-  scatter<P>(s.tb_y, slot, lever_b * cy);
-  scatter<P>(s.tb_z, slot, lever_b * cz);
-  scatter<P>(s.vr_x, slot, k.vx);
-  scatter<P>(s.vr_y, slot, k.vy);
-  scatter<P>(s.vr_z, slot, k.vz);
+  const V impact = P::load(c.impact_speed + r);
+  P::store(c.impact_speed + r, vselect(P::is_nan(impact), f.approach_speed, impact));
+  P::store(c.max_normal_force + r, vmax(P::load(c.max_normal_force + r), f.normal));
+  P::store(c.work + r, P::load(c.work + r) - (fx * k.vx + fy * k.vy + fz * k.vz) * dt);
+  P::store(c.overlap_max + r, h.overlap_max);
+  P::store(c.spring_x + r, h.sx); P::store(c.spring_y + r, h.sy); P::store(c.spring_z + r, h.sz);
+  P::store(c.overlap + r, k.overlap);
+  P::store(c.nx + r, k.nx); P::store(c.ny + r, k.ny); P::store(c.nz + r, k.nz);
+  P::store(c.normal_force + r, f.normal);
+  P::store(c.fa_x + r, fx); P::store(c.fa_y + r, fy); P::store(c.fa_z + r, fz);
+  P::store(c.ta_x + r, lever_a * cx); P::store(c.ta_y + r, lever_a * cy); P::store(c.ta_z + r, lever_a * cz);
+  P::store(c.tb_x + r, lever_b * cx); P::store(c.tb_y + r, lever_b * cy); P::store(c.tb_z + r, lever_b * cz);
+  P::store(c.vr_x + r, k.vx); P::store(c.vr_y + r, k.vy); P::store(c.vr_z + r, k.vz);
+}
+
+template <class P>
+inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                           const typename P::I& lw) {
+  using V = typename P::V;
+  const ParticleColumns& p = g.particles;
+  const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
+  const PairGeometry<P> geo(p, ia, ib);
+  const V d = vsqrt(geo.d2);
+  ContactKinematics<V> k;
+  k.overlap = geo.rsum - d;
+  k.nx = geo.dx / d; k.ny = geo.dy / d; k.nz = geo.dz / d;
+  const V lever_a = gather<P>(p.radius, ia) - half * k.overlap, lever_b = gather<P>(p.radius, ib) - half * k.overlap;
+  // v_a + w_a x (lever_a n) - v_b - w_b x (-lever_b n)
+  const V wx = lever_a * gather<P>(p.omega_x, ia) + lever_b * gather<P>(p.omega_x, ib);
+  const V wy = lever_a * gather<P>(p.omega_y, ia) + lever_b * gather<P>(p.omega_y, ib);
+  const V wz = lever_a * gather<P>(p.omega_z, ia) + lever_b * gather<P>(p.omega_z, ib);
+  k.vx = gather<P>(p.vel_x, ia) - gather<P>(p.vel_x, ib) + (wy * k.nz - wz * k.ny);
+  k.vy = gather<P>(p.vel_y, ia) - gather<P>(p.vel_y, ib) + (wz * k.nx - wx * k.nz);
+  k.vz = gather<P>(p.vel_z, ia) - gather<P>(p.vel_z, ib) + (wx * k.ny - wy * k.nx);
+  const V ma = gather<P>(p.mass, ia), mb = gather<P>(p.mass, ib);
+  k.sqrt_m_eff = vsqrt(ma * mb / (ma + mb));
+  ContactHistory<V> h = load_history<P>(g.rows, r);
+  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
+  finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt);
+}
+
+template <class P>
+inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
+                           const typename P::I& lw) {
+  using V = typename P::V;
+  const ParticleColumns& p = g.particles;
+  const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
+  const WallLanes<P> w(g.walls, P::scale_index(wi, kWallStride));
+  const V x = gather<P>(p.pos_x, ia), y = gather<P>(p.pos_y, ia), z = gather<P>(p.pos_z, ia);
+  const V radius = gather<P>(p.radius, ia);
+  const WallTouchLanes<V> t = wall_touch<P>(w, x, y, z, radius, P::broadcast(0.0));
+  ContactKinematics<V> k;
+  k.overlap = t.overlap;
+  k.nx = t.nx; k.ny = t.ny; k.nz = t.nz;
+  const V lever = radius - half * k.overlap;
+  // contact point c = x + lever n; wall surface velocity there = v_w + w_w axis x (c - point)
+  const V cx = x + lever * k.nx - w.px, cy = y + lever * k.ny - w.py, cz = z + lever * k.nz - w.pz;
+  const V ox = w.angular_velocity * w.ax, oy = w.angular_velocity * w.ay, oz = w.angular_velocity * w.az;
+  const V uwx = w.vx + (oy * cz - oz * cy), uwy = w.vy + (oz * cx - ox * cz), uwz = w.vz + (ox * cy - oy * cx);
+  const V wx = lever * gather<P>(p.omega_x, ia), wy = lever * gather<P>(p.omega_y, ia),
+          wz = lever * gather<P>(p.omega_z, ia);
+  k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
+  k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
+  k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
+  k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
+  ContactHistory<V> h = load_history<P>(g.rows, r);
+  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
+  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt);
+}
+
+/// Runs Batch over rows [begin, end): full batches in place; a short tail through a padded copy
+/// of its rows (padding repeats the last row, whose results are then simply not copied back).
+template <class P, class Batch>
+inline void law_rows(const LawArgs& g, Batch batch) {
+  constexpr std::size_t W = P::width;
+  const ContactColumns& c = g.rows;
+  std::size_t r = g.begin;
+  const std::uint32_t fields = static_cast<std::uint32_t>(kLawFields);
+  for (; r + W <= g.end; r += W)
+    batch(g, r, P::load_index(c.a + r), P::load_index(c.b + r), P::scale_index(P::load_index(c.law + r), fields));
+  if (r == g.end) return;
+  const std::size_t n = g.end - r;
+  // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
+  alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
+  alignas(64) double cols[24][W];
+  double* const src[24] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
+                           c.work, c.overlap, c.nx, c.ny, c.nz, c.normal_force, c.fa_x, c.fa_y, c.fa_z,
+                           c.ta_x, c.ta_y, c.ta_z, c.tb_x, c.tb_y, c.tb_z, c.vr_x, c.vr_y, c.vr_z};
+  for (std::size_t l = 0; l < W; ++l) {
+    const std::size_t from = r + (l < n ? l : n - 1);
+    a[l] = c.a[from]; b[l] = c.b[from]; law[l] = c.law[from];
+    for (std::size_t q = 0; q < 24; ++q) cols[q][l] = src[q][from];
+  }
+  LawArgs t = g;
+  t.rows = {a, b, law, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6], cols[7], cols[8], cols[9],
+            cols[10], cols[11], cols[12], cols[13], cols[14], cols[15], cols[16], cols[17], cols[18], cols[19],
+            cols[20], cols[21], cols[22], cols[23]};
+  batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
+  for (std::size_t l = 0; l < n; ++l)
+    for (std::size_t q = 0; q < 24; ++q) src[q][r + l] = cols[q][l];
 }
 
 template <class P>
 void pair_law(const LawArgs& g) {
-  using V = typename P::V;
-  constexpr std::size_t W = P::width;
-  const ParticleColumns& p = g.particles;
-  const SlotColumns& s = g.slots;
-  const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
-  for (std::size_t j = 0; j < g.count; j += W) {
-    const std::size_t n = g.count - j < W ? g.count - j : W;
-    const typename P::I slot = lane_indices<P>(g.list + j, n);
-    const typename P::I ia = P::gather_index(s.a, slot), ib = P::gather_index(s.b, slot);
-    const typename P::I lw = P::scale_index(P::gather_index(s.law, slot), static_cast<std::uint32_t>(kLawFields));
-    const V ra = gather<P>(p.radius, ia), rb = gather<P>(p.radius, ib);
-    const V dx = gather<P>(p.pos_x, ib) - gather<P>(p.pos_x, ia);
-    const V dy = gather<P>(p.pos_y, ib) - gather<P>(p.pos_y, ia);
-    const V dz = gather<P>(p.pos_z, ib) - gather<P>(p.pos_z, ia);
-    const V d = vsqrt(dx * dx + dy * dy + dz * dz);
-    ContactKinematics<V> k;
-    k.overlap = (ra + rb) - d;
-    k.nx = dx / d; k.ny = dy / d; k.nz = dz / d;
-    const V lever_a = ra - half * k.overlap, lever_b = rb - half * k.overlap;
-    // v_a + w_a x (lever_a n) - v_b - w_b x (-lever_b n)
-    const V wx = lever_a * gather<P>(p.omega_x, ia) + lever_b * gather<P>(p.omega_x, ib);
-    const V wy = lever_a * gather<P>(p.omega_y, ia) + lever_b * gather<P>(p.omega_y, ib);
-    const V wz = lever_a * gather<P>(p.omega_z, ia) + lever_b * gather<P>(p.omega_z, ib);
-    k.vx = gather<P>(p.vel_x, ia) - gather<P>(p.vel_x, ib) + (wy * k.nz - wz * k.ny);
-    k.vy = gather<P>(p.vel_y, ia) - gather<P>(p.vel_y, ib) + (wz * k.nx - wx * k.nz);
-    k.vz = gather<P>(p.vel_z, ia) - gather<P>(p.vel_z, ib) + (wx * k.ny - wy * k.nx);
-    const V ma = gather<P>(p.mass, ia), mb = gather<P>(p.mass, ib);
-    k.sqrt_m_eff = vsqrt(ma * mb / (ma + mb));
-    ContactHistory<V> h{gather<P>(s.overlap_max, slot), gather<P>(s.spring_x, slot), gather<P>(s.spring_y, slot),
-                        gather<P>(s.spring_z, slot)};
-    const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
-    finish_slots<P>(s, slot, k, f, h, lever_a, lever_b, dt);
-  }
+  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                    const typename P::I& lw) { pair_law_batch<P>(a, r, ia, ib, lw); });
 }
 
 template <class P>
 void wall_law(const LawArgs& g) {
-  using V = typename P::V;
-  constexpr std::size_t W = P::width;
-  const ParticleColumns& p = g.particles;
-  const SlotColumns& s = g.slots;
-  const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
-  for (std::size_t j = 0; j < g.count; j += W) {
-    const std::size_t n = g.count - j < W ? g.count - j : W;
-    const typename P::I slot = lane_indices<P>(g.list + j, n);
-    const typename P::I ia = P::gather_index(s.a, slot);
-    const typename P::I wi = P::scale_index(P::gather_index(s.b, slot), kWallStride);
-    const typename P::I lw = P::scale_index(P::gather_index(s.law, slot), static_cast<std::uint32_t>(kLawFields));
-    auto wall = [&](std::size_t byte_offset) { return gather_wall<P>(g.walls, byte_offset, wi); };
-    ContactKinematics<V> k;
-    k.overlap = gather<P>(s.overlap, slot);  // geometry from the filter
-    k.nx = gather<P>(s.nx, slot); k.ny = gather<P>(s.ny, slot); k.nz = gather<P>(s.nz, slot);
-    const V x = gather<P>(p.pos_x, ia), y = gather<P>(p.pos_y, ia), z = gather<P>(p.pos_z, ia);
-    const V lever = gather<P>(p.radius, ia) - half * k.overlap;
-    // contact point c = x + lever n; wall surface velocity there = v_w + w_w axis x (c - point)
-    const V cx = x + lever * k.nx - wall(offsetof(WallGeometry, point));
-    const V cy = y + lever * k.ny - wall(offsetof(WallGeometry, point) + 8);
-    const V cz = z + lever * k.nz - wall(offsetof(WallGeometry, point) + 16);
-    const V omega = wall(offsetof(WallGeometry, angular_velocity));
-    const V ox = omega * wall(offsetof(WallGeometry, axis));
-    const V oy = omega * wall(offsetof(WallGeometry, axis) + 8);
-    const V oz = omega * wall(offsetof(WallGeometry, axis) + 16);
-    const V uwx = wall(offsetof(WallGeometry, velocity)) + (oy * cz - oz * cy);
-    const V uwy = wall(offsetof(WallGeometry, velocity) + 8) + (oz * cx - ox * cz);
-    const V uwz = wall(offsetof(WallGeometry, velocity) + 16) + (ox * cy - oy * cx);
-    const V wx = lever * gather<P>(p.omega_x, ia), wy = lever * gather<P>(p.omega_y, ia),
-            wz = lever * gather<P>(p.omega_z, ia);
-    k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
-    k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
-    k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
-    k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
-    ContactHistory<V> h{gather<P>(s.overlap_max, slot), gather<P>(s.spring_x, slot), gather<P>(s.spring_y, slot),
-                        gather<P>(s.spring_z, slot)};
-    const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
-    finish_slots<P>(s, slot, k, f, h, lever, P::broadcast(0.0), dt);
-  }
+  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& wi,
+                    const typename P::I& lw) { wall_law_batch<P>(a, r, ia, wi, lw); });
 }
 
 /// v += dt/2 F/m, w += dt/2 T/I for one batch at i; the mask flags a non-finite velocity.
@@ -289,9 +278,19 @@ inline typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
   using V = typename L::V;
   const V h = L::broadcast(k.half_dt);
   const V a = h * L::load(k.inv_mass + i), b = h * L::load(k.inv_inertia + i);
-  const V vx = L::load(k.vel_x + i) + a * L::load(k.force_x + i);
-  const V vy = L::load(k.vel_y + i) + a * L::load(k.force_y + i);
-  const V vz = L::load(k.vel_z + i) + a * L::load(k.force_z + i);
+  V fx, fy, fz;
+  if (k.new_forces) {
+    const V m = L::load(k.mass + i);
+    fx = L::load(k.contact_x + i) + m * L::broadcast(k.gravity[0]);
+    fy = L::load(k.contact_y + i) + m * L::broadcast(k.gravity[1]);
+    fz = L::load(k.contact_z + i) + m * L::broadcast(k.gravity[2]);
+    L::store(k.force_x + i, fx); L::store(k.force_y + i, fy); L::store(k.force_z + i, fz);
+  } else {
+    fx = L::load(k.force_x + i); fy = L::load(k.force_y + i); fz = L::load(k.force_z + i);
+  }
+  const V vx = L::load(k.vel_x + i) + a * fx;
+  const V vy = L::load(k.vel_y + i) + a * fy;
+  const V vz = L::load(k.vel_z + i) + a * fz;
   const V wx = L::load(k.omega_x + i) + b * L::load(k.torque_x + i);
   const V wy = L::load(k.omega_y + i) + b * L::load(k.torque_y + i);
   const V wz = L::load(k.omega_z + i) + b * L::load(k.torque_z + i);
@@ -345,6 +344,30 @@ double drift(const DriftArgs& d) {
 }
 
 template <class P>
+std::size_t wall_candidates(const WallCandidateArgs& a) {
+  constexpr std::size_t W = P::width;
+  const ParticleColumns& p = a.particles;
+  const WallLanes<P> w(a.wall, P::scale_index(P::load_index(kZeroIndices), kWallStride));
+  const typename P::V margin = P::broadcast(a.margin);
+  std::size_t count = 0;
+  for (std::size_t i = a.begin; i < a.end; i += W) {
+    const std::size_t n = a.end - i < W ? a.end - i : W;
+    const typename P::I ia = lane_indices<P>(kLaneOffsets, n);  // i + lane, via the base pointers below
+    const WallTouchLanes<typename P::V> t = wall_touch<P>(w, gather<P>(p.pos_x + i, ia), gather<P>(p.pos_y + i, ia),
+                                                          gather<P>(p.pos_z + i, ia), gather<P>(p.radius + i, ia),
+                                                          margin);
+    const typename P::M near = t.overlap > P::broadcast(0.0) - margin;
+    if (!P::any(near)) continue;
+    alignas(64) double m[W];
+    P::mask_lanes(near, m);
+    for (std::size_t l = 0; l < n; ++l)
+      if (m[l] != 0.0) a.out[count++] = static_cast<std::uint32_t>(i + l);
+  }
+  return count;
+}
+
+template <class P>
 constexpr KernelTable make_table(const char* name) {
-  return {name, &pair_filter<P>, &pair_law<P>, &wall_filter<P>, &wall_law<P>, &kick<P>, &drift<P>};
+  return {name, &pair_filter<P>, &pair_law<P>, &wall_filter<P>, &wall_law<P>, &kick<P>, &drift<P>,
+          &wall_candidates<P>};
 }

@@ -14,10 +14,14 @@ Isa best_supported_isa() {
 
 const char* isa_name(Isa isa) {
   switch (isa) {
-    case Isa::reference: return "reference";
-    case Isa::sse2: return "sse2";
-    case Isa::avx2: return "avx2";
-    case Isa::avx512: return "avx512";
+    case Isa::reference:
+      return "reference";
+    case Isa::sse2:
+      return "sse2";
+    case Isa::avx2:
+      return "avx2";
+    case Isa::avx512:
+      return "avx512";
   }
   return "?";
 }
@@ -33,10 +37,14 @@ bool parse_isa(const std::string& text, Isa& out) {
 
 const KernelTable* table_for(Isa isa) {
   switch (isa) {
-    case Isa::reference: return reference_table();
-    case Isa::sse2: return sse2_table();
-    case Isa::avx2: return avx2_table();
-    case Isa::avx512: return avx512_table();
+    case Isa::reference:
+      return reference_table();
+    case Isa::sse2:
+      return sse2_table();
+    case Isa::avx2:
+      return avx2_table();
+    case Isa::avx512:
+      return avx512_table();
   }
   return reference_table();
 }

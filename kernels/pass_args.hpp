@@ -21,61 +21,69 @@ struct ParticleColumns {
   const double *radius, *mass;
 };
 
-/// The slot columns (see core/src/contact_slots.hpp for their meaning).
-struct SlotColumns {
+/// Candidate slots: every pair (or particle-wall) within the search range, rebuilt with the
+/// neighbour list. `row` is the slot's live contact, -1 when it is not touching.
+struct CandidateColumns {
+  const std::uint32_t *a, *b;  ///< particle indices; for wall slots b is the wall index
+  std::int32_t* row;
+};
+
+/// Live contacts: one dense row per contact, in no particular order (every row's arithmetic is
+/// independent of the others); history and last outputs (see core/src/contact_slots.hpp).
+struct ContactColumns {
   const std::uint32_t *a, *b, *law;
-  std::uint8_t* active;
   double *overlap_max, *spring_x, *spring_y, *spring_z;
-  std::uint64_t* start_step;
   double *max_normal_force, *impact_speed, *work;
   double *overlap, *nx, *ny, *nz, *normal_force;
   double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
 };
 
-enum class WallKind : std::uint32_t { plane = 0, cylinder = 1, disk = 2 };
-
-/// An analytic wall at the current time: `point` is its reference point (plane point, cylinder
-/// base, disk centre) moved by its velocity; `axis` its normal (plane, disk) or axis (cylinder).
+/// An analytic wall at the current time, all doubles so that the wide passes gather its fields:
+/// `kind` 0 plane, 1 cylinder (inner side), 2 disk; `point` its reference point (plane point,
+/// cylinder base, disk centre) moved by its velocity; `axis` its normal (plane, disk) or axis.
 struct WallGeometry {
-  WallKind kind;
+  double kind;
   double point[3];
   double axis[3];
   double radius, height;
   double angular_velocity;  ///< about `axis` [rad/s]
   double velocity[3];       ///< [m/s]
 };
+inline constexpr double kWallPlane = 0.0, kWallCylinder = 1.0, kWallDisk = 2.0;
 
-/// Filter over slots [begin, end): finds touching slots (overlap > 0), starts and ends contacts.
-/// Output lists are preallocated by the caller to (end - begin) entries.
+/// Filter over candidate slots [begin, end): a slot touching (overlap > 0) without a row begins
+/// a contact; a slot with a row no longer touching ends it. Lists preallocated to (end - begin).
 struct FilterArgs {
   ParticleColumns particles;
-  SlotColumns slots;
-  const WallGeometry* wall;  ///< wall filters: the one wall all slots in range belong to
-  std::uint64_t step;
+  CandidateColumns slots;
+  const WallGeometry* walls;  ///< wall filters: indexed by the slot's b
   std::size_t begin, end;
-  std::uint32_t* touching;
-  std::size_t n_touching;
-  std::uint32_t* began;
+  std::uint32_t* began;  ///< slots
   std::size_t n_began;
-  std::uint32_t* ended;
+  std::uint32_t* ended;  ///< rows
   std::size_t n_ended;
 };
 
-/// Contact law over a list of touching slots.
+/// Contact law over live rows [begin, end).
 struct LawArgs {
   ParticleColumns particles;
-  SlotColumns slots;
+  ContactColumns rows;
   const LawRecord* laws;
-  const WallGeometry* walls;  ///< wall laws: indexed by the slot's b
+  const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
-  const std::uint32_t* list;
-  std::size_t count;
+  std::size_t begin, end;
 };
 
+/// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's
+/// contact sums: F = contact + m g (the form every path and the set-up use), and stored.
 struct KickArgs {
   double *vel_x, *vel_y, *vel_z, *omega_x, *omega_y, *omega_z;
-  const double *force_x, *force_y, *force_z, *torque_x, *torque_y, *torque_z, *inv_mass, *inv_inertia;
+  double *force_x, *force_y, *force_z;
+  const double *contact_x, *contact_y, *contact_z, *mass;
+  const double *torque_x, *torque_y, *torque_z, *inv_mass, *inv_inertia;
+  double gravity[3];
   double half_dt;
+  bool new_forces;
   std::size_t begin, end;
 };
 
@@ -85,6 +93,16 @@ struct DriftArgs {
   double dt;
   double lo[3], hi[3];  ///< domain box
   std::size_t begin, end;
+};
+
+/// Candidate search of one wall over particles [begin, end): indices of those with
+/// overlap > -margin (margin widens finite walls too) go to `out`; returns their number.
+struct WallCandidateArgs {
+  ParticleColumns particles;
+  const WallGeometry* wall;
+  double margin;
+  std::size_t begin, end;
+  std::uint32_t* out;
 };
 
 /// One implementation of every pass, for one instruction set.
@@ -97,6 +115,7 @@ struct KernelTable {
   bool (*kick)(const KickArgs&);  ///< true if a velocity became non-finite
   /// x += dt v; returns max |x - x_ref|^2 over the range, +inf if a centre left the domain.
   double (*drift)(const DriftArgs&);
+  std::size_t (*wall_candidates)(const WallCandidateArgs&);
 };
 
 /// Signed overlap of a sphere with a wall (> 0 touching) and the unit normal particle -> wall;

@@ -16,7 +16,8 @@ constexpr KernelTable kTable = make_table<ScalarPolicy>("reference");
 const KernelTable* reference_table() { return &reference::kTable; }
 
 WallTouch wall_touch_reference(const WallGeometry& w, double x, double y, double z, double r, double margin) {
-  const auto t = reference::wall_touch<reference::ScalarPolicy>(w, x, y, z, r, margin);
+  const reference::WallLanes<reference::ScalarPolicy> lanes(&w, 0u);
+  const auto t = reference::wall_touch<reference::ScalarPolicy>(lanes, x, y, z, r, margin);
   return {t.overlap, t.nx, t.ny, t.nz};
 }
 

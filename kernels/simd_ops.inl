@@ -51,9 +51,15 @@ struct BatchPolicy {
     else return IndexPair{{idx.v[0] * k, idx.v[1] * k}};
   }
   static V gather(const double* base, const I& idx) {
-    if constexpr (width == 8) return V(_mm512_i32gather_pd(idx, base, 8));
-    else if constexpr (width == 4) return V(_mm256_i32gather_pd(base, idx, 8));
-    else return V(_mm_set_pd(base[idx.v[1]], base[idx.v[0]]));
+    if constexpr (width == 8) {
+      return V(_mm512_i32gather_pd(idx, base, 8));
+    } else if constexpr (width == 4) {
+      alignas(16) std::uint32_t at[4];
+      _mm_store_si128(reinterpret_cast<__m128i*>(at), idx);
+      return V(_mm256_set_pd(base[at[3]], base[at[2]], base[at[1]], base[at[0]]));
+    } else {
+      return V(_mm_set_pd(base[idx.v[1]], base[idx.v[0]]));
+    }
   }
   static void scatter(double* base, const I& idx, const V& v) {
     if constexpr (width == 8) {

@@ -15,6 +15,36 @@ target_link_libraries(dem_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
 target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
 gtest_discover_tests(dem_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
+# The fast paths against the scalar oracle, and thread-count determinism.
+add_executable(dem_oracle_tests oracle/oracle_test.cpp determinism/thread_count_test.cpp)
+target_link_libraries(dem_oracle_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
+target_include_directories(dem_oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
+gtest_discover_tests(dem_oracle_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "oracle;determinism")
+
+# The AVX2 and SSE2 paths on an AVX2-only CPU (qemu-user as Haswell): no AVX-512 code may leak in.
+find_program(QEMU_X86_64 qemu-x86_64)
+if(QEMU_X86_64)
+  add_test(NAME Oracle.NoAvx512LeakUnderQemuHaswell
+           COMMAND ${CMAKE_COMMAND} -E env DEM_ORACLE_PARTICLES=600 DEM_ORACLE_STEPS=150
+                   ${QEMU_X86_64} -cpu Haswell $<TARGET_FILE:dem_oracle_tests> --gtest_filter=EveryIsa/Oracle.*)
+  set_tests_properties(Oracle.NoAvx512LeakUnderQemuHaswell PROPERTIES LABELS "oracle;slow" TIMEOUT 900
+                       FAIL_REGULAR_EXPRESSION "Illegal instruction;FAILED")
+else()
+  message(WARNING "qemu-x86_64 not found: the AVX2-only (Haswell) test is not registered; install qemu-user")
+endif()
+
+# A host built with -ffast-math gets the same bits.
+add_executable(dem_fp_fast_host host/fp_mode_host.cpp)
+target_compile_options(dem_fp_fast_host PRIVATE -ffast-math)
+target_link_options(dem_fp_fast_host PRIVATE -ffast-math)
+target_link_libraries(dem_fp_fast_host PRIVATE dem::dem)
+add_executable(dem_fp_plain_host host/fp_mode_host.cpp)
+target_link_libraries(dem_fp_plain_host PRIVATE dem::dem)
+add_test(NAME HostBuild.FastMathHostGetsTheSameBits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/host/compare_fp_hosts.sh $<TARGET_FILE:dem_fp_fast_host>
+                 $<TARGET_FILE:dem_fp_plain_host>)
+set_tests_properties(HostBuild.FastMathHostGetsTheSameBits PROPERTIES LABELS api)
+
 # The hello example through find_package (after cmake --install) and through add_subdirectory.
 add_test(NAME HostBuild.HelloThroughFindPackageAndAddSubdirectory
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

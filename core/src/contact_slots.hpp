@@ -1,7 +1,9 @@
-// Candidate contacts and their history as structure-of-arrays. One slot per candidate pair (or
-// particle-wall feature) within the search range; a slot's contact is live while overlap > 0.
-// History (delta_max, tangential spring, statistics) lives exactly as long as the contact and is
-// carried across neighbour rebuilds and re-sorts by the slot's key (stable ids), never by index.
+// Candidates and live contacts as structure-of-arrays.
+//   CandidateSlots: every pair (or particle-wall) within r_a + r_b + range + skin, rebuilt with
+//     the neighbour list; `row` links a touching slot to its live contact.
+//   LiveContacts: one dense row per contact (overlap > 0), from first touch to separation. Its
+//     history (delta_max, tangential spring, statistics) lives exactly as long as the contact,
+//     across rebuilds and re-sorts: a rebuild re-links rows to new slots by key (stable ids).
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -11,40 +13,71 @@
 
 namespace dem::detail {
 
-struct ContactSlots {
-  // ---- identity (set at rebuild) ----
-  AlignedVector<std::uint32_t> a;    ///< particle index (memory order)
+struct CandidateSlots {
+  AlignedVector<std::uint32_t> a;    ///< particle index (memory order); a has the lower stable id
   AlignedVector<std::uint32_t> b;    ///< partner particle index, or wall index for wall slots
   AlignedVector<std::uint32_t> law;  ///< index into the law table
   AlignedVector<std::uint64_t> key;  ///< pair: id_lo << 32 | id_hi; wall: id << 32 | wall << 24 | feature
-  // ---- history (lives while the contact lives) ----
-  AlignedVector<std::uint8_t> active;  ///< overlap > 0 at the last evaluation
-  AlignedVector<std::uint64_t> contact_id;
-  AlignedVector<double> overlap_max;                  ///< delta_max [m]
-  AlignedVector<double> spring_x, spring_y, spring_z;  ///< tangential spring displacement [m]
-  AlignedVector<std::uint64_t> start_step;
-  AlignedVector<double> max_normal_force;  ///< [N]
-  AlignedVector<double> impact_speed;      ///< normal approach speed at first touch [m/s]
-  AlignedVector<double> work;              ///< work taken out by the contact force [J]
-  // ---- outputs of the last evaluation (valid where active) ----
-  AlignedVector<double> overlap;         ///< [m]
-  AlignedVector<double> nx, ny, nz;      ///< unit normal a -> b
-  AlignedVector<double> normal_force;    ///< [N]
-  AlignedVector<double> fa_x, fa_y, fa_z;  ///< total contact force on a [N]
-  AlignedVector<double> ta_x, ta_y, ta_z;  ///< torque on a [N m]
-  AlignedVector<double> tb_x, tb_y, tb_z;  ///< torque on b (pair slots) [N m]
-  AlignedVector<double> vr_x, vr_y, vr_z;  ///< v_a - v_b at the contact point [m/s]
-
+  AlignedVector<std::int32_t> row;   ///< live contact row, -1 if not touching
   [[nodiscard]] std::size_t size() const { return key.size(); }
   void resize(std::size_t n);
-  /// Raw column pointers for the passes.
-  kernels::SlotColumns columns();
-  /// Copies the history of slot `from` of `src` into slot `to` of this.
-  void copy_history(std::size_t to, const ContactSlots& src, std::size_t from);
+  kernels::CandidateColumns columns();
+};
+
+struct LiveContacts {
+  AlignedVector<std::uint32_t> a, b, law;  ///< as the slot's (memory indices refreshed at rebuilds)
+  AlignedVector<std::uint64_t> key;
+  AlignedVector<std::uint32_t> slot;  ///< its candidate slot
+  AlignedVector<std::uint64_t> contact_id, start_step;
+  AlignedVector<double> overlap_max;                   ///< delta_max [m]
+  AlignedVector<double> spring_x, spring_y, spring_z;  ///< tangential spring [m]
+  AlignedVector<double> max_normal_force;              ///< [N]
+  AlignedVector<double> impact_speed;  ///< approach speed at first touch [m/s] (NaN until the first law)
+  AlignedVector<double> work;          ///< work taken out by the contact force so far [J]
+  AlignedVector<double> overlap, nx, ny, nz, normal_force;  ///< last evaluation: [m], a -> b, [N]
+  AlignedVector<double> fa_x, fa_y, fa_z;                   ///< total contact force on a [N]
+  AlignedVector<double> ta_x, ta_y, ta_z;                   ///< torque on a [N m]
+  AlignedVector<double> tb_x, tb_y, tb_z;                   ///< torque on b (pairs) [N m]
+  AlignedVector<double> vr_x, vr_y, vr_z;                   ///< v_a - v_b at the contact point [m/s]
+
+  [[nodiscard]] std::size_t size() const { return key.size(); }
+  /// Appends a fresh contact for slot s of c, starting at `step`.
+  void begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t step);
+  /// Removes the given rows (ascending, unique): each is overwritten by the current last row,
+  /// so the work is proportional to the removed rows. Calls moved(from, to) for every move.
+  template <class Moved>
+  void remove_rows(const std::vector<std::uint32_t>& ascending, Moved moved) {
+    for (std::size_t k = ascending.size(); k-- > 0;) {  // descending: the last row is never pending
+      const std::size_t r = ascending[k], last = size() - 1;
+      if (r != last) {
+        for_each_column([&](auto& col) { col[r] = col[last]; });
+        moved(last, r);
+      }
+      for_each_column([&](auto& col) { col.pop_back(); });
+    }
+  }
+  kernels::ContactColumns columns();
+
+  template <class F>
+  void for_each_column(F&& f) {
+    f(a);
+    f(b);
+    f(law);
+    f(key);
+    f(slot);
+    f(contact_id);
+    f(start_step);
+    for (auto* c : {&overlap_max,  &spring_x,     &spring_y, &spring_z, &max_normal_force,
+                    &impact_speed, &work,         &overlap,  &nx,       &ny,
+                    &nz,           &normal_force, &fa_x,     &fa_y,     &fa_z,
+                    &ta_x,         &ta_y,         &ta_z,     &tb_x,     &tb_y,
+                    &tb_z,         &vr_x,         &vr_y,     &vr_z})
+      f(*c);
+  }
 };
 
 /// Per-particle adjacency (CSR) of pair slots, sorted by partner id; entries are slot << 1 | role
-/// (role 1 = the particle is `b`). Built at each rebuild; used to carry history by key.
+/// (role 1 = the particle is `b`). Built at each rebuild; used to re-link rows by key.
 struct Adjacency {
   std::vector<std::uint32_t> start;  ///< size n + 1
   std::vector<std::uint32_t> entry;

@@ -7,6 +7,9 @@
 namespace dem::detail {
 
 void configure_grid(CellGrid& grid, const double lo[3], const double hi[3], double cell_size) {
+  // keys must stay below 2^36 (the radix sort's three 12-bit passes): grow the cells if needed
+  const double volume = (hi[0] - lo[0]) * (hi[1] - lo[1]) * (hi[2] - lo[2]);
+  cell_size = std::max(cell_size, std::cbrt(volume / 4.0e9));
   grid.cell_size = cell_size;
   for (int d = 0; d < 3; ++d) {
     grid.origin[d] = lo[d];
@@ -27,28 +30,51 @@ std::uint64_t cell_key_of(const CellGrid& g, double x, double y, double z) {
   return static_cast<std::uint64_t>(ix + g.dims[0] * (iy + g.dims[1] * iz));
 }
 
-std::vector<std::uint32_t> sorted_order(const CellGrid& grid, const ParticleStore& s) {
+std::vector<std::uint32_t> sorted_order(const CellGrid& grid, const ParticleStore& s,
+                                        const std::vector<std::int64_t>& index_of_id) {
+  // Stable LSD radix sort by cell key of the particles taken in id order: the result is sorted by
+  // (cell key, id) in O(n) (3 passes of 12 bits; cell keys are below 2^36, see configure_grid).
   const std::size_t n = s.size();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> keyed(n);  // (cell key, id) -> unique
-  std::vector<std::uint32_t> index_of_rank(n);
-  for (std::size_t i = 0; i < n; ++i)
-    keyed[i] = {cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]), static_cast<std::uint32_t>(i)};
-  std::sort(keyed.begin(), keyed.end(), [&](const auto& l, const auto& r) {
-    return l.first != r.first ? l.first < r.first : s.id[l.second] < s.id[r.second];
-  });
-  for (std::size_t i = 0; i < n; ++i) index_of_rank[i] = keyed[i].second;
-  return index_of_rank;
+  std::vector<std::uint32_t> by_id, tmp(n);
+  by_id.reserve(n);
+  for (std::int64_t i : index_of_id)
+    if (i >= 0) by_id.push_back(static_cast<std::uint32_t>(i));
+  std::vector<std::uint64_t> key(n);
+  for (std::size_t i = 0; i < n; ++i) key[i] = cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]);
+  constexpr int kBits = 12;
+  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
+  std::vector<std::uint32_t> count(kBuckets);
+  for (int pass = 0; pass < 3; ++pass) {
+    const int shift = pass * kBits;
+    std::fill(count.begin(), count.end(), 0u);
+    for (std::uint32_t i : by_id) ++count[(key[i] >> shift) & (kBuckets - 1)];
+    std::uint32_t sum = 0;
+    for (auto& c : count) {
+      const std::uint32_t v = c;
+      c = sum;
+      sum += v;
+    }
+    for (std::uint32_t i : by_id) tmp[count[(key[i] >> shift) & (kBuckets - 1)]++] = i;
+    by_id.swap(tmp);
+  }
+  return by_id;
 }
 
 void index_cells(CellGrid& grid, const ParticleStore& s) {
   grid.cell_key.clear();
   grid.cell_start.clear();
+  grid.cell_x.clear();
+  grid.cell_y.clear();
+  grid.cell_z.clear();
   const std::size_t n = s.size();
   std::uint64_t previous = ~std::uint64_t{0};
   for (std::size_t i = 0; i < n; ++i) {
     const std::uint64_t k = cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]);
     if (k != previous) {
       grid.cell_key.push_back(k);
+      grid.cell_x.push_back(static_cast<std::int32_t>(cell_coord(grid, 0, s.pos_x[i])));
+      grid.cell_y.push_back(static_cast<std::int32_t>(cell_coord(grid, 1, s.pos_y[i])));
+      grid.cell_z.push_back(static_cast<std::int32_t>(cell_coord(grid, 2, s.pos_z[i])));
       grid.cell_start.push_back(static_cast<std::uint32_t>(i));
       previous = k;
     }
@@ -56,48 +82,85 @@ void index_cells(CellGrid& grid, const ParticleStore& s) {
   grid.cell_start.push_back(static_cast<std::uint32_t>(n));
 }
 
-void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra,
-                     std::vector<std::uint32_t>& out_a, std::vector<std::uint32_t>& out_b) {
-  out_a.clear();
-  out_b.clear();
+namespace {
+/// Appends the pairs (i, j), j in [j_begin, j_end), closer than r_i + r_j + extra; a = lower id.
+inline std::size_t emit_pairs(const double* __restrict px, const double* __restrict py, const double* __restrict pz,
+                              const double* __restrict rad, const std::uint32_t* __restrict id, double extra,
+                              std::uint32_t i, std::uint32_t j_begin, std::uint32_t j_end,
+                              std::uint32_t* __restrict out_a, std::uint32_t* __restrict out_b, std::size_t count) {
+  const double xi = px[i], yi = py[i], zi = pz[i], ri = rad[i] + extra;
+  const std::uint32_t idi = id[i];
+  for (std::uint32_t j = j_begin; j < j_end; ++j) {
+    const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
+    const double reach = ri + rad[j];
+    const bool near = dx * dx + dy * dy + dz * dz < reach * reach;
+    const bool i_first = idi < id[j];
+    out_a[count] = i_first ? i : j;  // written always, kept only when near: no branch
+    out_b[count] = i_first ? j : i;
+    count += near ? 1 : 0;
+  }
+  return count;
+}
+}  // namespace
+
+void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, std::size_t cell_begin,
+                     std::size_t cell_end, std::vector<std::uint32_t>& out_a, std::vector<std::uint32_t>& out_b) {
   const std::int64_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
   const std::size_t ncell = g.cell_key.size();
-  auto emit_pairs = [&](std::uint32_t i, std::uint32_t j_begin, std::uint32_t j_end) {
-    const double xi = s.pos_x[i], yi = s.pos_y[i], zi = s.pos_z[i], ri = s.radius[i] + extra;
-    for (std::uint32_t j = j_begin; j < j_end; ++j) {
-      const double dx = s.pos_x[j] - xi, dy = s.pos_y[j] - yi, dz = s.pos_z[j] - zi;
-      const double reach = ri + s.radius[j];
-      if (dx * dx + dy * dy + dz * dz < reach * reach) {
-        const bool i_first = s.id[i] < s.id[j];
-        out_a.push_back(i_first ? i : j);
-        out_b.push_back(i_first ? j : i);
-      }
+  const double* px = s.pos_x.data();
+  const double* py = s.pos_y.data();
+  const double* pz = s.pos_z.data();
+  const double* rad = s.radius.data();
+  const std::uint32_t* id = s.id.data();
+  std::size_t count = 0;
+  const std::size_t guess = 8 * static_cast<std::size_t>(g.cell_start[cell_end] - g.cell_start[cell_begin]) + 64;
+  if (out_a.size() < guess) {
+    out_a.resize(guess);
+    out_b.resize(guess);
+  }
+  auto room = [&](std::size_t more) {  // keeps `more` free entries past `count`
+    if (count + more > out_a.size()) {
+      out_a.resize(2 * (count + more));
+      out_b.resize(2 * (count + more));
     }
   };
-  for (std::size_t c = 0; c < ncell; ++c) {
-    const std::uint64_t key = g.cell_key[c];
-    const std::int64_t ix = static_cast<std::int64_t>(key) % nx;
-    const std::int64_t iy = (static_cast<std::int64_t>(key) / nx) % ny;
-    const std::int64_t iz = static_cast<std::int64_t>(key) / (nx * ny);
+  // The half shell of a cell: the rest of its own x-row (dx = +1), the row dy = +1, and the three
+  // rows dz = +1, dy = -1..1; each row is three consecutive keys (dx = -1..1). Cells are visited in
+  // ascending key order, so each row's first key ascends too: one forward cursor per row.
+  struct Row {
+    std::int64_t dy, dz;
+  };
+  constexpr Row kRows[5] = {{0, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+  std::size_t cursor[5] = {cell_begin, cell_begin, cell_begin, cell_begin, cell_begin};
+  for (std::size_t c = cell_begin; c < cell_end; ++c) {
+    const std::int64_t ix = g.cell_x[c], iy = g.cell_y[c], iz = g.cell_z[c];
     const std::uint32_t begin = g.cell_start[c], end = g.cell_start[c + 1];
-    // same cell: j > i
-    for (std::uint32_t i = begin; i < end; ++i) emit_pairs(i, i + 1, end);
-    // the 13 neighbour cells with a larger key (half shell)
-    for (std::int64_t dz = 0; dz <= 1; ++dz) {
-      if (iz + dz >= nz) continue;
-      for (std::int64_t dy = (dz == 0 ? 0 : -1); dy <= 1; ++dy) {
-        if (iy + dy < 0 || iy + dy >= ny) continue;
-        for (std::int64_t dx = (dz == 0 && dy == 0 ? 1 : -1); dx <= 1; ++dx) {
-          if (ix + dx < 0 || ix + dx >= nx) continue;
-          const std::uint64_t nk = static_cast<std::uint64_t>((ix + dx) + nx * ((iy + dy) + ny * (iz + dz)));
-          const auto it = std::lower_bound(g.cell_key.begin() + static_cast<std::ptrdiff_t>(c) + 1, g.cell_key.end(), nk);
-          if (it == g.cell_key.end() || *it != nk) continue;
-          const std::size_t nc = static_cast<std::size_t>(it - g.cell_key.begin());
-          for (std::uint32_t i = begin; i < end; ++i) emit_pairs(i, g.cell_start[nc], g.cell_start[nc + 1]);
-        }
-      }
+    room(static_cast<std::size_t>(end - begin) * (end - begin));
+    for (std::uint32_t i = begin; i < end; ++i)  // same cell: j > i
+      count = emit_pairs(px, py, pz, rad, id, extra, i, i + 1, end, out_a.data(), out_b.data(), count);
+    for (int r = 0; r < 5; ++r) {
+      const std::int64_t y = iy + kRows[r].dy, z = iz + kRows[r].dz;
+      if (y < 0 || y >= ny || z >= nz) continue;
+      const std::int64_t x_lo = r == 0 ? ix + 1 : std::max<std::int64_t>(ix - 1, 0);
+      const std::int64_t x_hi = std::min<std::int64_t>(ix + 1, nx - 1);
+      if (x_lo > x_hi) continue;
+      const std::int64_t row_key = nx * (y + ny * z);
+      const auto lo = static_cast<std::uint64_t>(row_key + x_lo), hi = static_cast<std::uint64_t>(row_key + x_hi);
+      std::size_t k = cursor[r];
+      while (k < ncell && g.cell_key[k] < lo) ++k;
+      cursor[r] = k;
+      std::size_t q_end = k;
+      while (q_end < ncell && g.cell_key[q_end] <= hi) ++q_end;
+      if (q_end == k) continue;
+      // the cells of a row are consecutive in memory: one range of particles
+      const std::uint32_t j_begin = g.cell_start[k], j_end = g.cell_start[q_end];
+      room(static_cast<std::size_t>(end - begin) * (j_end - j_begin));
+      for (std::uint32_t i = begin; i < end; ++i)
+        count = emit_pairs(px, py, pz, rad, id, extra, i, j_begin, j_end, out_a.data(), out_b.data(), count);
     }
   }
+  out_a.resize(count);
+  out_b.resize(count);
 }
 
 }  // namespace dem::detail

@@ -20,7 +20,7 @@ Status World::Impl::rebuild_law_table() {
     kernels::LawRecord& r = law_table[i];
     r.k_load = l.k_load;
     r.k_unload = l.k_load / (l.restitution * l.restitution);  // eq. 4: K2 = K1 / e^2
-    r.plastic_fraction = 1.0 - r.k_load / r.k_unload;          // delta_0 = delta_max (1 - K1/K2)
+    r.plastic_fraction = 1.0 - r.k_load / r.k_unload;         // delta_0 = delta_max (1 - K1/K2)
     r.damping_load = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_load);
     r.damping_unload = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_unload);
     r.k_tangential = l.tangential_stiffness_ratio * l.k_load;
@@ -75,9 +75,9 @@ Status World::Impl::check_time_step() {
   if (!std::isfinite(steps)) return Status::success();
   std::ostringstream m;
   m.precision(4);
-  m << "time step " << dt << " s gives " << steps << " steps per stiffest quarter-period (unloading K2: "
-    << q.unloading << " s = " << q.unloading / dt << " steps; tangential-rotational: " << q.tangential
-    << " s = " << q.tangential / dt << " steps)";
+  m << "time step " << dt << " s gives " << steps << " steps per stiffest quarter-period (unloading K2: " << q.unloading
+    << " s = " << q.unloading / dt << " steps; tangential-rotational: " << q.tangential << " s = " << q.tangential / dt
+    << " steps)";
   if (steps < 3.0 && !config.allow_coarse_time_step)
     return Status::error(StatusCode::time_step_too_large,
                          m.str() + "; at least 3 are required (set config.allow_coarse_time_step to override)");

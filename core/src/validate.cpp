@@ -44,9 +44,8 @@ Status validate(const WorldConfig& c) {
   const char* axis[3] = {"x", "y", "z"};
   for (int d = 0; d < 3; ++d)
     if (!(hi[d] > lo[d]))
-      return Status::error(StatusCode::invalid_parameter,
-                           std::string("parameter 'config.domain_max.") + axis[d] + "' must exceed 'config.domain_min." +
-                               axis[d] + "'");
+      return Status::error(StatusCode::invalid_parameter, std::string("parameter 'config.domain_max.") + axis[d] +
+                                                              "' must exceed 'config.domain_min." + axis[d] + "'");
   if (s = check_finite_vec("config.gravity", c.gravity, 1e4); !s.ok()) return s;
   if (s = check_range("config.time_step", c.time_step, 0.0, Bound::closed, 1.0, Bound::closed); !s.ok()) return s;
   if (s = check_range("config.steps_per_quarter_period", c.steps_per_quarter_period, 3.0, Bound::closed, 1e6,
@@ -55,8 +54,7 @@ Status validate(const WorldConfig& c) {
     return s;
   if (c.skin >= 0.0 || !std::isfinite(c.skin))
     if (s = check_range("config.skin", c.skin, 0.0, Bound::closed, 1.0, Bound::closed); !s.ok()) return s;
-  if (s = check_range("config.interaction_range", c.interaction_range, 0.0, Bound::closed, 1.0, Bound::closed);
-      !s.ok())
+  if (s = check_range("config.interaction_range", c.interaction_range, 0.0, Bound::closed, 1.0, Bound::closed); !s.ok())
     return s;
   return check_range("config.thread_count", c.thread_count, 1, Bound::closed, 1024, Bound::closed);
 }

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 
 #include "validate.hpp"
@@ -71,22 +72,33 @@ Result<World> World::create(const WorldConfig& config) noexcept {
     const kernels::Isa best = kernels::best_supported_isa();
     kernels::Isa want = best;
     switch (config.kernel_path) {
-      case KernelPath::reference: want = kernels::Isa::reference; break;
-      case KernelPath::sse2: want = kernels::Isa::sse2; break;
-      case KernelPath::avx2: want = kernels::Isa::avx2; break;
-      case KernelPath::avx512: want = kernels::Isa::avx512; break;
+      case KernelPath::reference:
+        want = kernels::Isa::reference;
+        break;
+      case KernelPath::sse2:
+        want = kernels::Isa::sse2;
+        break;
+      case KernelPath::avx2:
+        want = kernels::Isa::avx2;
+        break;
+      case KernelPath::avx512:
+        want = kernels::Isa::avx512;
+        break;
       case KernelPath::automatic:
         if (const char* env = std::getenv("DEM_ISA"); env != nullptr && *env != '\0') {
           if (!kernels::parse_isa(env, want))
-            return Status::error(StatusCode::invalid_parameter,
-                                 std::string("environment variable 'DEM_ISA' = '") + env +
-                                     "' is not one of reference, sse2, avx2, avx512");
+            return Status::error(StatusCode::invalid_parameter, std::string("environment variable 'DEM_ISA' = '") +
+                                                                    env +
+                                                                    "' is not one of reference, sse2, avx2, avx512");
         }
         break;
     }
     impl->isa = static_cast<int>(want) <= static_cast<int>(best) ? want : best;
     impl->kernels = kernels::table_for(impl->isa);
-    const int hw = std::max(1, tbb::info::default_concurrency());
+    // the machine's parallelism, or what the host allowed through tbb::global_control
+    const int hw =
+        std::max({1, tbb::info::default_concurrency(),
+                  static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism))});
     const int threads = std::min(config.thread_count, hw);
     if (threads > 1) impl->arena = std::make_unique<tbb::task_arena>(threads);
     return World(std::move(impl));
@@ -134,7 +146,12 @@ Result<WallId> World::add_plane_wall(const PlaneWallDef& d) noexcept {
     if (s.ok()) s = check_material(w, "plane.material", d.material);
     if (!s.ok()) return s;
     const Vec3 n = normalised(d.normal);
-    WallRecord r{{kernels::WallKind::plane, {d.point.x, d.point.y, d.point.z}, {n.x, n.y, n.z}, 0.0, 0.0, 0.0,
+    WallRecord r{{kernels::kWallPlane,
+                  {d.point.x, d.point.y, d.point.z},
+                  {n.x, n.y, n.z},
+                  0.0,
+                  0.0,
+                  0.0,
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
     w.walls.push_back(r);
@@ -152,12 +169,18 @@ Result<WallId> World::add_cylinder_wall(const CylinderWallDef& d) noexcept {
     if (s.ok()) s = detail::check_direction("cylinder.axis", d.axis);
     if (s.ok()) s = check_range("cylinder.radius", d.radius, 0.0, Bound::open, 1e3, Bound::closed);
     if (s.ok()) s = check_range("cylinder.height", d.height, 0.0, Bound::open, 1e3, Bound::closed);
-    if (s.ok()) s = check_range("cylinder.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
+    if (s.ok())
+      s = check_range("cylinder.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
     if (s.ok()) s = check_material(w, "cylinder.material", d.material);
     if (!s.ok()) return s;
     const Vec3 n = normalised(d.axis);
-    WallRecord r{{kernels::WallKind::cylinder, {d.base.x, d.base.y, d.base.z}, {n.x, n.y, n.z}, d.radius, d.height,
-                  d.angular_velocity, {0.0, 0.0, 0.0}},
+    WallRecord r{{kernels::kWallCylinder,
+                  {d.base.x, d.base.y, d.base.z},
+                  {n.x, n.y, n.z},
+                  d.radius,
+                  d.height,
+                  d.angular_velocity,
+                  {0.0, 0.0, 0.0}},
                  d.material};
     w.walls.push_back(r);
     w.rebuild_needed = true;
@@ -178,8 +201,13 @@ Result<WallId> World::add_disk_wall(const DiskWallDef& d) noexcept {
     if (s.ok()) s = check_material(w, "disk.material", d.material);
     if (!s.ok()) return s;
     const Vec3 n = normalised(d.normal);
-    WallRecord r{{kernels::WallKind::disk, {d.center.x, d.center.y, d.center.z}, {n.x, n.y, n.z}, d.radius, 0.0,
-                  d.angular_velocity, {d.velocity.x, d.velocity.y, d.velocity.z}},
+    WallRecord r{{kernels::kWallDisk,
+                  {d.center.x, d.center.y, d.center.z},
+                  {n.x, n.y, n.z},
+                  d.radius,
+                  0.0,
+                  d.angular_velocity,
+                  {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
     w.walls.push_back(r);
     w.rebuild_needed = true;
@@ -193,9 +221,12 @@ Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
     Impl& w = *impl_;
     const WorldConfig& c = w.config;
     Status s = check_range("sphere.radius", d.radius, 0.0, Bound::open, 1.0, Bound::closed);
-    if (s.ok()) s = check_range("sphere.position.x", d.position.x, c.domain_min.x, Bound::closed, c.domain_max.x, Bound::closed);
-    if (s.ok()) s = check_range("sphere.position.y", d.position.y, c.domain_min.y, Bound::closed, c.domain_max.y, Bound::closed);
-    if (s.ok()) s = check_range("sphere.position.z", d.position.z, c.domain_min.z, Bound::closed, c.domain_max.z, Bound::closed);
+    if (s.ok())
+      s = check_range("sphere.position.x", d.position.x, c.domain_min.x, Bound::closed, c.domain_max.x, Bound::closed);
+    if (s.ok())
+      s = check_range("sphere.position.y", d.position.y, c.domain_min.y, Bound::closed, c.domain_max.y, Bound::closed);
+    if (s.ok())
+      s = check_range("sphere.position.z", d.position.z, c.domain_min.z, Bound::closed, c.domain_max.z, Bound::closed);
     if (s.ok()) s = detail::check_finite_vec("sphere.velocity", d.velocity, 1e4);
     if (s.ok()) s = detail::check_finite_vec("sphere.angular_velocity", d.angular_velocity, 1e7);
     if (s.ok()) s = check_material(w, "sphere.material", d.material);
@@ -204,17 +235,31 @@ Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
       return Status::error(StatusCode::invalid_state, "particle id space exhausted (2^32 - 1 ids)");
     detail::ParticleStore& p = w.store;
     const double mass = w.materials[d.material.value].density * (4.0 / 3.0) * M_PI * d.radius * d.radius * d.radius;
-    p.pos_x.push_back(d.position.x); p.pos_y.push_back(d.position.y); p.pos_z.push_back(d.position.z);
-    p.vel_x.push_back(d.velocity.x); p.vel_y.push_back(d.velocity.y); p.vel_z.push_back(d.velocity.z);
-    p.omega_x.push_back(d.angular_velocity.x); p.omega_y.push_back(d.angular_velocity.y);
+    p.pos_x.push_back(d.position.x);
+    p.pos_y.push_back(d.position.y);
+    p.pos_z.push_back(d.position.z);
+    p.vel_x.push_back(d.velocity.x);
+    p.vel_y.push_back(d.velocity.y);
+    p.vel_z.push_back(d.velocity.z);
+    p.omega_x.push_back(d.angular_velocity.x);
+    p.omega_y.push_back(d.angular_velocity.y);
     p.omega_z.push_back(d.angular_velocity.z);
-    p.force_x.push_back(0.0); p.force_y.push_back(0.0); p.force_z.push_back(0.0);
-    p.torque_x.push_back(0.0); p.torque_y.push_back(0.0); p.torque_z.push_back(0.0);
+    p.force_x.push_back(0.0);
+    p.force_y.push_back(0.0);
+    p.force_z.push_back(0.0);
+    p.contact_x.push_back(0.0);
+    p.contact_y.push_back(0.0);
+    p.contact_z.push_back(0.0);
+    p.torque_x.push_back(0.0);
+    p.torque_y.push_back(0.0);
+    p.torque_z.push_back(0.0);
     p.radius.push_back(d.radius);
     p.mass.push_back(mass);
     p.inv_mass.push_back(1.0 / mass);
     p.inv_inertia.push_back(1.0 / (0.4 * mass * d.radius * d.radius));
-    p.ref_x.push_back(d.position.x); p.ref_y.push_back(d.position.y); p.ref_z.push_back(d.position.z);
+    p.ref_x.push_back(d.position.x);
+    p.ref_y.push_back(d.position.y);
+    p.ref_z.push_back(d.position.z);
     p.material.push_back(d.material.value);
     const std::uint32_t id = w.next_particle_id++;
     p.id.push_back(id);
@@ -229,9 +274,9 @@ Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
 Result<ParticleId> World::add_spheres(std::span<const Vec3> positions, std::span<const double> radii,
                                       MaterialId material) noexcept {
   if (positions.size() != radii.size())
-    return Status::error(StatusCode::invalid_parameter,
-                         "parameter 'radii' must have as many entries as 'positions' (" +
-                             std::to_string(radii.size()) + " vs " + std::to_string(positions.size()) + ")");
+    return Status::error(StatusCode::invalid_parameter, "parameter 'radii' must have as many entries as 'positions' (" +
+                                                            std::to_string(radii.size()) + " vs " +
+                                                            std::to_string(positions.size()) + ")");
   if (positions.empty()) return Status::error(StatusCode::invalid_parameter, "parameter 'positions' is empty");
   Result<ParticleId> first = Status::error(StatusCode::internal_error, "unreachable");
   for (std::size_t i = 0; i < positions.size(); ++i) {
@@ -255,8 +300,12 @@ Status World::set_velocity(ParticleId id, const Vec3& v, const Vec3& w) noexcept
   if (Status s = detail::check_finite_vec("angular_velocity", w, 1e7); !s.ok()) return s;
   detail::ParticleStore& p = impl_->store;
   const auto k = static_cast<std::size_t>(i);
-  p.vel_x[k] = v.x; p.vel_y[k] = v.y; p.vel_z[k] = v.z;
-  p.omega_x[k] = w.x; p.omega_y[k] = w.y; p.omega_z[k] = w.z;
+  p.vel_x[k] = v.x;
+  p.vel_y[k] = v.y;
+  p.vel_z[k] = v.z;
+  p.omega_x[k] = w.x;
+  p.omega_y[k] = w.y;
+  p.omega_z[k] = w.z;
   return Status::success();
 }
 
@@ -314,8 +363,8 @@ std::uint64_t World::state_hash() const noexcept {
     const std::int64_t i = w.index_of_id[id];
     if (i < 0) continue;
     mix(id);
-    for (const auto* col : {&p.pos_x, &p.pos_y, &p.pos_z, &p.vel_x, &p.vel_y, &p.vel_z, &p.omega_x, &p.omega_y,
-                            &p.omega_z})
+    for (const auto* col :
+         {&p.pos_x, &p.pos_y, &p.pos_z, &p.vel_x, &p.vel_y, &p.vel_z, &p.omega_x, &p.omega_y, &p.omega_z})
       mix(std::bit_cast<std::uint64_t>((*col)[static_cast<std::size_t>(i)]));
   }
   return h;

@@ -1,5 +1,5 @@
-// Neighbour upkeep: re-sort by cell, removal of lost particles, candidate slots, and the carrying
-// of contact history across rebuilds by stable-id keys. Also contact events and views.
+// Neighbour upkeep (re-sort by cell, removal of lost particles, candidate slots), live contact
+// rows (begin, end, re-linking across rebuilds by stable-id keys), contact events and views.
 #include <algorithm>
 #include <cmath>
 
@@ -8,21 +8,25 @@
 namespace dem {
 
 namespace {
-constexpr std::uint64_t pair_key(std::uint32_t lo, std::uint32_t hi) {
-  return (std::uint64_t{lo} << 32) | hi;
-}
+constexpr std::uint64_t pair_key(std::uint32_t lo, std::uint32_t hi) { return (std::uint64_t{lo} << 32) | hi; }
 constexpr std::uint64_t wall_key(std::uint32_t id, std::uint32_t wall, std::uint32_t feature) {
   return (std::uint64_t{id} << 32) | (std::uint64_t{wall} << 24) | feature;
 }
 
-constexpr std::size_t kWallChunk = 4096;
-
+/// c = c[order]; `scratch` (same type) is reused, so no column allocates once sizes settle.
 template <class Column>
-void permute(Column& c, const std::vector<std::uint32_t>& order) {
-  Column out(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) out[i] = c[order[i]];
-  c.swap(out);
+void permute(Column& c, const std::vector<std::uint32_t>& order, Column& scratch) {
+  scratch.resize(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = c[order[i]];
+  c.swap(scratch);
 }
+
+struct PermuteScratch {
+  detail::AlignedVector<double> d;
+  detail::AlignedVector<std::uint32_t> u;
+  void operator()(detail::AlignedVector<double>& c, const std::vector<std::uint32_t>& o) { permute(c, o, d); }
+  void operator()(detail::AlignedVector<std::uint32_t>& c, const std::vector<std::uint32_t>& o) { permute(c, o, u); }
+};
 
 bool inside(const WorldConfig& c, double x, double y, double z) {
   return x >= c.domain_min.x && x <= c.domain_max.x && y >= c.domain_min.y && y <= c.domain_max.y &&
@@ -40,10 +44,10 @@ void World::Impl::update_walls_now() {
   }
 }
 
-ContactView World::Impl::view_of(const detail::ContactSlots& s, std::size_t i, bool wall) const {
+ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, bool wall) const {
   ContactView v;
-  v.contact_id = s.contact_id[i];
-  const std::uint64_t k = s.key[i];
+  v.contact_id = c.contact_id[r];
+  const std::uint64_t k = c.key[r];
   v.a = ParticleId{static_cast<std::uint32_t>(k >> 32)};
   if (wall) {
     v.kind = ContactKind::particle_wall;
@@ -52,18 +56,57 @@ ContactView World::Impl::view_of(const detail::ContactSlots& s, std::size_t i, b
   } else {
     v.b = ParticleId{static_cast<std::uint32_t>(k & 0xffffffffu)};
   }
-  v.overlap = s.overlap[i];
-  v.overlap_max = s.overlap_max[i];
-  v.normal = {s.nx[i], s.ny[i], s.nz[i]};
-  v.normal_force = s.normal_force[i];
-  v.tangential_force = {s.fa_x[i] + s.normal_force[i] * s.nx[i], s.fa_y[i] + s.normal_force[i] * s.ny[i],
-                        s.fa_z[i] + s.normal_force[i] * s.nz[i]};
-  v.relative_velocity = {s.vr_x[i], s.vr_y[i], s.vr_z[i]};
-  v.start_step = s.start_step[i];
-  v.max_normal_force = s.max_normal_force[i];
-  v.impact_speed = s.impact_speed[i];
-  v.dissipated_work = s.work[i];
+  v.overlap = c.overlap[r];
+  v.overlap_max = c.overlap_max[r];
+  v.normal = {c.nx[r], c.ny[r], c.nz[r]};
+  v.normal_force = c.normal_force[r];
+  v.tangential_force = {c.fa_x[r] + c.normal_force[r] * c.nx[r], c.fa_y[r] + c.normal_force[r] * c.ny[r],
+                        c.fa_z[r] + c.normal_force[r] * c.nz[r]};
+  v.relative_velocity = {c.vr_x[r], c.vr_y[r], c.vr_z[r]};
+  v.start_step = c.start_step[r];
+  v.max_normal_force = c.max_normal_force[r];
+  v.impact_speed = c.impact_speed[r];
+  v.dissipated_work = c.work[r];
   return v;
+}
+
+void World::Impl::end_rows(detail::LiveContacts& rows, detail::CandidateSlots& slots, bool wall) {
+  std::vector<std::uint8_t>& flagged = scratch_flags;
+  std::vector<std::uint32_t>& gone = scratch_rows;
+  gone.clear();
+  for (std::size_t r = 0; r < rows.size(); ++r)
+    if (flagged[r]) {
+      events.push_back({ContactEvent::Type::end, view_of(rows, r, wall), step});
+      if (rows.slot[r] < slots.size() && slots.row[rows.slot[r]] == static_cast<std::int32_t>(r))
+        slots.row[rows.slot[r]] = -1;
+      gone.push_back(static_cast<std::uint32_t>(r));
+    }
+  rows.remove_rows(gone,
+                   [&](std::size_t, std::size_t to) { slots.row[rows.slot[to]] = static_cast<std::int32_t>(to); });
+}
+
+void World::Impl::update_rows() {
+  auto apply = [&](detail::LiveContacts& rows, detail::CandidateSlots& slots, std::vector<BlockLists>& blocks,
+                   bool wall) {
+    bool any_ended = false;
+    for (BlockLists& b : blocks) any_ended = any_ended || b.n_ended > 0;
+    if (any_ended) {
+      scratch_flags.assign(rows.size(), 0);
+      for (BlockLists& b : blocks)
+        for (std::size_t k = 0; k < b.n_ended; ++k) scratch_flags[b.ended[k]] = 1;
+      end_rows(rows, slots, wall);
+    }
+    const std::size_t before = rows.size();
+    for (BlockLists& b : blocks)  // in block order: the row order is fixed by data, not by threads
+      for (std::size_t k = 0; k < b.n_began; ++k) {
+        const std::uint32_t s = b.began[k];
+        slots.row[s] = static_cast<std::int32_t>(rows.size());
+        rows.begin(slots, s, step);
+      }
+    return before;
+  };
+  pair_rows_before = apply(pair_rows, pair_slots, pair_blocks, false);
+  wall_rows_before = apply(wall_rows, wall_slots, wall_blocks, true);
 }
 
 void World::Impl::rebuild() {
@@ -75,12 +118,13 @@ void World::Impl::rebuild() {
     if (inside(config, p.pos_x[i], p.pos_y[i], p.pos_z[i])) {
       keep.push_back(static_cast<std::uint32_t>(i));
     } else {
-      lost.push_back({ParticleId{p.id[i]}, step, {p.pos_x[i], p.pos_y[i], p.pos_z[i]},
-                      {p.vel_x[i], p.vel_y[i], p.vel_z[i]}});
+      lost.push_back(
+          {ParticleId{p.id[i]}, step, {p.pos_x[i], p.pos_y[i], p.pos_z[i]}, {p.vel_x[i], p.vel_y[i], p.vel_z[i]}});
       index_of_id[p.id[i]] = -1;
     }
   }
-  if (keep.size() != p.size()) p.for_each_column([&](auto& c) { permute(c, keep); });
+  PermuteScratch scratch;
+  if (keep.size() != p.size()) p.for_each_column([&](auto& c) { scratch(c, keep); });
 
   // 2. re-sort by (cell, id) for locality
   double r_max = 0.0;
@@ -89,51 +133,55 @@ void World::Impl::rebuild() {
   const double hi[3] = {config.domain_max.x, config.domain_max.y, config.domain_max.z};
   const double extra = config.interaction_range + skin;
   detail::configure_grid(grid, lo, hi, std::max(2.0 * r_max + extra, 1e-9));
-  const std::vector<std::uint32_t> order = detail::sorted_order(grid, p);
-  p.for_each_column([&](auto& c) { permute(c, order); });
+  const std::vector<std::uint32_t> order = detail::sorted_order(grid, p, index_of_id);
+  p.for_each_column([&](auto& c) { scratch(c, order); });
   for (std::size_t i = 0; i < p.size(); ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);
   detail::index_cells(grid, p);
 
-  // 3. candidate slots
-  detail::ContactSlots old_pairs = std::move(pair_slots), old_walls = std::move(wall_slots);
-  pair_slots = {};
-  wall_slots = {};
+  // 3. candidate slots: pairs from the cell sweep, walls particle-major
+  // blocks of cells in parallel, concatenated in block order (the same list for any thread count)
+  constexpr std::size_t kCellBlock = 512;
+  const std::size_t ncell = grid.cell_key.size(), ncb = (ncell + kCellBlock - 1) / kCellBlock;
+  if (cell_block_pairs.size() < ncb) cell_block_pairs.resize(ncb);
+  for_blocks(ncell, kCellBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    detail::candidate_pairs(grid, p, extra, begin, end, cell_block_pairs[blk].first, cell_block_pairs[blk].second);
+  });
   std::vector<std::uint32_t> ca, cb;
-  detail::candidate_pairs(grid, p, extra, ca, cb);
-  const std::size_t nmat = materials.size();
+  for (std::size_t blk = 0; blk < ncb; ++blk) {
+    ca.insert(ca.end(), cell_block_pairs[blk].first.begin(), cell_block_pairs[blk].first.end());
+    cb.insert(cb.end(), cell_block_pairs[blk].second.begin(), cell_block_pairs[blk].second.end());
+  }
+  const auto nmat = static_cast<std::uint32_t>(materials.size());
   pair_slots.resize(ca.size());
   for (std::size_t s = 0; s < ca.size(); ++s) {
     pair_slots.a[s] = ca[s];
     pair_slots.b[s] = cb[s];
-    pair_slots.law[s] = p.material[ca[s]] * static_cast<std::uint32_t>(nmat) + p.material[cb[s]];
+    pair_slots.law[s] = p.material[ca[s]] * nmat + p.material[cb[s]];
     pair_slots.key[s] = pair_key(p.id[ca[s]], p.id[cb[s]]);
   }
-  // wall slots are wall-major (one wall's geometry per chunk), particles ascending within a wall
-  std::vector<std::uint32_t> wa, wb;
-  wall_chunks.clear();
+  const std::size_t n = p.size();
+  // wall slots are wall-major, particles ascending within a wall
+  const kernels::ParticleColumns columns{p.pos_x.data(),   p.pos_y.data(),  p.pos_z.data(),   p.vel_x.data(),
+                                         p.vel_y.data(),   p.vel_z.data(),  p.omega_x.data(), p.omega_y.data(),
+                                         p.omega_z.data(), p.radius.data(), p.mass.data()};
+  std::vector<std::uint32_t> wa(n * walls_now.size()), wb;
+  wall_slot_start.assign(walls_now.size() + 1, 0);
+  std::size_t nws = 0;
   for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
-    const std::size_t first = wa.size();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const kernels::WallTouch t =
-          kernels::wall_touch_reference(walls_now[wi], p.pos_x[i], p.pos_y[i], p.pos_z[i], p.radius[i], extra);
-      if (t.overlap > -extra) {
-        wa.push_back(static_cast<std::uint32_t>(i));
-        wb.push_back(static_cast<std::uint32_t>(wi));
-      }
+    nws += kernels->wall_candidates({columns, &walls_now[wi], extra, 0, n, wa.data() + nws});
+    wall_slot_start[wi + 1] = static_cast<std::uint32_t>(nws);
+  }
+  wa.resize(nws);
+  wall_slots.resize(nws);
+  for (std::size_t wi = 0; wi < walls_now.size(); ++wi)
+    for (std::size_t s = wall_slot_start[wi]; s < wall_slot_start[wi + 1]; ++s) {
+      wall_slots.a[s] = wa[s];
+      wall_slots.b[s] = static_cast<std::uint32_t>(wi);
+      wall_slots.law[s] = p.material[wa[s]] * nmat + walls[wi].material.value;
+      wall_slots.key[s] = wall_key(p.id[wa[s]], static_cast<std::uint32_t>(wi), 0);
     }
-    for (std::size_t c = first; c < wa.size(); c += kWallChunk)
-      wall_chunks.push_back({static_cast<std::uint32_t>(wi), c, std::min(wa.size(), c + kWallChunk)});
-  }
-  wall_slots.resize(wa.size());
-  for (std::size_t s = 0; s < wa.size(); ++s) {
-    wall_slots.a[s] = wa[s];
-    wall_slots.b[s] = wb[s];
-    wall_slots.law[s] = p.material[wa[s]] * static_cast<std::uint32_t>(nmat) + walls[wb[s]].material.value;
-    wall_slots.key[s] = wall_key(p.id[wa[s]], wb[s], 0);
-  }
 
   // 4. pair adjacency by partner id (to find a contact's new slot from its key)
-  const std::size_t n = p.size();
   auto& pa = pair_adjacency;
   pa.start.assign(n + 1, 0);
   for (std::size_t s = 0; s < ca.size(); ++s) {
@@ -149,53 +197,52 @@ void World::Impl::rebuild() {
       pa.entry[fill[cb[s]]++] = static_cast<std::uint32_t>((s << 1) | 1u);
     }
   }
-  auto partner_id = [&](std::uint32_t e) {
-    const std::uint32_t s = e >> 1;
-    return p.id[(e & 1u) ? pair_slots.a[s] : pair_slots.b[s]];
-  };
-  for (std::size_t i = 0; i < n; ++i)
-    std::sort(pa.entry.begin() + pa.start[i], pa.entry.begin() + pa.start[i + 1],
-              [&](std::uint32_t l, std::uint32_t r) { return partner_id(l) < partner_id(r); });
-  // 5. carry the history of live contacts by key; a live contact with no slot has separated
-  for (std::size_t s = 0; s < old_pairs.size(); ++s) {
-    if (!old_pairs.active[s]) continue;
-    const std::uint64_t k = old_pairs.key[s];
+
+  // 5. re-link live contacts to their new slots by key; one without a slot has separated
+  scratch_flags.assign(pair_rows.size(), 0);
+  for (std::size_t r = 0; r < pair_rows.size(); ++r) {
+    const std::uint64_t k = pair_rows.key[r];
     const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
-    bool carried = false;
-    if (ia >= 0 && ib >= 0) {
-      for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1]; ++e) {
-        const std::uint32_t slot = pa.entry[e] >> 1;
-        if (!(pa.entry[e] & 1u) && pair_slots.b[slot] == static_cast<std::uint32_t>(ib)) {
-          pair_slots.copy_history(slot, old_pairs, s);
-          carried = true;
-          break;
+    bool found = false;
+    if (ia >= 0 && ib >= 0)
+      for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1] && !found; ++e) {
+        const std::uint32_t s = pa.entry[e] >> 1;
+        if (!(pa.entry[e] & 1u) && pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
+          pair_rows.a[r] = static_cast<std::uint32_t>(ia);
+          pair_rows.b[r] = static_cast<std::uint32_t>(ib);
+          pair_rows.slot[r] = s;
+          found = true;
         }
       }
-    }
-    if (!carried) events.push_back({ContactEvent::Type::end, view_of(old_pairs, s, false), step});
+    scratch_flags[r] = found ? 0 : 1;
+    if (!found) pair_rows.slot[r] = ~std::uint32_t{0};
   }
-  for (std::size_t s = 0; s < old_walls.size(); ++s) {
-    if (!old_walls.active[s]) continue;
-    const std::uint64_t k = old_walls.key[s];
+  end_rows(pair_rows, pair_slots, false);
+  for (std::size_t r = 0; r < pair_rows.size(); ++r) pair_slots.row[pair_rows.slot[r]] = static_cast<std::int32_t>(r);
+  scratch_flags.assign(wall_rows.size(), 0);
+  for (std::size_t r = 0; r < wall_rows.size(); ++r) {
+    const std::uint64_t k = wall_rows.key[r];
     const std::int64_t ia = index_of_id[k >> 32];
-    bool carried = false;
-    if (ia >= 0) {  // wall-major slots, particle index ascending within a wall: binary search
-      const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
-      auto first = std::lower_bound(wb.begin(), wb.end(), wall);
-      auto last = std::upper_bound(first, wb.end(), wall);
-      const auto lo = wa.begin() + (first - wb.begin()), hi = wa.begin() + (last - wb.begin());
-      const auto it = std::lower_bound(lo, hi, static_cast<std::uint32_t>(ia));
-      for (auto jt = it; jt != hi && *jt == static_cast<std::uint32_t>(ia); ++jt) {
-        const auto slot = static_cast<std::size_t>(jt - wa.begin());
-        if (wall_slots.key[slot] == k) {
-          wall_slots.copy_history(slot, old_walls, s);
-          carried = true;
-          break;
+    bool found = false;
+    const auto wi = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+    if (ia >= 0 && wi < walls_now.size()) {  // binary search in the wall's range, by particle index
+      const auto first = wall_slots.a.begin() + wall_slot_start[wi],
+                 last = wall_slots.a.begin() + wall_slot_start[wi + 1];
+      for (auto it = std::lower_bound(first, last, static_cast<std::uint32_t>(ia));
+           it != last && *it == static_cast<std::uint32_t>(ia) && !found; ++it) {
+        const auto s = static_cast<std::uint32_t>(it - wall_slots.a.begin());
+        if (wall_slots.key[s] == k) {
+          wall_rows.a[r] = static_cast<std::uint32_t>(ia);
+          wall_rows.slot[r] = s;
+          found = true;
         }
       }
     }
-    if (!carried) events.push_back({ContactEvent::Type::end, view_of(old_walls, s, true), step});
+    scratch_flags[r] = found ? 0 : 1;
+    if (!found) wall_rows.slot[r] = ~std::uint32_t{0};
   }
+  end_rows(wall_rows, wall_slots, true);
+  for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
   p.ref_x = p.pos_x;
   p.ref_y = p.pos_y;
@@ -206,21 +253,19 @@ void World::Impl::rebuild() {
 }
 
 void World::Impl::finish_events() {
-  auto collect = [&](detail::ContactSlots& s, std::vector<BlockLists>& blocks, bool wall) {
-    std::vector<std::uint32_t> began;
-    for (BlockLists& b : blocks) began.insert(began.end(), b.began.begin(), b.began.begin() + b.n_began);
-    std::sort(began.begin(), began.end(), [&](std::uint32_t l, std::uint32_t r) { return s.key[l] < s.key[r]; });
-    for (std::uint32_t i : began) {
-      s.contact_id[i] = next_contact_id++;
-      events.push_back({ContactEvent::Type::begin, view_of(s, i, wall), step});
-    }
-    for (BlockLists& b : blocks) {
-      for (std::size_t k = 0; k < b.n_ended; ++k) events.push_back({ContactEvent::Type::end, view_of(s, b.ended[k], wall), step});
-      b.n_began = b.n_ended = 0;
+  auto begun = [&](detail::LiveContacts& rows, std::size_t before, bool wall) {
+    std::vector<std::uint32_t> fresh;
+    for (std::size_t r = before; r < rows.size(); ++r) fresh.push_back(static_cast<std::uint32_t>(r));
+    std::sort(fresh.begin(), fresh.end(), [&](std::uint32_t l, std::uint32_t r) { return rows.key[l] < rows.key[r]; });
+    for (std::uint32_t r : fresh) {
+      rows.contact_id[r] = next_contact_id++;
+      events.push_back({ContactEvent::Type::begin, view_of(rows, r, wall), step});
     }
   };
-  collect(pair_slots, pair_blocks, false);
-  collect(wall_slots, wall_blocks, true);
+  begun(pair_rows, pair_rows_before, false);
+  begun(wall_rows, wall_rows_before, true);
+  pair_rows_before = pair_rows.size();
+  wall_rows_before = wall_rows.size();
   std::sort(events.begin(), events.end(), [](const ContactEvent& l, const ContactEvent& r) {
     if (l.contact.kind != r.contact.kind) return l.contact.kind < r.contact.kind;
     if (l.contact.a != r.contact.a) return l.contact.a < r.contact.a;
@@ -234,12 +279,11 @@ std::vector<ContactView> World::contacts() const {
   const Impl& w = *impl_;
   std::vector<ContactView> out;
   for (int pass = 0; pass < 2; ++pass) {
-    const detail::ContactSlots& s = pass == 0 ? w.pair_slots : w.wall_slots;
-    std::vector<std::size_t> live;
-    for (std::size_t i = 0; i < s.size(); ++i)
-      if (s.active[i]) live.push_back(i);
-    std::sort(live.begin(), live.end(), [&](std::size_t l, std::size_t r) { return s.key[l] < s.key[r]; });
-    for (std::size_t i : live) out.push_back(w.view_of(s, i, pass == 1));
+    const detail::LiveContacts& c = pass == 0 ? w.pair_rows : w.wall_rows;
+    std::vector<std::size_t> order(c.size());
+    for (std::size_t r = 0; r < c.size(); ++r) order[r] = r;
+    std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return c.key[l] < c.key[r]; });
+    for (std::size_t r : order) out.push_back(w.view_of(c, r, pass == 1));
   }
   return out;
 }

@@ -1,19 +1,22 @@
-// World::Impl: who owns what. The world owns the particle store, the two slot sets (pairs,
-// walls), the per-particle adjacency, the walls, the law table and the scheduler.
+// World::Impl: who owns what. The world owns the particle store, the candidate slots and live
+// contact rows (pairs, walls), the walls, the law table, the kernel table and the scheduler.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "contact_slots.hpp"
 #include "dem/world.hpp"
+#include "kernel_table.hpp"
 #include "neighbour_search.hpp"
 #include "particle_store.hpp"
-#include "kernel_table.hpp"
 
 namespace dem {
 
@@ -24,37 +27,39 @@ struct WallRecord {
 
 struct World::Impl {
   WorldConfig config;
-  double dt = 0.0;               ///< resolved time step [s], 0 until resolved
-  double skin = 0.0;             ///< resolved skin [m]
+  double dt = 0.0;    ///< resolved time step [s], 0 until resolved
+  double skin = 0.0;  ///< resolved skin [m]
   std::uint64_t step = 0;
 
   std::vector<MaterialDef> materials;
-  std::vector<ContactLaw> pair_laws;         ///< nmat x nmat, symmetric
+  std::vector<ContactLaw> pair_laws;          ///< nmat x nmat, symmetric
   std::vector<kernels::LawRecord> law_table;  ///< same layout, precomputed
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time
 
   detail::ParticleStore store;
-  detail::ContactSlots pair_slots, wall_slots;
-  detail::Adjacency pair_adjacency;  ///< static per rebuild, for carrying history
-  /// Wall slots are wall-major; each chunk is one wall's slots, at most one block long.
-  struct WallChunk {
-    std::uint32_t wall;
-    std::size_t begin, end;
-  };
-  std::vector<WallChunk> wall_chunks;
-  /// Per-block outputs of the filters: touching slots, begun and ended contacts.
+  detail::CandidateSlots pair_slots, wall_slots;  ///< wall slots wall-major, particles ascending
+  detail::LiveContacts pair_rows, wall_rows;
+  detail::Adjacency pair_adjacency;            ///< static per rebuild, to re-link rows by key
+  std::vector<std::uint32_t> wall_slot_start;  ///< first slot of each wall, size walls + 1
+  /// Per-block outputs of the filters: slots that begin a contact, rows whose contact ended.
   struct BlockLists {
-    std::vector<std::uint32_t> touching, began, ended;
-    std::size_t n_touching = 0, n_began = 0, n_ended = 0;
+    std::vector<std::uint32_t> began, ended;
+    std::size_t n_began = 0, n_ended = 0;
   };
   std::vector<BlockLists> pair_blocks, wall_blocks;
-  /// Per-step contact adjacency of touching slots: entries slot << 2 | tag (0 pair as a,
+  std::size_t pair_rows_before = 0, wall_rows_before = 0;  ///< rows older than this step's begins
+  /// Per-step contact adjacency (CSR over all particles): entries row << 2 | tag (0 pair as a,
   /// 1 pair as b, 2 wall), each particle's entries sorted by partner id, then wall key.
-  std::vector<std::uint32_t> touch_start, touch_entry, scratch_fill;
+  std::vector<std::uint32_t> multi_contact;  ///< particles with two or more contacts this step
+  std::vector<std::uint32_t> touch_start, touch_entry;
+  std::vector<std::uint8_t> scratch_flags;
+  std::vector<std::uint32_t> scratch_rows;
   const kernels::KernelTable* kernels = nullptr;
   kernels::Isa isa = kernels::Isa::reference;
+
   detail::CellGrid grid;
+  std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> cell_block_pairs;
   std::vector<std::int64_t> index_of_id;  ///< stable id -> memory index, -1 when gone
   std::uint32_t next_particle_id = 0;
   std::uint64_t next_contact_id = 1;
@@ -68,26 +73,43 @@ struct World::Impl {
   bool forces_valid = false;
   bool rebuild_needed = true;
   bool tables_dirty = true;
-  std::uint64_t rebuild_step = 0;      ///< step of the last neighbour rebuild
+  std::uint64_t rebuild_step = 0;  ///< step of the last neighbour rebuild
 
   std::unique_ptr<tbb::task_arena> arena;
 
   // ---- world_step.cpp ----
-  Status prepare();                     ///< resolve dt, tables, first forces
+  Status prepare();  ///< resolve dt, tables, first forces
   Status step_once();
-  bool kick(double half_dt);           ///< true if a velocity became non-finite
-  void sum_contact_forces();
-  double drift_and_max_displacement2(); ///< returns max |x - x_ref|^2
+  bool kick(double half_dt, bool new_forces);  ///< true if a velocity became non-finite
+  double drift_and_max_displacement2();        ///< returns max |x - x_ref|^2 (+inf: a centre left the domain)
   void evaluate_forces();
+  void sum_contact_forces();
   Status check_finite();
+  /// Runs f(block, begin, end) over fixed blocks of [0, n): inline with one thread, else in the
+  /// world's arena. Blocks are data ranges, never thread shares.
   template <class F>
-  void for_blocks(std::size_t n, std::size_t block, F&& f);
+  void for_blocks(std::size_t n, std::size_t block, F&& f) {
+    const std::size_t nblocks = (n + block - 1) / block;
+    auto run = [&](std::size_t b) { f(b, b * block, std::min(n, (b + 1) * block)); };
+    if (!arena || nblocks <= 1) {
+      for (std::size_t b = 0; b < nblocks; ++b) run(b);
+      return;
+    }
+    arena->execute([&] {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nblocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t b = r.begin(); b != r.end(); ++b) run(b);
+      });
+    });
+  }
 
   // ---- world_contacts.cpp ----
-  void rebuild();                       ///< re-sort, remove lost, candidates, carry history
+  void rebuild();  ///< re-sort, remove lost, candidates, re-link live contacts
   void update_walls_now();
-  void finish_events();                 ///< ids for new contacts, sorted event list
-  ContactView view_of(const detail::ContactSlots& s, std::size_t i, bool wall) const;
+  void update_rows();  ///< ends and begins from the filters' lists
+  /// Removes the rows flagged in scratch_flags, with their end events; moved rows are re-linked.
+  void end_rows(detail::LiveContacts& rows, detail::CandidateSlots& slots, bool wall);
+  void finish_events();  ///< ids for new contacts, sorted event list
+  ContactView view_of(const detail::LiveContacts& c, std::size_t r, bool wall) const;
 
   // ---- tables and checks ----
   Status rebuild_law_table();

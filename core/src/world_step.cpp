@@ -22,11 +22,10 @@ namespace dem {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 constexpr std::size_t kSlotBlock = 4096;
 constexpr std::size_t kParticleBlock = 2048;
+constexpr std::size_t kRowBlock = 512;  // live contacts are few: small blocks so both cores get some
 
 /// Saves the host's floating-point mode (a -ffast-math host sets flush-to-zero), sets IEEE
 /// defaults for our passes and restores the host's mode on exit.
@@ -50,21 +49,6 @@ class FloatingPointMode {
   unsigned saved_ = 0;
 };
 }  // namespace
-
-template <class F>
-void World::Impl::for_blocks(std::size_t n, std::size_t block, F&& f) {
-  const std::size_t nblocks = (n + block - 1) / block;
-  auto run = [&](std::size_t b) { f(b, b * block, std::min(n, (b + 1) * block)); };
-  if (!arena || nblocks <= 1) {
-    for (std::size_t b = 0; b < nblocks; ++b) run(b);
-    return;
-  }
-  arena->execute([&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, nblocks, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t b = r.begin(); b != r.end(); ++b) run(b);
-    });
-  });
-}
 
 Status World::Impl::prepare() {
   if (tables_dirty) {
@@ -99,21 +83,48 @@ Status World::Impl::prepare() {
     rebuild();
     phase.neighbour_upkeep += seconds_since(t0);
     evaluate_forces();
+    // F = contact + m g, as the kick forms it
+    detail::ParticleStore& p = store;
+    const Vec3 g = config.gravity;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      p.force_x[i] = p.contact_x[i] + p.mass[i] * g.x;
+      p.force_y[i] = p.contact_y[i] + p.mass[i] * g.y;
+      p.force_z[i] = p.contact_z[i] + p.mass[i] * g.z;
+    }
     finish_events();  // contacts present at set-up begin at this step
     forces_valid = true;
   }
   return Status::success();
 }
 
-bool World::Impl::kick(double half_dt) {
+bool World::Impl::kick(double half_dt, bool new_forces) {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
   std::vector<char> bad(nblocks, 0);
   for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    const kernels::KickArgs k{p.vel_x.data(),   p.vel_y.data(),    p.vel_z.data(),    p.omega_x.data(),
-                              p.omega_y.data(), p.omega_z.data(),  p.force_x.data(),  p.force_y.data(),
-                              p.force_z.data(), p.torque_x.data(), p.torque_y.data(), p.torque_z.data(),
-                              p.inv_mass.data(), p.inv_inertia.data(), half_dt, begin, end};
+    const kernels::KickArgs k{p.vel_x.data(),
+                              p.vel_y.data(),
+                              p.vel_z.data(),
+                              p.omega_x.data(),
+                              p.omega_y.data(),
+                              p.omega_z.data(),
+                              p.force_x.data(),
+                              p.force_y.data(),
+                              p.force_z.data(),
+                              p.contact_x.data(),
+                              p.contact_y.data(),
+                              p.contact_z.data(),
+                              p.mass.data(),
+                              p.torque_x.data(),
+                              p.torque_y.data(),
+                              p.torque_z.data(),
+                              p.inv_mass.data(),
+                              p.inv_inertia.data(),
+                              {config.gravity.x, config.gravity.y, config.gravity.z},
+                              half_dt,
+                              new_forces,
+                              begin,
+                              end};
     bad[blk] = kernels->kick(k) ? 1 : 0;
   });
   for (char b : bad)
@@ -151,54 +162,55 @@ namespace {
 void prepare_blocks(std::vector<World::Impl::BlockLists>& blocks, std::size_t n) {
   if (blocks.size() < n) blocks.resize(n);
   for (auto& b : blocks) {
-    if (b.touching.size() < kSlotBlock) {
-      b.touching.resize(kSlotBlock);
+    if (b.began.size() < kSlotBlock) {
       b.began.resize(kSlotBlock);
       b.ended.resize(kSlotBlock);
     }
-    b.n_touching = b.n_began = b.n_ended = 0;
+    b.n_began = b.n_ended = 0;
   }
 }
 }  // namespace
 
 void World::Impl::evaluate_forces() {
   const detail::ParticleStore& p = store;
-  const kernels::ParticleColumns columns{p.pos_x.data(), p.pos_y.data(), p.pos_z.data(), p.vel_x.data(),
-                                         p.vel_y.data(), p.vel_z.data(), p.omega_x.data(), p.omega_y.data(),
+  const kernels::ParticleColumns columns{p.pos_x.data(),   p.pos_y.data(),  p.pos_z.data(),   p.vel_x.data(),
+                                         p.vel_y.data(),   p.vel_z.data(),  p.omega_x.data(), p.omega_y.data(),
                                          p.omega_z.data(), p.radius.data(), p.mass.data()};
-  // pairs: filter then law, block by block (each block owns its slots and its lists)
+  // 1. filters: which candidates touch; begins and ends (each block owns its slots and lists)
   auto t0 = Clock::now();
-  const kernels::SlotColumns pair_columns = pair_slots.columns();
-  const std::size_t pair_nblocks = (pair_slots.size() + kSlotBlock - 1) / kSlotBlock;
-  prepare_blocks(pair_blocks, pair_nblocks);
-  for_blocks(pair_slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    BlockLists& out = pair_blocks[blk];
-    kernels::FilterArgs f{columns, pair_columns, nullptr, step, begin, end, out.touching.data(), 0,
-                          out.began.data(), 0, out.ended.data(), 0};
-    kernels->pair_filter(f);
-    out.n_touching = f.n_touching;
-    out.n_began = f.n_began;
-    out.n_ended = f.n_ended;
-    kernels->pair_law({columns, pair_columns, law_table.data(), walls_now.data(), dt, out.touching.data(), out.n_touching});
-  });
-  phase.pair_contacts += seconds_since(t0);
-
-  // walls: one chunk = one wall's slots (the filter broadcasts that wall's geometry)
-  t0 = Clock::now();
-  const kernels::SlotColumns wall_columns = wall_slots.columns();
-  prepare_blocks(wall_blocks, wall_chunks.size());
-  for_blocks(wall_chunks.size(), 1, [&](std::size_t blk, std::size_t, std::size_t) {
-    const WallChunk& c = wall_chunks[blk];
-    BlockLists& out = wall_blocks[blk];
-    kernels::FilterArgs f{columns, wall_columns, &walls_now[c.wall], step, c.begin, c.end, out.touching.data(), 0,
-                          out.began.data(), 0, out.ended.data(), 0};
-    kernels->wall_filter(f);
-    out.n_touching = f.n_touching;
-    out.n_began = f.n_began;
-    out.n_ended = f.n_ended;
-    kernels->wall_law({columns, wall_columns, law_table.data(), walls_now.data(), dt, out.touching.data(), out.n_touching});
-  });
-  phase.wall_contacts += seconds_since(t0);
+  auto filter = [&](detail::CandidateSlots& slots, std::vector<BlockLists>& blocks, auto pass) {
+    const kernels::CandidateColumns cand = slots.columns();
+    prepare_blocks(blocks, (slots.size() + kSlotBlock - 1) / kSlotBlock);
+    for_blocks(slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+      BlockLists& out = blocks[blk];
+      kernels::FilterArgs f{columns, cand, walls_now.data(), begin, end, out.began.data(), 0, out.ended.data(), 0};
+      pass(f);
+      out.n_began = f.n_began;
+      out.n_ended = f.n_ended;
+    });
+  };
+  filter(pair_slots, pair_blocks, kernels->pair_filter);
+  const auto t1 = Clock::now();
+  filter(wall_slots, wall_blocks, kernels->wall_filter);
+  const auto t2 = Clock::now();
+  // 2. rows: ended contacts leave, new ones join (serial, in block order)
+  update_rows();
+  const auto t3 = Clock::now();
+  // 3. the contact law over the dense live rows
+  auto law = [&](detail::LiveContacts& rows, auto pass) {
+    const kernels::ContactColumns c = rows.columns();
+    for_blocks(rows.size(), kRowBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
+      pass({columns, c, law_table.data(), walls_now.data(), dt, begin, end});
+    });
+  };
+  law(pair_rows, kernels->pair_law);
+  const auto t4 = Clock::now();
+  law(wall_rows, kernels->wall_law);
+  const auto t5 = Clock::now();
+  using std::chrono::duration;
+  phase.pair_contacts += duration<double>(t1 - t0).count() + duration<double>(t4 - t3).count();
+  phase.wall_contacts += duration<double>(t2 - t1).count() + duration<double>(t5 - t4).count();
+  phase.neighbour_upkeep += duration<double>(t3 - t2).count();
 
   t0 = Clock::now();
   sum_contact_forces();
@@ -208,63 +220,85 @@ void World::Impl::evaluate_forces() {
 void World::Impl::sum_contact_forces() {
   detail::ParticleStore& q = store;
   const std::size_t n = q.size();
-  // 1. this step's adjacency of touching contacts (counting sort by particle)
+  const std::size_t np = pair_rows.size(), nw = wall_rows.size();
+  const std::uint32_t* pa = pair_rows.a.data();
+  const std::uint32_t* pb = pair_rows.b.data();
+  const std::uint32_t* wa = wall_rows.a.data();
+  // 1. this step's contact adjacency (counting sort by particle): end[i] starts as the count
   touch_start.assign(n + 1, 0);
-  for (const BlockLists& blk : pair_blocks)
-    for (std::size_t k = 0; k < blk.n_touching; ++k) {
-      const std::uint32_t s = blk.touching[k];
-      ++touch_start[pair_slots.a[s] + 1];
-      ++touch_start[pair_slots.b[s] + 1];
-    }
-  for (const BlockLists& blk : wall_blocks)
-    for (std::size_t k = 0; k < blk.n_touching; ++k) ++touch_start[wall_slots.a[blk.touching[k]] + 1];
-  for (std::size_t i = 0; i < n; ++i) touch_start[i + 1] += touch_start[i];
-  touch_entry.resize(touch_start[n]);
-  std::vector<std::uint32_t>& fill = scratch_fill;
-  fill.assign(touch_start.begin(), touch_start.end() - 1);
-  for (const BlockLists& blk : pair_blocks)
-    for (std::size_t k = 0; k < blk.n_touching; ++k) {
-      const std::uint32_t s = blk.touching[k];
-      touch_entry[fill[pair_slots.a[s]]++] = s << 2;
-      touch_entry[fill[pair_slots.b[s]]++] = (s << 2) | 1u;
-    }
-  for (const BlockLists& blk : wall_blocks)
-    for (std::size_t k = 0; k < blk.n_touching; ++k) {
-      const std::uint32_t s = blk.touching[k];
-      touch_entry[fill[wall_slots.a[s]]++] = (s << 2) | 2u;
-    }
-  // 2. a fixed order per particle, given by stable ids: pair partners by id, then walls by key
-  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
-    const std::uint32_t s = e >> 2, tag = e & 3u;
-    if (tag == 2u) return (std::uint64_t{1} << 63) | (wall_slots.key[s] & 0xffffffffu);
-    return tag == 0u ? (pair_slots.key[s] & 0xffffffffu) : (pair_slots.key[s] >> 32);
+  std::uint32_t* end = touch_start.data() + 1;  // end[i] = one past particle i's last entry
+  multi_contact.clear();
+  auto count = [&](std::uint32_t i) {
+    if (++end[i] == 2) multi_contact.push_back(i);  // only these need sorting
   };
-  for (std::size_t i = 0; i < n; ++i)
-    if (touch_start[i + 1] - touch_start[i] > 1)
-      std::sort(touch_entry.begin() + touch_start[i], touch_entry.begin() + touch_start[i + 1],
-                [&](std::uint32_t l, std::uint32_t r) { return order_key(l) < order_key(r); });
-  // 3. the sums, then gravity
-  const detail::ContactSlots& ps = pair_slots;
-  const detail::ContactSlots& ws = wall_slots;
-  const Vec3 g = config.gravity;
-  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0;
-      for (std::uint32_t e = touch_start[i]; e < touch_start[i + 1]; ++e) {
-        const std::uint32_t entry = touch_entry[e], s = entry >> 2, tag = entry & 3u;
-        const detail::ContactSlots& c = tag == 2u ? ws : ps;
+  for (std::size_t r = 0; r < np; ++r) {
+    count(pa[r]);
+    count(pb[r]);
+  }
+  for (std::size_t r = 0; r < nw; ++r) count(wa[r]);
+  std::uint32_t total = 0;
+  for (std::size_t i = 0; i < n; ++i) {  // end[i] becomes the fill cursor = segment begin
+    const std::uint32_t c = end[i];
+    end[i] = total;
+    total += c;
+  }
+  touch_entry.resize(total);
+  std::uint32_t* entry = touch_entry.data();
+  for (std::size_t r = 0; r < np; ++r) {
+    entry[end[pa[r]]++] = static_cast<std::uint32_t>(r << 2);
+    entry[end[pb[r]]++] = static_cast<std::uint32_t>((r << 2) | 1u);
+  }
+  for (std::size_t r = 0; r < nw; ++r) entry[end[wa[r]]++] = static_cast<std::uint32_t>((r << 2) | 2u);
+  const std::uint32_t* begin = touch_start.data();  // segment i = [begin[i], end[i]) = [start[i], start[i+1])
+  // 2. a fixed order per particle, given by stable ids: pair partners by id, then walls by key
+  const std::uint64_t* pkey = pair_rows.key.data();
+  const std::uint64_t* wkey = wall_rows.key.data();
+  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
+    const std::uint32_t r = e >> 2, tag = e & 3u;
+    if (tag == 2u) return (std::uint64_t{1} << 63) | (wkey[r] & 0xffffffffu);
+    return tag == 0u ? (pkey[r] & 0xffffffffu) : (pkey[r] >> 32);
+  };
+  for (std::uint32_t i : multi_contact) {  // segments are short (a few contacts): insertion sort
+    for (std::uint32_t e = begin[i] + 1; e < end[i]; ++e) {
+      const std::uint32_t v = entry[e];
+      const std::uint64_t key = order_key(v);
+      std::uint32_t j = e;
+      for (; j > begin[i] && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
+      entry[j] = v;
+    }
+  }
+  // 3. the sums in that order, streamed over all particles (0 without contacts; the kick adds m g)
+  const kernels::ContactColumns pc = pair_rows.columns(), wc = wall_rows.columns();
+  double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
+  double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
+  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
+      for (std::uint32_t e = begin[i]; e < end[i]; ++e) {
+        const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
+        const kernels::ContactColumns& c = tag == 2u ? wc : pc;
         if (tag == 1u) {
-          fx = fx - c.fa_x[s]; fy = fy - c.fa_y[s]; fz = fz - c.fa_z[s];
-          tx = tx + c.tb_x[s]; ty = ty + c.tb_y[s]; tz = tz + c.tb_z[s];
+          fx = fx - c.fa_x[r];
+          fy = fy - c.fa_y[r];
+          fz = fz - c.fa_z[r];
+          mx = mx + c.tb_x[r];
+          my = my + c.tb_y[r];
+          mz = mz + c.tb_z[r];
         } else {
-          fx = fx + c.fa_x[s]; fy = fy + c.fa_y[s]; fz = fz + c.fa_z[s];
-          tx = tx + c.ta_x[s]; ty = ty + c.ta_y[s]; tz = tz + c.ta_z[s];
+          fx = fx + c.fa_x[r];
+          fy = fy + c.fa_y[r];
+          fz = fz + c.fa_z[r];
+          mx = mx + c.ta_x[r];
+          my = my + c.ta_y[r];
+          mz = mz + c.ta_z[r];
         }
       }
-      q.force_x[i] = fx + q.mass[i] * g.x;
-      q.force_y[i] = fy + q.mass[i] * g.y;
-      q.force_z[i] = fz + q.mass[i] * g.z;
-      q.torque_x[i] = tx; q.torque_y[i] = ty; q.torque_z[i] = tz;
+      cx[i] = fx;
+      cy[i] = fy;
+      cz[i] = fz;
+      tx[i] = mx;
+      ty[i] = my;
+      tz[i] = mz;
     }
   });
 }
@@ -283,12 +317,12 @@ Status World::Impl::check_finite() {
     const std::int64_t j = index_of_id[id];
     if (j < 0) continue;
     const auto i = static_cast<std::size_t>(j);
-    const std::pair<const char*, double> q[] = {{"position.x", p.pos_x[i]}, {"position.y", p.pos_y[i]},
-                                                {"position.z", p.pos_z[i]}, {"velocity.x", p.vel_x[i]},
-                                                {"velocity.y", p.vel_y[i]}, {"velocity.z", p.vel_z[i]},
-                                                {"angular_velocity.x", p.omega_x[i]},
-                                                {"angular_velocity.y", p.omega_y[i]},
-                                                {"angular_velocity.z", p.omega_z[i]}};
+    const std::pair<const char*, double> q[] = {
+        {"position.x", p.pos_x[i]},           {"position.y", p.pos_y[i]},
+        {"position.z", p.pos_z[i]},           {"velocity.x", p.vel_x[i]},
+        {"velocity.y", p.vel_y[i]},           {"velocity.z", p.vel_z[i]},
+        {"angular_velocity.x", p.omega_x[i]}, {"angular_velocity.y", p.omega_y[i]},
+        {"angular_velocity.z", p.omega_z[i]}};
     for (const auto& [name, v] : q)
       if (!std::isfinite(v)) {
         std::ostringstream m;
@@ -301,7 +335,7 @@ Status World::Impl::check_finite() {
 
 Status World::Impl::step_once() {
   auto t0 = Clock::now();
-  kick(0.5 * dt);
+  kick(0.5 * dt, false);
   const double max_d2 = drift_and_max_displacement2();
   phase.integration += seconds_since(t0);
   ++step;
@@ -322,7 +356,7 @@ Status World::Impl::step_once() {
 
   evaluate_forces();
   t0 = Clock::now();
-  const bool non_finite = kick(0.5 * dt);
+  const bool non_finite = kick(0.5 * dt, true);
   Status s = non_finite ? check_finite() : Status::success();
   phase.integration += seconds_since(t0);
   ++phase.steps;
@@ -363,8 +397,8 @@ StepStatus World::advance_steps(std::uint64_t steps) noexcept {
 
 StepStatus World::advance(double duration) noexcept {
   StepStatus out;
-  if (Status s = detail::check_range("advance.duration", duration, 0.0, detail::Bound::closed, 1e9,
-                                     detail::Bound::closed);
+  if (Status s =
+          detail::check_range("advance.duration", duration, 0.0, detail::Bound::closed, 1e9, detail::Bound::closed);
       !s.ok()) {
     out.status = s;
     return out;

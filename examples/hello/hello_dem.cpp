@@ -23,7 +23,8 @@ int main() {
     for (int j = 0; j < 5; ++j)
       for (int i = 0; i < 5; ++i) positions.push_back({-0.012 + 0.006 * i, -0.012 + 0.006 * j, 0.005 + 0.006 * k});
   const std::vector<double> radii(positions.size(), 0.002);
-  if (auto r = world->add_spheres(positions, radii, m); !r) return std::fprintf(stderr, "%s\n", r.status().message.c_str()), 1;
+  if (auto r = world->add_spheres(positions, radii, m); !r)
+    return std::fprintf(stderr, "%s\n", r.status().message.c_str()), 1;
 
   const dem::StepStatus s = world->advance(0.3);
   if (!s.ok()) return std::fprintf(stderr, "%s\n", s.status.message.c_str()), 1;
@@ -31,9 +32,9 @@ int main() {
   const dem::ParticleView p = world->particles();
   double z = 0;
   for (std::size_t i = 0; i < p.size(); ++i) z += p.pos_z[i] / static_cast<double>(p.size());
-  std::printf("hello dem: %zu particles, %llu steps of %.3g s, mean height %.2f mm, %zu contacts, %zu lost\n",
-              p.size(), static_cast<unsigned long long>(s.steps_done), world->time_step(), 1e3 * z,
-              world->contacts().size(), world->lost_particles().size());
+  std::printf("hello dem: %zu particles, %llu steps of %.3g s, mean height %.2f mm, %zu contacts, %zu lost\n", p.size(),
+              static_cast<unsigned long long>(s.steps_done), world->time_step(), 1e3 * z, world->contacts().size(),
+              world->lost_particles().size());
   std::printf("%s\n", dem::build_info().c_str());
   return 0;
 }

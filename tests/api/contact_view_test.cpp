@@ -17,10 +17,12 @@ TEST(ContactApi, TwoParticleCollisionGivesOneBeginOneEndAndAConsistentView) {
   const ParticleId b = must(w.add_sphere({{0.0045, 0.001, 0}, kRadius, {-1.0, 0, 0}, {}, mid}));
   std::vector<ContactEvent> events;
   std::vector<ContactView> seen;
-  w.add_observer({1, [&](const World& world) {
-                    for (const auto& c : world.contacts()) seen.push_back(c);
-                  },
-                  [&](const World&, std::span<const ContactEvent> ev) { events.insert(events.end(), ev.begin(), ev.end()); }});
+  w.add_observer(
+      {1,
+       [&](const World& world) {
+         for (const auto& c : world.contacts()) seen.push_back(c);
+       },
+       [&](const World&, std::span<const ContactEvent> ev) { events.insert(events.end(), ev.begin(), ev.end()); }});
   must(w.advance(0.003).status);
   ASSERT_EQ(events.size(), 2u);
   const ContactEvent& begin = events[0];

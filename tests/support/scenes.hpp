@@ -10,9 +10,9 @@
 
 namespace dem::test {
 
-constexpr double kRadius = 0.002;      // [m]
-constexpr double kDensity = 1500.0;    // [kg/m^3]
-constexpr double kLoad = 800.0;        // K1 [N/m]
+constexpr double kRadius = 0.002;    // [m]
+constexpr double kDensity = 1500.0;  // [kg/m^3]
+constexpr double kLoad = 800.0;      // K1 [N/m]
 inline double pellet_mass() { return kDensity * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius; }
 
 template <class T>
@@ -27,11 +27,16 @@ inline void must(const Status& s) {
 enum class Target { pair, plane, cylinder, lid, rotating_disk };
 inline const char* name_of(Target t) {
   switch (t) {
-    case Target::pair: return "pair";
-    case Target::plane: return "plane";
-    case Target::cylinder: return "cylinder";
-    case Target::lid: return "lid";
-    case Target::rotating_disk: return "rotating_disk";
+    case Target::pair:
+      return "pair";
+    case Target::plane:
+      return "plane";
+    case Target::cylinder:
+      return "cylinder";
+    case Target::lid:
+      return "lid";
+    case Target::rotating_disk:
+      return "rotating_disk";
   }
   return "?";
 }
@@ -52,9 +57,9 @@ struct TracePoint {
 };
 
 struct ImpactResult {
-  double restitution = 0;       ///< separation / approach normal speed
-  double duration = 0;          ///< time with non-zero normal force, entry and zero-force interpolated [s]
-  double expected_duration = 0; ///< pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2)
+  double restitution = 0;        ///< separation / approach normal speed
+  double duration = 0;           ///< time with non-zero normal force, entry and zero-force interpolated [s]
+  double expected_duration = 0;  ///< pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2)
   double k_load = 0, k_unload = 0, m_eff = 0, time_step = 0;
   std::vector<TracePoint> trace;
   std::vector<ContactEvent> events;
@@ -136,14 +141,19 @@ inline ImpactResult normal_impact(const ImpactSpec& s) {
         const double dz = p.pos_z[j] - p.pos_z[i];
         return 2 * r - std::abs(dz);
       }
-      case Target::plane: case Target::rotating_disk: return r - p.pos_z[i];
-      case Target::cylinder: return std::hypot(p.pos_x[i], p.pos_y[i]) + r - 0.05;
-      case Target::lid: return r - (0.05 - p.pos_z[i]);
+      case Target::plane:
+      case Target::rotating_disk:
+        return r - p.pos_z[i];
+      case Target::cylinder:
+        return std::hypot(p.pos_x[i], p.pos_y[i]) + r - 0.05;
+      case Target::lid:
+        return r - (0.05 - p.pos_z[i]);
     }
     return 0.0;
   };
   const double v_in = approach_speed();
-  w.add_observer({1, [&](const World& world) {
+  w.add_observer({1,
+                  [&](const World& world) {
                     const auto cs = world.contacts();
                     if (!cs.empty()) {
                       const ContactView& c = cs.front();

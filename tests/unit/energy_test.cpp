@@ -45,8 +45,8 @@ TEST(ElasticLimit, ClosedBoxWithThousandCollisionsHasNoEnergyDrift) {
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j)
       for (int k = 0; k < 4; ++k)
-        must(w.add_sphere({{-0.015 + 0.01 * i, -0.015 + 0.01 * j, -0.015 + 0.01 * k}, kRadius,
-                           {u(rng), u(rng), u(rng)}, {}, mid}));
+        must(w.add_sphere(
+            {{-0.015 + 0.01 * i, -0.015 + 0.01 * j, -0.015 + 0.01 * k}, kRadius, {u(rng), u(rng), u(rng)}, {}, mid}));
   std::uint64_t collisions = 0;
   w.add_observer({1, nullptr, [&](const World&, std::span<const ContactEvent> ev) {
                     for (const auto& e : ev) collisions += e.type == ContactEvent::Type::begin;

@@ -22,12 +22,16 @@ Momenta momenta(const World& w) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const double mass = v.mass[i], inertia = 0.4 * mass * v.radius[i] * v.radius[i];
     const double px = mass * v.vel_x[i], py = mass * v.vel_y[i], pz = mass * v.vel_z[i];
-    m.p[0] += px; m.p[1] += py; m.p[2] += pz;
+    m.p[0] += px;
+    m.p[1] += py;
+    m.p[2] += pz;
     m.p_scale += std::abs(px) + std::abs(py) + std::abs(pz);
     const double lx = v.pos_y[i] * pz - v.pos_z[i] * py + inertia * v.omega_x[i];
     const double ly = v.pos_z[i] * px - v.pos_x[i] * pz + inertia * v.omega_y[i];
     const double lz = v.pos_x[i] * py - v.pos_y[i] * px + inertia * v.omega_z[i];
-    m.l[0] += lx; m.l[1] += ly; m.l[2] += lz;
+    m.l[0] += lx;
+    m.l[1] += ly;
+    m.l[2] += lz;
     m.l_scale += std::abs(lx) + std::abs(ly) + std::abs(lz);
   }
   return m;
@@ -48,8 +52,11 @@ TEST(Momentum, ParticleOnlySystemConservesLinearAndAngularMomentum) {
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       for (int k = 0; k < 6; ++k)
-        must(w.add_sphere({{0.0039 * i, 0.0039 * j, 0.0039 * k}, kRadius * (1.0 + 0.2 * u(rng)),
-                           {0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)}, {50 * u(rng), 50 * u(rng), 50 * u(rng)}, mid}));
+        must(w.add_sphere({{0.0039 * i, 0.0039 * j, 0.0039 * k},
+                           kRadius * (1.0 + 0.2 * u(rng)),
+                           {0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)},
+                           {50 * u(rng), 50 * u(rng), 50 * u(rng)},
+                           mid}));
   const Momenta before = momenta(w);
   std::uint64_t collisions = 0;
   w.add_observer({1, nullptr, [&](const World&, std::span<const ContactEvent> ev) {

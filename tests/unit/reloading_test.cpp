@@ -24,7 +24,8 @@ TEST(Reloading, FollowsUnloadingLineFromResidualOverlapThenLoadingLine) {
 
   std::vector<std::uint64_t> begun, ended;
   w.add_observer({1, nullptr, [&](const World&, std::span<const ContactEvent> ev) {
-                    for (const auto& x : ev) (x.type == ContactEvent::Type::begin ? begun : ended).push_back(x.contact.contact_id);
+                    for (const auto& x : ev)
+                      (x.type == ContactEvent::Type::begin ? begun : ended).push_back(x.contact.contact_id);
                   }});
   auto contact = [&]() { return w.contacts().at(0); };
 

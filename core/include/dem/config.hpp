@@ -43,9 +43,9 @@ struct WorldConfig {
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
 /// viscous term, a Cundall-Strack tangential spring and Coulomb friction.
 struct ContactLaw {
-  double k_load = 800.0;     ///< K1, loading stiffness [N/m]; (0, 1e12]
-  double restitution = 0.25; ///< e of eq. 4; K2 = K1/e^2; (0, 1]
-  double friction = 1.0;     ///< Coulomb coefficient mu [-]; [0, 100]
+  double k_load = 800.0;      ///< K1, loading stiffness [N/m]; (0, 1e12]
+  double restitution = 0.25;  ///< e of eq. 4; K2 = K1/e^2; (0, 1]
+  double friction = 1.0;      ///< Coulomb coefficient mu [-]; [0, 100]
   /// kt / K1 [-]; (0, 100]. Default 2/7: the tangential-rotational mode of a sphere then has the
   /// loading branch's frequency (sqrt(3.5 kt / m_eff) = sqrt(K1 / m_eff)).
   double tangential_stiffness_ratio = 2.0 / 7.0;

@@ -8,10 +8,10 @@ namespace dem {
 
 enum class StatusCode {
   ok = 0,
-  invalid_parameter,   ///< a parameter is outside its allowed range; the message names it
-  invalid_state,       ///< the call is not allowed in the world's current state
-  non_finite_state,    ///< a NaN or Inf appeared; the message names particle id, step, quantity
-  time_step_too_large, ///< fewer than 3 steps per stiffest quarter-period (and not overridden)
+  invalid_parameter,    ///< a parameter is outside its allowed range; the message names it
+  invalid_state,        ///< the call is not allowed in the world's current state
+  non_finite_state,     ///< a NaN or Inf appeared; the message names particle id, step, quantity
+  time_step_too_large,  ///< fewer than 3 steps per stiffest quarter-period (and not overridden)
   out_of_memory,
   internal_error,
 };
@@ -29,8 +29,8 @@ struct Status {
 template <class T>
 class Result {
  public:
-  Result(T value) : v_(std::move(value)) {}          // NOLINT: implicit by design
-  Result(Status error) : v_(std::move(error)) {}     // NOLINT
+  Result(T value) : v_(std::move(value)) {}       // NOLINT: implicit by design
+  Result(Status error) : v_(std::move(error)) {}  // NOLINT
   [[nodiscard]] bool ok() const { return std::holds_alternative<T>(v_); }
   explicit operator bool() const { return ok(); }
   T& value() & { return std::get<T>(v_); }

@@ -29,8 +29,8 @@ struct ContactView {
   std::uint64_t contact_id = 0;  ///< unique for the world's life, assigned at first touch
   ContactKind kind = ContactKind::particle_particle;
   ParticleId a{};
-  ParticleId b{};      ///< partner particle (pair contacts)
-  WallId wall{};       ///< the wall (wall contacts)
+  ParticleId b{};             ///< partner particle (pair contacts)
+  WallId wall{};              ///< the wall (wall contacts)
   std::uint32_t feature = 0;  ///< wall feature (0 for analytic walls)
   double overlap = 0;         ///< delta [m]
   double overlap_max = 0;     ///< delta_max of this contact so far [m]

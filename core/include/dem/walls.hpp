@@ -8,9 +8,9 @@ namespace dem {
 
 /// Infinite plane through `point`, `normal` pointing into the domain (normalised on add).
 struct PlaneWallDef {
-  Vec3 point{0, 0, 0};      ///< [m]
-  Vec3 normal{0, 0, 1};     ///< [-], non-zero
-  Vec3 velocity{0, 0, 0};   ///< [m/s]
+  Vec3 point{0, 0, 0};     ///< [m]
+  Vec3 normal{0, 0, 1};    ///< [-], non-zero
+  Vec3 velocity{0, 0, 0};  ///< [m/s]
   MaterialId material{};
 };
 

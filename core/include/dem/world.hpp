@@ -18,8 +18,8 @@ namespace dem {
 
 /// The outcome of advance(): how many steps ran and why it stopped.
 struct StepStatus {
-  Status status;                  ///< ok, or why the advance stopped early
-  std::uint64_t steps_done = 0;   ///< steps completed in this call
+  Status status;                     ///< ok, or why the advance stopped early
+  std::uint64_t steps_done = 0;      ///< steps completed in this call
   std::uint64_t lost_particles = 0;  ///< particles that left the domain during this call
   [[nodiscard]] bool ok() const { return status.ok(); }
 };
@@ -38,9 +38,9 @@ struct Observer {
 };
 
 struct SphereDef {
-  Vec3 position{};    ///< [m]
-  double radius = 0;  ///< [m] > 0
-  Vec3 velocity{};    ///< [m/s]
+  Vec3 position{};          ///< [m]
+  double radius = 0;        ///< [m] > 0
+  Vec3 velocity{};          ///< [m/s]
   Vec3 angular_velocity{};  ///< [rad/s]
   MaterialId material{};
 };

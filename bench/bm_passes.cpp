@@ -1,0 +1,168 @@
+// Per-pass benchmarks on the settled 12,000-pellet dense bed, per kernel path:
+//   BM_ContactForce/<isa>  the contact law over the live pair contacts (items = contacts)
+//   BM_PairFilter/<isa>    the touch test over the candidate pairs (items = candidates)
+//   BM_WallContacts/<isa>  wall filter + law (items = wall candidates)
+//   BM_Kick/<isa>, BM_Drift/<isa>  the integration passes (items = particles)
+//   BM_ContactSum          per-particle sums in stable-id order (items = particles)
+//   BM_NeighbourRebuild    re-sort + candidates + re-linking of live contacts (items = particles)
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "kernel_table.hpp"
+#include "scenes.hpp"
+#include "world_test_access.hpp"
+
+namespace {
+
+using dem::kernels::Isa;
+
+dem::World& bed() {
+  static dem::World w = [] {
+    dem::bench::DenseBedSpec spec;
+    spec.settle_steps = 2000;
+    return dem::bench::make_dense_bed(spec);
+  }();
+  return w;
+}
+
+dem::World::Impl& impl() { return dem::detail::WorldTestAccess::impl(bed()); }
+
+dem::kernels::ParticleColumns columns(const dem::detail::ParticleStore& p) {
+  return {p.pos_x.data(),   p.pos_y.data(),   p.pos_z.data(),   p.vel_x.data(),  p.vel_y.data(), p.vel_z.data(),
+          p.omega_x.data(), p.omega_y.data(), p.omega_z.data(), p.radius.data(), p.mass.data()};
+}
+
+bool usable(benchmark::State& state, Isa isa) {
+  if (static_cast<int>(isa) > static_cast<int>(dem::kernels::best_supported_isa())) {
+    state.SkipWithError("ISA not supported by this CPU");
+    return false;
+  }
+  state.SetLabel(dem::kernels::isa_name(isa));
+  return true;
+}
+
+void BM_ContactForce(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = impl();
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  // work on a copy of the rows: the law updates history
+  dem::detail::LiveContacts rows = w.pair_rows;
+  const auto cols = columns(w.store);
+  const auto rc = rows.columns();
+  for (auto _ : state) t->pair_law({cols, rc, w.law_table.data(), w.walls_now.data(), w.dt, 0, rows.size()});
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
+  state.counters["contacts"] = static_cast<double>(rows.size());
+}
+
+void BM_PairFilter(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = impl();
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  const auto cols = columns(w.store);
+  std::vector<std::uint32_t> began(w.pair_slots.size()), ended(w.pair_slots.size());
+  for (auto _ : state) {
+    dem::kernels::FilterArgs f{
+        cols, w.pair_slots.columns(), w.walls_now.data(), 0, w.pair_slots.size(), began.data(), 0, ended.data(), 0};
+    t->pair_filter(f);
+    benchmark::DoNotOptimize(f.n_began);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.pair_slots.size()));
+}
+
+void BM_WallContacts(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = impl();
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  const auto cols = columns(w.store);
+  dem::detail::LiveContacts rows = w.wall_rows;
+  std::vector<std::uint32_t> began(w.wall_slots.size() + 1), ended(w.wall_slots.size() + 1);
+  for (auto _ : state) {
+    dem::kernels::FilterArgs f{
+        cols, w.wall_slots.columns(), w.walls_now.data(), 0, w.wall_slots.size(), began.data(), 0, ended.data(), 0};
+    t->wall_filter(f);
+    t->wall_law({cols, rows.columns(), w.law_table.data(), w.walls_now.data(), w.dt, 0, rows.size()});
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.wall_slots.size()));
+}
+
+void BM_Kick(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = impl();
+  auto& p = w.store;
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  for (auto _ : state) {
+    const dem::kernels::KickArgs k{p.vel_x.data(),
+                                   p.vel_y.data(),
+                                   p.vel_z.data(),
+                                   p.omega_x.data(),
+                                   p.omega_y.data(),
+                                   p.omega_z.data(),
+                                   p.force_x.data(),
+                                   p.force_y.data(),
+                                   p.force_z.data(),
+                                   p.contact_x.data(),
+                                   p.contact_y.data(),
+                                   p.contact_z.data(),
+                                   p.mass.data(),
+                                   p.torque_x.data(),
+                                   p.torque_y.data(),
+                                   p.torque_z.data(),
+                                   p.inv_mass.data(),
+                                   p.inv_inertia.data(),
+                                   {0, 0, -9.81},
+                                   0.0,
+                                   true,
+                                   0,
+                                   p.size()};
+    benchmark::DoNotOptimize(t->kick(k));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * p.size()));
+}
+
+void BM_Drift(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = impl();
+  auto& p = w.store;
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  std::vector<double> vz(p.size(), 0.0);  // zero velocity: the bed does not move
+  for (auto _ : state) {
+    const dem::kernels::DriftArgs d{
+        p.pos_x.data(), p.pos_y.data(), p.pos_z.data(), vz.data(),    vz.data(), vz.data(), p.ref_x.data(),
+        p.ref_y.data(), p.ref_z.data(), 1e-6,           {-1, -1, -1}, {1, 1, 1}, 0,         p.size()};
+    benchmark::DoNotOptimize(t->drift(d));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * p.size()));
+}
+
+void BM_ContactSum(benchmark::State& state) {
+  auto& w = impl();
+  for (auto _ : state) w.sum_contact_forces();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.store.size()));
+}
+
+void BM_NeighbourRebuild(benchmark::State& state) {
+  auto& w = impl();
+  for (auto _ : state) w.rebuild();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.store.size()));
+  state.counters["candidates_per_particle"] =
+      static_cast<double>(w.pair_slots.size()) / static_cast<double>(w.store.size());
+}
+
+#define DEM_PER_ISA(fn)                             \
+  BENCHMARK_CAPTURE(fn, reference, Isa::reference); \
+  BENCHMARK_CAPTURE(fn, sse2, Isa::sse2);           \
+  BENCHMARK_CAPTURE(fn, avx2, Isa::avx2);           \
+  BENCHMARK_CAPTURE(fn, avx512, Isa::avx512)
+
+DEM_PER_ISA(BM_ContactForce);
+DEM_PER_ISA(BM_PairFilter);
+DEM_PER_ISA(BM_WallContacts);
+DEM_PER_ISA(BM_Kick);
+DEM_PER_ISA(BM_Drift);
+BENCHMARK(BM_ContactSum);
+BENCHMARK(BM_NeighbourRebuild)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
