@@ -1,4 +1,10 @@
 find_package(benchmark REQUIRED CONFIG)
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE DEM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT DEM_GIT_COMMIT)
+  set(DEM_GIT_COMMIT unknown)
+endif()
+add_compile_definitions(DEM_GIT_COMMIT="${DEM_GIT_COMMIT}")
 add_executable(dem_bench_step bm_step.cpp)
 target_link_libraries(dem_bench_step PRIVATE dem::dem benchmark::benchmark)
 # per-pass benchmarks reach into the engine's private headers

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "kernel_table.hpp"
+#include "bench_main.hpp"
 #include "scenes.hpp"
 #include "world_test_access.hpp"
 
@@ -165,4 +166,4 @@ BENCHMARK(BM_NeighbourRebuild)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+DEM_BENCHMARK_MAIN()

@@ -1,6 +1,7 @@
 // The whole step on a dense bed of 12,000 pellets with walls: ns per particle-step, by phase.
 #include <benchmark/benchmark.h>
 
+#include "bench_main.hpp"
 #include "scenes.hpp"
 
 namespace {
@@ -49,4 +50,4 @@ BENCHMARK(BM_DenseBedStep)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+DEM_BENCHMARK_MAIN()
