@@ -16,14 +16,14 @@ inline std::string cpu_model() {
 }
 }  // namespace dem::bench
 
-#define DEM_BENCHMARK_MAIN()                                               \
-  int main(int argc, char** argv) {                                        \
-    benchmark::AddCustomContext("dem_build_info", dem::build_info());      \
-    benchmark::AddCustomContext("cpu_model", dem::bench::cpu_model());     \
-    benchmark::AddCustomContext("dem_commit", DEM_GIT_COMMIT);             \
-    benchmark::Initialize(&argc, argv);                                    \
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;      \
-    benchmark::RunSpecifiedBenchmarks();                                   \
-    benchmark::Shutdown();                                                 \
-    return 0;                                                              \
+#define DEM_BENCHMARK_MAIN()                                           \
+  int main(int argc, char** argv) {                                    \
+    benchmark::AddCustomContext("dem_build_info", dem::build_info());  \
+    benchmark::AddCustomContext("cpu_model", dem::bench::cpu_model()); \
+    benchmark::AddCustomContext("dem_commit", DEM_GIT_COMMIT);         \
+    benchmark::Initialize(&argc, argv);                                \
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;  \
+    benchmark::RunSpecifiedBenchmarks();                               \
+    benchmark::Shutdown();                                             \
+    return 0;                                                          \
   }

@@ -48,6 +48,35 @@ BENCHMARK(BM_DenseBedStep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// Neighbour strategy: skin 0 is a per-step sweep of the sorted cells (rebuild every step); a
+// skin keeps candidates for several steps. Argument: skin in units of 0.1 mm.
+void BM_SkinChoice(benchmark::State& state) {
+  dem::bench::DenseBedSpec spec;
+  spec.settle_steps = 2000;
+  spec.skin = 1e-4 * static_cast<double>(state.range(0));
+  dem::World w = dem::bench::make_dense_bed(spec);
+  const dem::PhaseTimes before = w.phase_times();
+  std::uint64_t steps = 0;
+  for (auto _ : state) steps += w.advance_steps(20).steps_done;
+  const dem::PhaseTimes after = w.phase_times();
+  const double ps = static_cast<double>(steps) * static_cast<double>(w.particles().size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(ps));
+  state.counters["ns_total"] = benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_neighbour"] = 1e9 * (after.neighbour_upkeep - before.neighbour_upkeep) / ps;
+  state.counters["steps_per_rebuild"] = static_cast<double>(after.steps - before.steps) /
+                                        std::max<double>(1.0, static_cast<double>(after.rebuilds - before.rebuilds));
+  state.SetLabel(w.kernel_path_name());
+}
+BENCHMARK(BM_SkinChoice)
+    ->ArgName("skin_0.1mm")
+    ->Arg(0)
+    ->Arg(2)
+    ->Arg(5)
+    ->Arg(9)
+    ->Arg(18)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 }  // namespace
 
 DEM_BENCHMARK_MAIN()

@@ -19,6 +19,7 @@ struct DenseBedSpec {
   std::uint64_t settle_steps = 0;  ///< steps run before the world is handed out
   std::uint64_t seed = 1;
   double polydispersity = 0.1;  ///< radii uniform in r (1 +- this)
+  double skin = -1.0;           ///< WorldConfig::skin (negative: automatic, r_min / 2)
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -28,6 +29,7 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   cfg.domain_max = {0.06, 0.06, 0.31};
   cfg.thread_count = s.threads;
   cfg.kernel_path = s.path;
+  cfg.skin = s.skin;
   auto created = World::create(cfg);
   if (!created) throw std::runtime_error(created.status().message);
   World w = std::move(created).value();
