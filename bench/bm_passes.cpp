@@ -29,6 +29,16 @@ dem::World& bed() {
 
 dem::World::Impl& impl() { return dem::detail::WorldTestAccess::impl(bed()); }
 
+dem::World& hatched_bed() {
+  static dem::World w = [] {
+    dem::bench::DenseBedSpec spec;
+    spec.settle_steps = 2000;
+    spec.hatched_plate = true;
+    return dem::bench::make_dense_bed(spec);
+  }();
+  return w;
+}
+
 dem::kernels::ParticleColumns columns(const dem::detail::ParticleStore& p) {
   return {p.pos_x.data(),   p.pos_y.data(),   p.pos_z.data(),   p.vel_x.data(),  p.vel_y.data(), p.vel_z.data(),
           p.omega_x.data(), p.omega_y.data(), p.omega_z.data(), p.radius.data(), p.mass.data()};
@@ -136,6 +146,27 @@ void BM_Drift(benchmark::State& state, Isa isa) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * p.size()));
 }
 
+// The analytic cross-hatched plate: geometry of every touching stud for each particle near the
+// plate, in the plate's frame (items = particles near the plate), and the law of those contacts.
+void BM_HatchedPlateGeometry(benchmark::State& state) {
+  auto& w = dem::detail::WorldTestAccess::impl(hatched_bed());
+  for (auto _ : state) w.plate_filter();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.plate_candidates.size()));
+  state.counters["near_plate"] = static_cast<double>(w.plate_candidates.size());
+  state.counters["plate_contacts"] = static_cast<double>(w.plate_rows.size());
+}
+
+void BM_HatchedPlateLaw(benchmark::State& state, Isa isa) {
+  if (!usable(state, isa)) return;
+  auto& w = dem::detail::WorldTestAccess::impl(hatched_bed());
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
+  dem::detail::LiveContacts rows = w.plate_rows;
+  const auto cols = columns(w.store);
+  for (auto _ : state)
+    t->surface_law({cols, rows.columns(), w.law_table.data(), w.walls_now.data(), w.dt, 0, rows.size()});
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
+}
+
 void BM_ContactSum(benchmark::State& state) {
   auto& w = impl();
   for (auto _ : state) w.sum_contact_forces();
@@ -161,6 +192,8 @@ DEM_PER_ISA(BM_PairFilter);
 DEM_PER_ISA(BM_WallContacts);
 DEM_PER_ISA(BM_Kick);
 DEM_PER_ISA(BM_Drift);
+DEM_PER_ISA(BM_HatchedPlateLaw);
+BENCHMARK(BM_HatchedPlateGeometry);
 BENCHMARK(BM_ContactSum);
 BENCHMARK(BM_NeighbourRebuild)->Unit(benchmark::kMicrosecond);
 

@@ -19,6 +19,7 @@ struct DenseBedSpec {
   std::uint64_t settle_steps = 0;  ///< steps run before the world is handed out
   std::uint64_t seed = 1;
   double polydispersity = 0.1;  ///< radii uniform in r (1 +- this)
+  bool hatched_plate = false;   ///< the analytic cross-hatched plate instead of a flat disk
   double skin = -1.0;           ///< WorldConfig::skin (negative: automatic, r_min / 2)
 };
 
@@ -36,7 +37,16 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   MaterialDef pellet;
   pellet.contact.normal_damping_ratio = 0.05;
   const MaterialId m = w.add_material(pellet).value();
-  w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, radius, s.plate_rpm * 2 * M_PI / 60.0, {}, m});
+  if (s.hatched_plate) {
+    HatchedPlateDef plate;
+    plate.center = {0, 0, -0.0015};  // stud tops at z = 0
+    plate.radius = radius;
+    plate.angular_velocity = s.plate_rpm * 2 * M_PI / 60.0;
+    plate.material = m;
+    if (!w.add_hatched_plate(plate)) throw std::runtime_error("add_hatched_plate failed");
+  } else {
+    w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, radius, s.plate_rpm * 2 * M_PI / 60.0, {}, m});
+  }
   w.add_cylinder_wall({{0, 0, 0}, {0, 0, 1}, radius, lid, 0.0, m});
   w.add_disk_wall({{0, 0, lid}, {0, 0, -1}, radius, 0.0, {}, m});
   // a lattice 1 % wider than the largest diameter, filled from the bottom up, stirred

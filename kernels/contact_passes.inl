@@ -199,12 +199,32 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt);
 }
 
+/// A particle against a surface whose overlap, normal (particle -> wall) and velocity at the
+/// contact point are known: kinematics, the law, the outputs.
+template <class P>
+inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& lw,
+                            ContactKinematics<typename P::V>& k, const typename P::V& lever, const typename P::V& uwx,
+                            const typename P::V& uwy, const typename P::V& uwz) {
+  using V = typename P::V;
+  const ParticleColumns& p = g.particles;
+  const V dt = P::broadcast(g.dt);
+  const V wx = lever * gather<P>(p.omega_x, ia), wy = lever * gather<P>(p.omega_y, ia),
+          wz = lever * gather<P>(p.omega_z, ia);
+  k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
+  k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
+  k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
+  k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
+  ContactHistory<V> h = load_history<P>(g.rows, r);
+  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
+  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt);
+}
+
 template <class P>
 inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
                            const typename P::I& lw) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
-  const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
+  const V half = P::broadcast(0.5);
   const WallLanes<P> w(g.walls, P::scale_index(wi, kWallStride));
   const V x = gather<P>(p.pos_x, ia), y = gather<P>(p.pos_y, ia), z = gather<P>(p.pos_z, ia);
   const V radius = gather<P>(p.radius, ia);
@@ -217,15 +237,20 @@ inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   const V cx = x + lever * k.nx - w.px, cy = y + lever * k.ny - w.py, cz = z + lever * k.nz - w.pz;
   const V ox = w.angular_velocity * w.ax, oy = w.angular_velocity * w.ay, oz = w.angular_velocity * w.az;
   const V uwx = w.vx + (oy * cz - oz * cy), uwy = w.vy + (oz * cx - ox * cz), uwz = w.vz + (ox * cy - oy * cx);
-  const V wx = lever * gather<P>(p.omega_x, ia), wy = lever * gather<P>(p.omega_y, ia),
-          wz = lever * gather<P>(p.omega_z, ia);
-  k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
-  k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
-  k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
-  k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
-  ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
-  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt);
+  surface_contact<P>(g, r, ia, lw, k, lever, uwx, uwy, uwz);
+}
+
+/// Rows whose geometry a geometry pass (the hatched plate's) already stored.
+template <class P>
+inline void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I&,
+                              const typename P::I& lw) {
+  using V = typename P::V;
+  const ContactColumns& c = g.rows;
+  ContactKinematics<V> k;
+  k.overlap = P::load(c.overlap + r);
+  k.nx = P::load(c.nx + r); k.ny = P::load(c.ny + r); k.nz = P::load(c.nz + r);
+  const V lever = gather<P>(g.particles.radius, ia) - P::broadcast(0.5) * k.overlap;
+  surface_contact<P>(g, r, ia, lw, k, lever, P::load(c.uw_x + r), P::load(c.uw_y + r), P::load(c.uw_z + r));
 }
 
 /// Runs Batch over rows [begin, end): full batches in place; a short tail through a padded copy
@@ -242,19 +267,22 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   const std::size_t n = g.end - r;
   // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
   alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
-  alignas(64) double cols[24][W];
-  double* const src[24] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
-                           c.work, c.overlap, c.nx, c.ny, c.nz, c.normal_force, c.fa_x, c.fa_y, c.fa_z,
-                           c.ta_x, c.ta_y, c.ta_z, c.tb_x, c.tb_y, c.tb_z, c.vr_x, c.vr_y, c.vr_z};
+  alignas(64) double cols[27][W];
+  double* const src[27] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
+                           c.work,        c.overlap,  c.nx,       c.ny,       c.nz,
+                           c.normal_force, c.fa_x,    c.fa_y,     c.fa_z,     c.ta_x,
+                           c.ta_y,        c.ta_z,     c.tb_x,     c.tb_y,     c.tb_z,
+                           c.vr_x,        c.vr_y,     c.vr_z,     c.uw_x,     c.uw_y,
+                           c.uw_z};
   for (std::size_t l = 0; l < W; ++l) {
     const std::size_t from = r + (l < n ? l : n - 1);
     a[l] = c.a[from]; b[l] = c.b[from]; law[l] = c.law[from];
-    for (std::size_t q = 0; q < 24; ++q) cols[q][l] = src[q][from];
+    for (std::size_t q = 0; q < 27; ++q) cols[q][l] = src[q] ? src[q][from] : 0.0;
   }
   LawArgs t = g;
   t.rows = {a, b, law, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6], cols[7], cols[8], cols[9],
             cols[10], cols[11], cols[12], cols[13], cols[14], cols[15], cols[16], cols[17], cols[18], cols[19],
-            cols[20], cols[21], cols[22], cols[23]};
+            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26]};
   batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
   for (std::size_t l = 0; l < n; ++l)
     for (std::size_t q = 0; q < 24; ++q) src[q][r + l] = cols[q][l];
@@ -264,6 +292,12 @@ template <class P>
 void pair_law(const LawArgs& g) {
   law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,
                     const typename P::I& lw) { pair_law_batch<P>(a, r, ia, ib, lw); });
+}
+
+template <class P>
+void surface_law(const LawArgs& g) {
+  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& b,
+                    const typename P::I& lw) { surface_law_batch<P>(a, r, ia, b, lw); });
 }
 
 template <class P>
@@ -369,5 +403,5 @@ std::size_t wall_candidates(const WallCandidateArgs& a) {
 template <class P>
 constexpr KernelTable make_table(const char* name) {
   return {name, &pair_filter<P>, &pair_law<P>, &wall_filter<P>, &wall_law<P>, &kick<P>, &drift<P>,
-          &wall_candidates<P>};
+          &wall_candidates<P>, &surface_law<P>};
 }

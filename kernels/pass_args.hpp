@@ -36,6 +36,7 @@ struct ContactColumns {
   double *max_normal_force, *impact_speed, *work;
   double *overlap, *nx, *ny, *nz, *normal_force;
   double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
+  double *uw_x, *uw_y, *uw_z;  ///< surface rows: wall velocity at the contact point (input)
 };
 
 /// An analytic wall at the current time, all doubles so that the wide passes gather its fields:
@@ -50,6 +51,8 @@ struct WallGeometry {
   double velocity[3];       ///< [m/s]
 };
 inline constexpr double kWallPlane = 0.0, kWallCylinder = 1.0, kWallDisk = 2.0;
+/// Multi-feature walls (kind >= this) have their own geometry pass and never enter wall_filter.
+inline constexpr double kWallHatchedPlate = 3.0;
 
 /// Filter over candidate slots [begin, end): a slot touching (overlap > 0) without a row begins
 /// a contact; a slot with a row no longer touching ends it. Lists preallocated to (end - begin).
@@ -116,6 +119,8 @@ struct KernelTable {
   /// x += dt v; returns max |x - x_ref|^2 over the range, +inf if a centre left the domain.
   double (*drift)(const DriftArgs&);
   std::size_t (*wall_candidates)(const WallCandidateArgs&);
+  /// Contact law of surface rows whose geometry (overlap, normal, surface velocity) is given.
+  void (*surface_law)(const LawArgs&);
 };
 
 /// Signed overlap of a sphere with a wall (> 0 touching) and the unit normal particle -> wall;

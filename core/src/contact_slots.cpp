@@ -26,8 +26,10 @@ void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t
                     &work,         &overlap,  &nx,       &ny,       &nz,
                     &normal_force, &fa_x,     &fa_y,     &fa_z,     &ta_x,
                     &ta_y,         &ta_z,     &tb_x,     &tb_y,     &tb_z,
-                    &vr_x,         &vr_y,     &vr_z})
+                    &vr_x,         &vr_y,     &vr_z,     &uw_x,     &uw_y,
+                    &uw_z,         &frozen_x, &frozen_y, &frozen_z})
     col->push_back(0.0);
+  tunnelled.push_back(0);
   impact_speed.push_back(std::nan(""));  // set by the first law evaluation
 }
 
@@ -58,7 +60,10 @@ kernels::ContactColumns LiveContacts::columns() {
           tb_z.data(),
           vr_x.data(),
           vr_y.data(),
-          vr_z.data()};
+          vr_z.data(),
+          uw_x.data(),
+          uw_y.data(),
+          uw_z.data()};
 }
 
 }  // namespace dem::detail

@@ -39,6 +39,10 @@ struct LiveContacts {
   AlignedVector<double> ta_x, ta_y, ta_z;                   ///< torque on a [N m]
   AlignedVector<double> tb_x, tb_y, tb_z;                   ///< torque on b (pairs) [N m]
   AlignedVector<double> vr_x, vr_y, vr_z;                   ///< v_a - v_b at the contact point [m/s]
+  // multi-feature walls (the hatched plate): geometry found by the plate filter
+  AlignedVector<double> uw_x, uw_y, uw_z;              ///< wall surface velocity at the contact point [m/s]
+  AlignedVector<double> frozen_x, frozen_y, frozen_z;  ///< side frozen at first touch (plate frame)
+  AlignedVector<std::uint8_t> tunnelled;               ///< the centre went past the feature's mid-plane
 
   [[nodiscard]] std::size_t size() const { return key.size(); }
   /// Appends a fresh contact for slot s of c, starting at `step`.
@@ -67,11 +71,13 @@ struct LiveContacts {
     f(slot);
     f(contact_id);
     f(start_step);
+    f(tunnelled);
     for (auto* c : {&overlap_max,  &spring_x,     &spring_y, &spring_z, &max_normal_force,
                     &impact_speed, &work,         &overlap,  &nx,       &ny,
                     &nz,           &normal_force, &fa_x,     &fa_y,     &fa_z,
                     &ta_x,         &ta_y,         &ta_z,     &tb_x,     &tb_y,
-                    &tb_z,         &vr_x,         &vr_y,     &vr_z})
+                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &uw_x,
+                    &uw_y,         &uw_z,         &frozen_x, &frozen_y, &frozen_z})
       f(*c);
   }
 };

@@ -155,6 +155,7 @@ Result<WallId> World::add_plane_wall(const PlaneWallDef& d) noexcept {
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
     w.walls.push_back(r);
+    w.plate_of_wall.push_back(-1);
     w.rebuild_needed = true;
     w.forces_valid = false;
     return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
@@ -183,6 +184,7 @@ Result<WallId> World::add_cylinder_wall(const CylinderWallDef& d) noexcept {
                   {0.0, 0.0, 0.0}},
                  d.material};
     w.walls.push_back(r);
+    w.plate_of_wall.push_back(-1);
     w.rebuild_needed = true;
     w.forces_valid = false;
     return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
@@ -210,6 +212,46 @@ Result<WallId> World::add_disk_wall(const DiskWallDef& d) noexcept {
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
     w.walls.push_back(r);
+    w.plate_of_wall.push_back(-1);
+    w.rebuild_needed = true;
+    w.forces_valid = false;
+    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+  });
+}
+
+Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
+  return guarded([&]() -> Result<WallId> {
+    Impl& w = *impl_;
+    Status s = check_wall_count(w);
+    if (s.ok()) s = detail::check_finite_vec("hatched_plate.center", d.center, 1e6);
+    if (s.ok()) s = detail::check_direction("hatched_plate.normal", d.normal);
+    if (s.ok()) s = check_range("hatched_plate.radius", d.radius, 0.0, Bound::open, 1e3, Bound::closed);
+    if (s.ok()) s = check_range("hatched_plate.stud_size", d.stud_size, 0.0, Bound::open, d.radius, Bound::closed);
+    if (s.ok())
+      s = check_range("hatched_plate.groove_width", d.groove_width, 0.0, Bound::open, d.radius, Bound::closed);
+    if (s.ok())
+      s = check_range("hatched_plate.groove_depth", d.groove_depth, 0.0, Bound::open, d.radius, Bound::closed);
+    if (s.ok()) s = check_range("hatched_plate.orientation", d.orientation, -1e3, Bound::closed, 1e3, Bound::closed);
+    if (s.ok())
+      s = check_range("hatched_plate.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
+    if (s.ok()) s = check_material(w, "hatched_plate.material", d.material);
+    if (s.ok() && d.radius / (d.stud_size + d.groove_width) > 2000.0)
+      s = Status::error(StatusCode::invalid_parameter,
+                        "parameter 'hatched_plate.stud_size' + 'groove_width' is too small for the radius (at most "
+                        "2000 studs across the radius)");
+    if (!s.ok()) return s;
+    const detail::HatchedPlate plate = detail::HatchedPlate::from(d);
+    WallRecord r{{kernels::kWallHatchedPlate,
+                  {d.center.x, d.center.y, d.center.z},
+                  {plate.n[0], plate.n[1], plate.n[2]},
+                  d.radius,
+                  d.groove_depth,
+                  d.angular_velocity,
+                  {0.0, 0.0, 0.0}},
+                 d.material};
+    w.walls.push_back(r);
+    w.plate_of_wall.push_back(static_cast<std::int32_t>(w.plates.size()));
+    w.plates.push_back(plate);
     w.rebuild_needed = true;
     w.forces_valid = false;
     return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
@@ -347,6 +389,7 @@ double World::steps_per_quarter_period() const noexcept {
 
 std::vector<std::string> World::warnings() const { return impl_->warnings; }
 PhaseTimes World::phase_times() const noexcept { return impl_->phase; }
+OverlapStatistics World::overlap_statistics() const noexcept { return impl_->overlaps; }
 std::string World::kernel_path_name() const { return impl_->kernels->name; }
 
 std::uint64_t World::state_hash() const noexcept {

@@ -76,7 +76,7 @@ void World::Impl::end_rows(detail::LiveContacts& rows, detail::CandidateSlots& s
   gone.clear();
   for (std::size_t r = 0; r < rows.size(); ++r)
     if (flagged[r]) {
-      events.push_back({ContactEvent::Type::end, view_of(rows, r, wall), step});
+      record_end(rows, r, wall);
       if (rows.slot[r] < slots.size() && slots.row[rows.slot[r]] == static_cast<std::int32_t>(r))
         slots.row[rows.slot[r]] = -1;
       gone.push_back(static_cast<std::uint32_t>(r));
@@ -168,7 +168,8 @@ void World::Impl::rebuild() {
   wall_slot_start.assign(walls_now.size() + 1, 0);
   std::size_t nws = 0;
   for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
-    nws += kernels->wall_candidates({columns, &walls_now[wi], extra, 0, n, wa.data() + nws});
+    if (walls_now[wi].kind < kernels::kWallHatchedPlate)  // plates have their own candidates
+      nws += kernels->wall_candidates({columns, &walls_now[wi], extra, 0, n, wa.data() + nws});
     wall_slot_start[wi + 1] = static_cast<std::uint32_t>(nws);
   }
   wa.resize(nws);
@@ -244,6 +245,8 @@ void World::Impl::rebuild() {
   end_rows(wall_rows, wall_slots, true);
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
+  rebuild_plate_candidates(extra);
+
   p.ref_x = p.pos_x;
   p.ref_y = p.pos_y;
   p.ref_z = p.pos_z;
@@ -264,8 +267,10 @@ void World::Impl::finish_events() {
   };
   begun(pair_rows, pair_rows_before, false);
   begun(wall_rows, wall_rows_before, true);
+  begun(plate_rows, plate_rows_before, true);
   pair_rows_before = pair_rows.size();
   wall_rows_before = wall_rows.size();
+  plate_rows_before = plate_rows.size();
   std::sort(events.begin(), events.end(), [](const ContactEvent& l, const ContactEvent& r) {
     if (l.contact.kind != r.contact.kind) return l.contact.kind < r.contact.kind;
     if (l.contact.a != r.contact.a) return l.contact.a < r.contact.a;
@@ -278,12 +283,12 @@ void World::Impl::finish_events() {
 std::vector<ContactView> World::contacts() const {
   const Impl& w = *impl_;
   std::vector<ContactView> out;
-  for (int pass = 0; pass < 2; ++pass) {
-    const detail::LiveContacts& c = pass == 0 ? w.pair_rows : w.wall_rows;
+  for (int pass = 0; pass < 3; ++pass) {
+    const detail::LiveContacts& c = pass == 0 ? w.pair_rows : pass == 1 ? w.wall_rows : w.plate_rows;
     std::vector<std::size_t> order(c.size());
     for (std::size_t r = 0; r < c.size(); ++r) order[r] = r;
     std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return c.key[l] < c.key[r]; });
-    for (std::size_t r : order) out.push_back(w.view_of(c, r, pass == 1));
+    for (std::size_t r : order) out.push_back(w.view_of(c, r, pass > 0));
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "contact_slots.hpp"
+#include "hatched_plate.hpp"
 #include "dem/world.hpp"
 #include "kernel_table.hpp"
 #include "neighbour_search.hpp"
@@ -55,6 +56,28 @@ struct World::Impl {
   std::vector<std::uint32_t> touch_start, touch_entry;
   std::vector<std::uint8_t> scratch_flags;
   std::vector<std::uint32_t> scratch_rows;
+  // ---- hatched plates (world_plates.cpp): one candidate per particle near a plate ----
+  std::vector<detail::HatchedPlate> plates;
+  std::vector<std::int32_t> plate_of_wall;  ///< wall index -> plate index, -1 for analytic walls
+  struct PlateCandidate {
+    std::uint32_t particle, wall;
+  };
+  std::vector<PlateCandidate> plate_candidates;  ///< particle-major, ascending
+  detail::LiveContacts plate_rows;               ///< slot = candidate index
+  struct PlateBegin {
+    std::uint32_t candidate;
+    detail::PlateTouch touch;
+  };
+  struct PlateBlock {
+    std::vector<PlateBegin> began;
+    std::vector<std::uint32_t> ended;  ///< rows
+    std::uint64_t tunnelled = 0;
+  };
+  std::vector<PlateBlock> plate_blocks;
+  std::vector<std::uint32_t> plate_row_start, plate_row_list;  ///< rows per candidate, this step
+  std::size_t plate_rows_before = 0;
+  OverlapStatistics overlaps;
+
   const kernels::KernelTable* kernels = nullptr;
   kernels::Isa isa = kernels::Isa::reference;
 
@@ -110,6 +133,13 @@ struct World::Impl {
   void end_rows(detail::LiveContacts& rows, detail::CandidateSlots& slots, bool wall);
   void finish_events();  ///< ids for new contacts, sorted event list
   ContactView view_of(const detail::LiveContacts& c, std::size_t r, bool wall) const;
+
+  // ---- world_plates.cpp ----
+  void rebuild_plate_candidates(double margin);  ///< and re-link plate rows (after a re-sort)
+  void plate_filter();                           ///< geometry of touching studs, begins and ends
+  void update_plate_rows();
+  /// Records an ended contact: its event and its overlap class.
+  void record_end(const detail::LiveContacts& rows, std::size_t r, bool wall);
 
   // ---- tables and checks ----
   Status rebuild_law_table();

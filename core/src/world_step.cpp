@@ -192,9 +192,11 @@ void World::Impl::evaluate_forces() {
   filter(pair_slots, pair_blocks, kernels->pair_filter);
   const auto t1 = Clock::now();
   filter(wall_slots, wall_blocks, kernels->wall_filter);
+  plate_filter();
   const auto t2 = Clock::now();
   // 2. rows: ended contacts leave, new ones join (serial, in block order)
   update_rows();
+  update_plate_rows();
   const auto t3 = Clock::now();
   // 3. the contact law over the dense live rows
   auto law = [&](detail::LiveContacts& rows, auto pass) {
@@ -206,6 +208,7 @@ void World::Impl::evaluate_forces() {
   law(pair_rows, kernels->pair_law);
   const auto t4 = Clock::now();
   law(wall_rows, kernels->wall_law);
+  law(plate_rows, kernels->surface_law);
   const auto t5 = Clock::now();
   using std::chrono::duration;
   phase.pair_contacts += duration<double>(t1 - t0).count() + duration<double>(t4 - t3).count();
@@ -220,10 +223,11 @@ void World::Impl::evaluate_forces() {
 void World::Impl::sum_contact_forces() {
   detail::ParticleStore& q = store;
   const std::size_t n = q.size();
-  const std::size_t np = pair_rows.size(), nw = wall_rows.size();
+  const std::size_t np = pair_rows.size(), nw = wall_rows.size(), npl = plate_rows.size();
   const std::uint32_t* pa = pair_rows.a.data();
   const std::uint32_t* pb = pair_rows.b.data();
   const std::uint32_t* wa = wall_rows.a.data();
+  const std::uint32_t* pla = plate_rows.a.data();
   // 1. this step's contact adjacency (counting sort by particle): end[i] starts as the count
   touch_start.assign(n + 1, 0);
   std::uint32_t* end = touch_start.data() + 1;  // end[i] = one past particle i's last entry
@@ -236,6 +240,7 @@ void World::Impl::sum_contact_forces() {
     count(pb[r]);
   }
   for (std::size_t r = 0; r < nw; ++r) count(wa[r]);
+  for (std::size_t r = 0; r < npl; ++r) count(pla[r]);
   std::uint32_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {  // end[i] becomes the fill cursor = segment begin
     const std::uint32_t c = end[i];
@@ -249,13 +254,16 @@ void World::Impl::sum_contact_forces() {
     entry[end[pb[r]]++] = static_cast<std::uint32_t>((r << 2) | 1u);
   }
   for (std::size_t r = 0; r < nw; ++r) entry[end[wa[r]]++] = static_cast<std::uint32_t>((r << 2) | 2u);
+  for (std::size_t r = 0; r < npl; ++r) entry[end[pla[r]]++] = static_cast<std::uint32_t>((r << 2) | 3u);
   const std::uint32_t* begin = touch_start.data();  // segment i = [begin[i], end[i]) = [start[i], start[i+1])
   // 2. a fixed order per particle, given by stable ids: pair partners by id, then walls by key
   const std::uint64_t* pkey = pair_rows.key.data();
   const std::uint64_t* wkey = wall_rows.key.data();
-  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
+  const std::uint64_t* plkey = plate_rows.key.data();
+  auto order_key = [&](std::uint32_t e) -> std::uint64_t {  // walls and plates: by (wall, feature)
     const std::uint32_t r = e >> 2, tag = e & 3u;
     if (tag == 2u) return (std::uint64_t{1} << 63) | (wkey[r] & 0xffffffffu);
+    if (tag == 3u) return (std::uint64_t{1} << 63) | (plkey[r] & 0xffffffffu);
     return tag == 0u ? (pkey[r] & 0xffffffffu) : (pkey[r] >> 32);
   };
   for (std::uint32_t i : multi_contact) {  // segments are short (a few contacts): insertion sort
@@ -268,7 +276,8 @@ void World::Impl::sum_contact_forces() {
     }
   }
   // 3. the sums in that order, streamed over all particles (0 without contacts; the kick adds m g)
-  const kernels::ContactColumns pc = pair_rows.columns(), wc = wall_rows.columns();
+  const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
+                                             plate_rows.columns()};
   double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
   double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
   for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t first, std::size_t last) {
@@ -276,7 +285,7 @@ void World::Impl::sum_contact_forces() {
       double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
       for (std::uint32_t e = begin[i]; e < end[i]; ++e) {
         const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
-        const kernels::ContactColumns& c = tag == 2u ? wc : pc;
+        const kernels::ContactColumns& c = by_tag[tag];
         if (tag == 1u) {
           fx = fx - c.fa_x[r];
           fy = fy - c.fa_y[r];

@@ -10,13 +10,14 @@
 namespace dem::test {
 namespace {
 
-std::uint64_t run(int threads, KernelPath path) {
+std::uint64_t run(int threads, KernelPath path, bool hatched = false) {
   // lets 3 and 8 threads really run on a 2-core machine
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 8);
   bench::DenseBedSpec spec;
   spec.particles = 5000;
   spec.threads = threads;
   spec.path = path;
+  spec.hatched_plate = hatched;
   World w = bench::make_dense_bed(spec);
   const StepStatus s = w.advance_steps(600);
   EXPECT_TRUE(s.ok()) << s.status.message;
@@ -33,6 +34,11 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
     std::printf("[determinism] path %d: hash %016llx for 1, 2, 3 and 8 threads\n", static_cast<int>(path),
                 static_cast<unsigned long long>(one));
   }
+}
+
+TEST(Determinism, ThreadCountDoesNotChangeABitOnAHatchedPlate) {
+  const std::uint64_t one = run(1, KernelPath::automatic, true);
+  for (int threads : {2, 3, 8}) EXPECT_EQ(run(threads, KernelPath::automatic, true), one) << threads << " threads";
 }
 
 }  // namespace

@@ -18,10 +18,11 @@ struct Outcome {
   std::string path;
 };
 
-Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps) {
+Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps, bool hatched = false) {
   bench::DenseBedSpec spec;
   spec.particles = particles;
   spec.path = path;
+  spec.hatched_plate = hatched;
   World w = bench::make_dense_bed(spec);
   const StepStatus s = w.advance_steps(steps);
   EXPECT_TRUE(s.ok()) << s.status.message;
@@ -51,6 +52,16 @@ TEST_P(Oracle, WidePathGivesTheReferenceBits) {
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference";
   std::printf("[oracle] %s: hash %016llx, %zu contacts\n", wide.path.c_str(),
               static_cast<unsigned long long>(wide.hash), wide.contacts);
+}
+
+TEST_P(Oracle, WidePathGivesTheReferenceBitsOnAHatchedPlate) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  const Outcome ref = run(KernelPath::reference, oracle_particles() / 2, oracle_steps(), true);
+  const Outcome wide = run(path, oracle_particles() / 2, oracle_steps(), true);
+  EXPECT_EQ(wide.contacts, ref.contacts);
+  EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference on the hatched plate";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, Oracle,

@@ -60,6 +60,18 @@ struct LostParticle {
   Vec3 velocity{};  ///< [m/s]
 };
 
+/// Contacts that ended, by class, and how deep they went: the fraction whose maximum overlap
+/// exceeded a quarter and a half of the particle radius, and the stud height (plates only).
+struct OverlapClass {
+  std::uint64_t contacts = 0;
+  std::uint64_t above_quarter_radius = 0, above_half_radius = 0, above_stud_height = 0;
+  double max_overlap_over_radius = 0;
+};
+struct OverlapStatistics {
+  OverlapClass particle, wall, plate_stud, plate_floor;
+  std::uint64_t tunnelled_contacts = 0;  ///< centre past a stud's mid-plane or below a plate's floor
+};
+
 /// Wall-clock time spent per phase since the world was created [s].
 struct PhaseTimes {
   double neighbour_upkeep = 0, pair_contacts = 0, wall_contacts = 0, integration = 0;

@@ -36,4 +36,22 @@ struct DiskWallDef {
   MaterialId material{};
 };
 
+/// The cross-hatched friction plate of a spheronizer, analytic: a disk (radius, centre = the
+/// groove floor's centre, normal pointing into the domain) whose top is a square grid of
+/// grooves leaving square studs, turning about its normal. Defaults (the seed's Figure 1 gives no
+/// dimensions): 3 mm studs, 2 mm grooves, 1.5 mm deep (pitch 5 mm), grid along x and y with a
+/// stud on the axis, only whole studs inside the radius (as the LIGGGHTS peer deck's mesh); the
+/// groove floor extends to the radius. Stud tops lie at centre + groove_depth * normal.
+struct HatchedPlateDef {
+  Vec3 center{0, 0, 0};          ///< [m]
+  Vec3 normal{0, 0, 1};          ///< [-], non-zero
+  double radius = 0.15;          ///< [m], > 0
+  double stud_size = 0.003;      ///< square stud side [m], > 0
+  double groove_width = 0.002;   ///< [m], > 0
+  double groove_depth = 0.0015;  ///< stud height above the groove floor [m], > 0
+  double orientation = 0.0;      ///< grid angle about the normal at t = 0 [rad]
+  double angular_velocity = 0;   ///< about `normal` [rad/s]
+  MaterialId material{};
+};
+
 }  // namespace dem

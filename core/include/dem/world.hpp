@@ -59,6 +59,7 @@ class World {
   Result<WallId> add_plane_wall(const PlaneWallDef& def) noexcept;
   Result<WallId> add_cylinder_wall(const CylinderWallDef& def) noexcept;
   Result<WallId> add_disk_wall(const DiskWallDef& def) noexcept;
+  Result<WallId> add_hatched_plate(const HatchedPlateDef& def) noexcept;
 
   Result<ParticleId> add_sphere(const SphereDef& def) noexcept;
   /// Adds spheres at rest; returns the id of the first (ids are consecutive).
@@ -90,6 +91,7 @@ class World {
   [[nodiscard]] double steps_per_quarter_period() const noexcept;
   [[nodiscard]] std::vector<std::string> warnings() const;
   [[nodiscard]] PhaseTimes phase_times() const noexcept;
+  [[nodiscard]] OverlapStatistics overlap_statistics() const noexcept;
   /// Hash of positions, velocities and angular velocities in stable-id order (bit patterns).
   [[nodiscard]] std::uint64_t state_hash() const noexcept;
   [[nodiscard]] std::string kernel_path_name() const;

@@ -1,0 +1,63 @@
+// The analytic cross-hatched friction plate: a disk whose top is a square grid of grooves leaving
+// square studs. Contacts are found in the plate's own frame (the particle is rotated by -theta,
+// the plate never moves); every touching stud, and the groove floor, is its own contact.
+//   plate frame: origin at the floor centre, axes e1, e2 (grid directions at theta = 0), n up;
+//   floor = the plane w = 0 inside the radius; stud (i, j) = [ip - a/2, ip + a/2] x
+//   [jp - a/2, jp + a/2] x [0, h], pitch p = a + groove; a stud exists if its four corners lie
+//   within the radius ("only whole studs"). Feature 0 is the floor, stud (i, j) is
+//   1 + (i + N)(2N + 1) + (j + N).
+// A contact freezes its side at first touch (the outward normal m0 in the plate frame): if the
+// centre later lies inside a stud, the stud acts as the plane through its support point along
+// m0, so the normal never flips to a far face; a centre past the stud's mid-plane along m0, or
+// below the floor, marks the contact tunnelled.
+#pragma once
+#include <cstdint>
+
+#include "dem/walls.hpp"
+
+namespace dem::detail {
+
+struct HatchedPlate {
+  double center[3], e1[3], e2[3], n[3];
+  double radius, stud, groove, depth, pitch;
+  double orientation, angular_velocity;  ///< grid angle at t = 0 [rad]; about n [rad/s]
+  int lattice;                           ///< N: studs have |i|, |j| <= N
+
+  static HatchedPlate from(const HatchedPlateDef& d);
+  [[nodiscard]] bool stud_exists(int i, int j) const;
+  [[nodiscard]] std::uint32_t feature_of(int i, int j) const {
+    return 1u + static_cast<std::uint32_t>((i + lattice) * (2 * lattice + 1) + (j + lattice));
+  }
+  [[nodiscard]] std::uint32_t stud_count() const;
+};
+
+/// The plate's rotation at one time: theta = orientation + omega t.
+struct PlateFrame {
+  double cos_theta, sin_theta;
+};
+PlateFrame plate_frame(const HatchedPlate& p, double time);
+
+struct PlateTouch {
+  std::uint32_t feature;
+  double overlap;      ///< > 0 [m]
+  double normal[3];    ///< particle -> plate, lab frame
+  double velocity[3];  ///< plate surface velocity at the contact point, lab frame [m/s]
+  double frozen[3];    ///< outward normal of the side, plate frame (kept from first touch)
+  bool tunnelled;
+};
+
+/// How the touch finder learns an existing contact's frozen side: returns false if the feature
+/// has no live contact with this particle.
+struct FrozenSide {
+  virtual bool of(std::uint32_t feature, double out[3]) const = 0;
+  virtual ~FrozenSide() = default;
+};
+
+/// All features touching the sphere (centre x, radius r) at this frame; at most `capacity`.
+int plate_touches(const HatchedPlate& p, const PlateFrame& f, const double x[3], double r, const FrozenSide& frozen,
+                  PlateTouch* out, int capacity);
+
+/// True if the sphere lies within `margin` of the plate's stud layer (candidate search).
+bool near_plate(const HatchedPlate& p, const double x[3], double r, double margin);
+
+}  // namespace dem::detail

@@ -1,0 +1,216 @@
+// Hatched plates in the world: candidates (particles near a plate), the per-step geometry pass
+// that finds every touching stud in the plate's frame, and the rows of those contacts.
+#include <algorithm>
+#include <cmath>
+
+#include "world_impl.hpp"
+
+namespace dem {
+
+namespace {
+constexpr std::size_t kPlateBlock = 512;
+constexpr int kMaxTouches = 16;  // a sphere over a crossing touches 4 studs and the floor
+
+struct RowsFrozenSide final : detail::FrozenSide {
+  const detail::LiveContacts* rows;
+  const std::uint32_t* list;
+  std::uint32_t begin, end;
+  bool of(std::uint32_t feature, double out[3]) const override {
+    for (std::uint32_t k = begin; k < end; ++k) {
+      const std::uint32_t r = list[k];
+      if ((rows->key[r] & 0xffffffu) == feature) {
+        out[0] = rows->frozen_x[r];
+        out[1] = rows->frozen_y[r];
+        out[2] = rows->frozen_z[r];
+        return true;
+      }
+    }
+    return false;
+  }
+};
+}  // namespace
+
+void World::Impl::rebuild_plate_candidates(double margin) {
+  const detail::ParticleStore& p = store;
+  plate_candidates.clear();
+  if (plates.empty()) return;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
+    for (std::size_t w = 0; w < walls.size(); ++w)
+      if (plate_of_wall[w] >= 0 &&
+          detail::near_plate(plates[static_cast<std::size_t>(plate_of_wall[w])], x, p.radius[i], margin))
+        plate_candidates.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
+  }
+  // re-link live rows: new particle index and candidate; a row without a candidate has separated
+  scratch_flags.assign(plate_rows.size(), 0);
+  bool any = false;
+  for (std::size_t r = 0; r < plate_rows.size(); ++r) {
+    const std::uint64_t k = plate_rows.key[r];
+    const std::int64_t ia = index_of_id[k >> 32];
+    const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+    const auto it = std::lower_bound(plate_candidates.begin(), plate_candidates.end(), PlateCandidate{0, 0},
+                                     [&](const PlateCandidate& c, const PlateCandidate&) {
+                                       return c.particle < static_cast<std::uint64_t>(ia) ||
+                                              (c.particle == static_cast<std::uint64_t>(ia) && c.wall < wall);
+                                     });
+    const bool found =
+        ia >= 0 && it != plate_candidates.end() && it->particle == static_cast<std::uint32_t>(ia) && it->wall == wall;
+    if (found) {
+      plate_rows.a[r] = static_cast<std::uint32_t>(ia);
+      plate_rows.slot[r] = static_cast<std::uint32_t>(it - plate_candidates.begin());
+    } else {
+      scratch_flags[r] = 1;
+      any = true;
+    }
+  }
+  if (any) {
+    scratch_rows.clear();
+    for (std::size_t r = 0; r < plate_rows.size(); ++r)
+      if (scratch_flags[r]) {
+        record_end(plate_rows, r, true);
+        scratch_rows.push_back(static_cast<std::uint32_t>(r));
+      }
+    plate_rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
+  }
+}
+
+void World::Impl::plate_filter() {
+  const std::size_t nc = plate_candidates.size();
+  // this step's rows per candidate (counting sort)
+  plate_row_start.assign(nc + 1, 0);
+  for (std::size_t r = 0; r < plate_rows.size(); ++r) ++plate_row_start[plate_rows.slot[r] + 1];
+  for (std::size_t c = 0; c < nc; ++c) plate_row_start[c + 1] += plate_row_start[c];
+  plate_row_list.resize(plate_rows.size());
+  {
+    std::vector<std::uint32_t> fill(plate_row_start.begin(), plate_row_start.end() - 1);
+    for (std::size_t r = 0; r < plate_rows.size(); ++r)
+      plate_row_list[fill[plate_rows.slot[r]]++] = static_cast<std::uint32_t>(r);
+  }
+  const std::size_t nblocks = (nc + kPlateBlock - 1) / kPlateBlock;
+  if (plate_blocks.size() < nblocks) plate_blocks.resize(nblocks);
+  for (auto& b : plate_blocks) {
+    b.began.clear();
+    b.ended.clear();
+    b.tunnelled = 0;
+  }
+  const double t = static_cast<double>(step) * dt;
+  std::vector<detail::PlateFrame> frames(plates.size());
+  for (std::size_t k = 0; k < plates.size(); ++k) frames[k] = detail::plate_frame(plates[k], t);
+  detail::LiveContacts& rows = plate_rows;
+  const detail::ParticleStore& p = store;
+  for_blocks(nc, kPlateBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    PlateBlock& out = plate_blocks[blk];
+    detail::PlateTouch touches[kMaxTouches];
+    bool matched[kMaxTouches];  // rows of a candidate are the features it touched last step
+    for (std::size_t c = begin; c < end; ++c) {
+      const PlateCandidate& cand = plate_candidates[c];
+      const auto plate = static_cast<std::size_t>(plate_of_wall[cand.wall]);
+      const std::uint32_t i = cand.particle;
+      RowsFrozenSide frozen;
+      frozen.rows = &rows;
+      frozen.list = plate_row_list.data();
+      frozen.begin = plate_row_start[c];
+      frozen.end = plate_row_start[c + 1];
+      const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
+      const int n = detail::plate_touches(plates[plate], frames[plate], x, p.radius[i], frozen, touches, kMaxTouches);
+      const std::uint32_t live = frozen.end - frozen.begin;
+      for (std::uint32_t k = 0; k < live && k < kMaxTouches; ++k) matched[k] = false;
+      for (int q = 0; q < n; ++q) {
+        const detail::PlateTouch& tch = touches[q];
+        bool found = false;
+        for (std::uint32_t k = 0; k < live && !found; ++k) {
+          const std::uint32_t r = plate_row_list[frozen.begin + k];
+          if ((rows.key[r] & 0xffffffu) != tch.feature) continue;
+          found = true;
+          if (k < kMaxTouches) matched[k] = true;
+          rows.overlap[r] = tch.overlap;
+          rows.nx[r] = tch.normal[0];
+          rows.ny[r] = tch.normal[1];
+          rows.nz[r] = tch.normal[2];
+          rows.uw_x[r] = tch.velocity[0];
+          rows.uw_y[r] = tch.velocity[1];
+          rows.uw_z[r] = tch.velocity[2];
+          if (tch.tunnelled && !rows.tunnelled[r]) {
+            rows.tunnelled[r] = 1;
+            ++out.tunnelled;
+          }
+        }
+        if (!found) out.began.push_back({static_cast<std::uint32_t>(c), tch});
+      }
+      for (std::uint32_t k = 0; k < live; ++k)
+        if (k >= kMaxTouches || !matched[k]) out.ended.push_back(plate_row_list[frozen.begin + k]);
+    }
+  });
+}
+
+void World::Impl::update_plate_rows() {
+  detail::LiveContacts& rows = plate_rows;
+  scratch_rows.clear();
+  for (const PlateBlock& b : plate_blocks) {
+    scratch_rows.insert(scratch_rows.end(), b.ended.begin(), b.ended.end());
+    overlaps.tunnelled_contacts += b.tunnelled;
+  }
+  std::sort(scratch_rows.begin(), scratch_rows.end());
+  for (std::uint32_t r : scratch_rows) record_end(rows, r, true);
+  rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
+  plate_rows_before = rows.size();
+  const auto nmat = static_cast<std::uint32_t>(materials.size());
+  for (const PlateBlock& b : plate_blocks)  // block order: the row order is fixed by data
+    for (const PlateBegin& pb : b.began) {
+      const PlateCandidate& cand = plate_candidates[pb.candidate];
+      const std::uint32_t i = cand.particle;
+      const std::uint64_t key =
+          (std::uint64_t{store.id[i]} << 32) | (std::uint64_t{cand.wall} << 24) | pb.touch.feature;
+      detail::CandidateSlots one;  // a slot of one, to reuse LiveContacts::begin
+      one.resize(1);
+      one.a[0] = i;
+      one.b[0] = cand.wall;
+      one.law[0] = store.material[i] * nmat + walls[cand.wall].material.value;
+      one.key[0] = key;
+      rows.begin(one, 0, step);
+      const std::size_t r = rows.size() - 1;
+      rows.slot[r] = pb.candidate;
+      const detail::PlateTouch& t = pb.touch;
+      rows.overlap[r] = t.overlap;
+      rows.nx[r] = t.normal[0];
+      rows.ny[r] = t.normal[1];
+      rows.nz[r] = t.normal[2];
+      rows.uw_x[r] = t.velocity[0];
+      rows.uw_y[r] = t.velocity[1];
+      rows.uw_z[r] = t.velocity[2];
+      rows.frozen_x[r] = t.frozen[0];
+      rows.frozen_y[r] = t.frozen[1];
+      rows.frozen_z[r] = t.frozen[2];
+      if (t.tunnelled) {
+        rows.tunnelled[r] = 1;
+        ++overlaps.tunnelled_contacts;
+      }
+    }
+  // a fixed row order for any thread count: rows are appended in block order above, and the
+  // blocks' began lists are in candidate order within each block
+}
+
+void World::Impl::record_end(const detail::LiveContacts& rows, std::size_t r, bool wall) {
+  events.push_back({ContactEvent::Type::end, view_of(rows, r, wall), step});
+  const std::uint64_t k = rows.key[r];
+  OverlapClass* cls = &overlaps.particle;
+  double stud_height = INFINITY;
+  if (wall) {
+    const auto w = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+    const bool plate = w < plate_of_wall.size() && plate_of_wall[w] >= 0;
+    cls = !plate ? &overlaps.wall : ((k & 0xffffffu) == 0 ? &overlaps.plate_floor : &overlaps.plate_stud);
+    if (plate) stud_height = plates[static_cast<std::size_t>(plate_of_wall[w])].depth;
+  }
+  const std::int64_t i = index_of_id[k >> 32];
+  const double radius = i >= 0 ? store.radius[static_cast<std::size_t>(i)] : 0.0;
+  const double depth = rows.overlap_max[r];
+  ++cls->contacts;
+  if (radius > 0.0) {
+    cls->above_quarter_radius += depth > 0.25 * radius ? 1 : 0;
+    cls->above_half_radius += depth > 0.5 * radius ? 1 : 0;
+    cls->max_overlap_over_radius = std::max(cls->max_overlap_over_radius, depth / radius);
+  }
+  cls->above_stud_height += depth > stud_height ? 1 : 0;
+}
+
+}  // namespace dem

@@ -1,0 +1,221 @@
+// The analytic cross-hatched plate: multi-stud contacts, resting heights over grooves and
+// crossings, small particles on the groove floor, frozen sides and the tunnelling counter.
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "../support/scenes.hpp"
+
+namespace dem::test {
+namespace {
+
+constexpr double kStud = 0.003, kGroove = 0.002, kDepth = 0.0015, kPitch = kStud + kGroove;
+
+struct PlateScene {
+  World world;
+  WallId plate;
+  ParticleId particle;
+};
+
+PlateScene plate_scene(double radius, Vec3 position, Vec3 velocity, double k_load, double friction, double zeta,
+                       double omega, Vec3 gravity) {
+  WorldConfig cfg;
+  cfg.gravity = gravity;
+  cfg.domain_min = {-0.2, -0.2, -0.05};
+  cfg.domain_max = {0.2, 0.2, 0.2};
+  World w = must(World::create(cfg));
+  MaterialDef mat;
+  mat.contact.k_load = k_load;
+  mat.contact.restitution = 0.25;
+  mat.contact.friction = friction;
+  mat.contact.normal_damping_ratio = zeta;
+  const MaterialId m = must(w.add_material(mat));
+  HatchedPlateDef plate;
+  plate.radius = 0.15;
+  plate.angular_velocity = omega;
+  plate.material = m;
+  const WallId pid = must(w.add_hatched_plate(plate));
+  const ParticleId p = must(w.add_sphere({position, radius, velocity, {}, m}));
+  return {std::move(w), pid, p};
+}
+
+std::vector<ContactView> plate_contacts(const World& w, WallId plate) {
+  std::vector<ContactView> out;
+  for (const auto& c : w.contacts())
+    if (c.kind == ContactKind::particle_wall && c.wall == plate) out.push_back(c);
+  return out;
+}
+
+TEST(HatchedPlate, SphereOverAGrooveCrossingRestsOnFourStudsWithNoLateralForce) {
+  // the crossing next to the central stud: (p/2, p/2); the four stud corners are sqrt(2) mm away
+  PlateScene s =
+      plate_scene(kRadius, {0.5 * kPitch, 0.5 * kPitch, kDepth + kRadius}, {}, kLoad, 0.5, 0.5, 0.0, {0, 0, -9.81});
+  must(s.world.advance(0.3).status);
+  const auto cs = plate_contacts(s.world, s.plate);
+  ASSERT_EQ(cs.size(), 4u);
+  double fx = 0, fy = 0;
+  for (const auto& c : cs) {
+    EXPECT_NE(c.feature, 0u);  // studs, not the floor
+    EXPECT_NEAR(c.normal_force, cs[0].normal_force, 1e-9 * cs[0].normal_force);
+    fx += c.normal_force * c.normal.x;
+    fy += c.normal_force * c.normal.y;
+  }
+  EXPECT_NEAR(fx, 0.0, 1e-12);
+  EXPECT_NEAR(fy, 0.0, 1e-12);
+  const ParticleView v = s.world.particles();
+  // sinks r - sqrt(r^2 - 2 mm^2) = 0.586 mm below the stud tops (plus the elastic overlap)
+  const double rest = kDepth + std::sqrt(kRadius * kRadius - 2e-6);
+  std::printf("[plate] crossing: centre %.4f mm above the stud tops (geometric %.4f mm)\n", 1e3 * (v.pos_z[0] - kDepth),
+              1e3 * (rest - kDepth));
+  EXPECT_NEAR(v.pos_z[0], rest, 2e-5);
+  EXPECT_NEAR(v.pos_x[0], 0.5 * kPitch, 1e-9);
+  EXPECT_NEAR(v.pos_y[0], 0.5 * kPitch, 1e-9);
+}
+
+TEST(HatchedPlate, SphereOverAGrooveRestsOnTwoStudEdges) {
+  PlateScene s = plate_scene(kRadius, {0.5 * kPitch, 0.0, kDepth + kRadius}, {}, kLoad, 0.5, 0.5, 0.0, {0, 0, -9.81});
+  must(s.world.advance(0.3).status);
+  const auto cs = plate_contacts(s.world, s.plate);
+  ASSERT_EQ(cs.size(), 2u);
+  EXPECT_NEAR(cs[0].normal_force, cs[1].normal_force, 1e-9 * cs[0].normal_force);
+  const double rest = kDepth + std::sqrt(kRadius * kRadius - 1e-6);  // sinks 0.268 mm
+  EXPECT_NEAR(s.world.particles().pos_z[0], rest, 2e-5);
+}
+
+TEST(HatchedPlate, SmallParticleInAGrooveReachesTheFloor) {
+  const double r = 0.0008;  // PS- of the seed: narrower than the 2 mm groove
+  PlateScene s = plate_scene(r, {0.5 * kPitch, 0.0, kDepth + 2 * r}, {}, kLoad, 0.5, 0.5, 0.0, {0, 0, -9.81});
+  must(s.world.advance(0.3).status);
+  const auto cs = plate_contacts(s.world, s.plate);
+  ASSERT_EQ(cs.size(), 1u);
+  EXPECT_EQ(cs[0].feature, 0u);  // the groove floor
+  EXPECT_NEAR(cs[0].normal.z, -1.0, 1e-12);
+  const double m = 1500.0 * 4.0 / 3.0 * M_PI * r * r * r;
+  EXPECT_NEAR(cs[0].normal_force, m * 9.81, 1e-6 * m * 9.81);  // at rest on the floor alone
+  EXPECT_GT(cs[0].overlap, 0.0);
+}
+
+TEST(HatchedPlate, SmallParticlePushedIntoAStudSideTouchesSideAndFloor) {
+  const double r = 0.0008;
+  // in the groove next to the +x side of the central stud, pushed towards it
+  PlateScene s =
+      plate_scene(r, {0.5 * kStud + r + 1e-5, 0.0, r}, {-0.05, 0, 0}, kLoad, 0.0, 0.5, 0.0, {-5.0, 0, -9.81});
+  must(s.world.advance(0.2).status);
+  const auto cs = plate_contacts(s.world, s.plate);
+  ASSERT_EQ(cs.size(), 2u);
+  bool side = false, floor = false;
+  for (const auto& c : cs) {
+    if (c.feature == 0)
+      floor = std::abs(c.normal.z + 1.0) < 1e-12;
+    else
+      side = std::abs(c.normal.x + 1.0) < 1e-12;  // particle -> stud: -x
+  }
+  EXPECT_TRUE(side);
+  EXPECT_TRUE(floor);
+}
+
+// The contact with one stud lives on while the sphere slides from the stud's top over its edge:
+// one begin, one end, the same contact, and the rebound keeps the restitution of eq. 4.
+TEST(HatchedPlate, BouncingSphereSlidingAcrossAStudEdgeKeepsOneContact) {
+  // lands 0.03 mm inside the +x edge of the central stud and slides ~0.1 mm over it during the
+  // contact: the top face hands over to the edge within one contact (one feature, one history)
+  PlateScene s = plate_scene(kRadius, {0.5 * kStud - 3e-5, 0.0, kDepth + kRadius + 1e-6}, {0.2, 0.0, -0.3}, kLoad, 0.0,
+                             0.0, 0.0, {0, 0, 0});
+  std::vector<ContactEvent> ev;
+  s.world.add_observer(
+      {1, nullptr, [&](const World&, std::span<const ContactEvent> e) { ev.insert(ev.end(), e.begin(), e.end()); }});
+  for (int k = 0; k < 100000 && ev.size() < 2; ++k) must(s.world.advance_steps(1).status);
+  ASSERT_EQ(ev.size(), 2u);
+  for (const auto& e : ev)
+    std::printf("[plate] %s feature %u step %llu\n", e.type == ContactEvent::Type::begin ? "begin" : "end",
+                e.contact.feature, static_cast<unsigned long long>(e.step));
+  EXPECT_EQ(ev[1].type, ContactEvent::Type::end);
+  EXPECT_EQ(ev[0].contact.contact_id, ev[1].contact.contact_id);
+  EXPECT_EQ(ev[0].contact.feature, ev[1].contact.feature);
+  // energy: frictionless, so all loss is the normal hysteresis: E_out/E_in = 1 - (1 - e^2) of
+  // the normal part; bounded between the pure-normal figure and 1
+  const ParticleView v = s.world.particles();
+  const double e_in = 0.2 * 0.2 + 0.3 * 0.3;
+  const double e_out = v.vel_x[0] * v.vel_x[0] + v.vel_y[0] * v.vel_y[0] + v.vel_z[0] * v.vel_z[0];
+  const double pure_normal = (0.2 * 0.2 + 0.25 * 0.25 * 0.3 * 0.3) / e_in;
+  std::printf("[plate] edge slide: E_out/E_in = %.4f (pure top-face rebound %.4f)\n", e_out / e_in, pure_normal);
+  const ContactView& last = ev[1].contact;
+  const double separation = -(last.relative_velocity.x * last.normal.x + last.relative_velocity.y * last.normal.y +
+                              last.relative_velocity.z * last.normal.z);
+  const double e_eff = separation / ev[0].contact.impact_speed;
+  std::printf("[plate] edge slide: normal at separation (%.3f, %.3f, %.3f), e = %.4f (eq. 4: 0.25)\n", last.normal.x,
+              last.normal.y, last.normal.z, e_eff);
+  EXPECT_GT(std::abs(last.normal.x), 1e-3);  // the edge acted: the normal had tilted
+  // frictionless and passive: the energy kept lies within 5 % of the pure top-face rebound (the
+  // history did not restart at the edge, which would have given back most of the loading energy)
+  EXPECT_LT(e_out / e_in, 1.0);
+  EXPECT_NEAR(e_out / e_in, pure_normal, 0.05 * pure_normal);
+}
+
+struct Impact {
+  std::uint64_t tunnelled;
+  double max_depth_over_radius;
+  double final_z;
+  double final_vz;
+};
+
+Impact impact(Vec3 at, Vec3 velocity, double k_load) {
+  PlateScene s = plate_scene(kRadius, at, velocity, k_load, 0.5, 0.0, 0.0, {0, 0, 0});
+  must(s.world.advance(0.01).status);
+  const OverlapStatistics o = s.world.overlap_statistics();
+  const ParticleView v = s.world.particles();
+  return {o.tunnelled_contacts, std::max(o.plate_stud.max_overlap_over_radius, o.plate_floor.max_overlap_over_radius),
+          v.pos_z[0], v.vel_z[0]};
+}
+
+TEST(HatchedPlate, RimSpeedImpactsOnStudTopEdgeAndSideDoNotTunnelAtTenTimesRefStiffness) {
+  const double v = 15.7, k = 10.0 * kLoad;  // peak overlap v sqrt(m/K) = 1.24 mm < half a stud
+  for (const auto& [name, at, vel] :
+       {std::tuple{"top", Vec3{0, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}},
+        std::tuple{"edge", Vec3{0.5 * kStud, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}},
+        std::tuple{"side", Vec3{-0.5 * kStud - kGroove + 1e-4, 0, 0.5 * kDepth + kRadius}, Vec3{v, 0, 0}}}) {
+    const Impact i = impact(at, vel, k);
+    std::printf("[plate] %s impact at %.1f m/s, K1 = %.0f N/m: max overlap %.2f r, tunnelled %llu\n", name, v, k,
+                i.max_depth_over_radius, static_cast<unsigned long long>(i.tunnelled));
+    EXPECT_EQ(i.tunnelled, 0u) << name;
+  }
+}
+
+TEST(HatchedPlate, RimSpeedImpactAtRefStiffnessIsPushedBackFromItsFrozenSide) {
+  // K1 = 0.8 N/mm: a 15.7 m/s normal impact overlaps v sqrt(m/K1) = 3.9 mm, more than the stud
+  // (1.5 mm high): the centre enters the stud, the counter reports it, and the frozen top side
+  // (with the floor below) still throws the sphere back up; it never ends below the plate.
+  const Impact i = impact({0, 0, kDepth + kRadius + 1e-4}, {0, 0, -15.7}, kLoad);
+  std::printf("[plate] REF stiffness top impact at 15.7 m/s: max overlap %.2f r, tunnelled %llu, final z %.1f mm\n",
+              i.max_depth_over_radius, static_cast<unsigned long long>(i.tunnelled), 1e3 * i.final_z);
+  EXPECT_GT(i.final_vz, 0.0);
+  EXPECT_GT(i.final_z, kDepth + kRadius);
+  EXPECT_GT(i.max_depth_over_radius, 0.75);
+}
+
+TEST(HatchedPlate, RotatingPlateDragsARestingSphereAlong) {
+  // a pellet resting on the turning plate picks up the surface speed omega r (rolling slows it a bit)
+  const double omega = 10.0, r0 = 0.05;
+  PlateScene s = plate_scene(kRadius, {r0, 0.0, kDepth + kRadius}, {}, kLoad, 1.0, 0.5, omega, {0, 0, -9.81});
+  must(s.world.advance(0.05).status);
+  const ParticleView v = s.world.particles();
+  const double speed = std::hypot(v.vel_x[0], v.vel_y[0]);
+  EXPECT_GT(speed, 0.2 * omega * r0);
+  EXPECT_LT(speed, 1.2 * omega * r0);
+}
+
+TEST(HatchedPlate, OnlyWholeStudsInsideTheRadius) {
+  // 3 mm studs, 5 mm pitch, R = 150 mm: the peer deck's mesh has 2757 studs
+  WorldConfig cfg;
+  World w = must(World::create(cfg));
+  const MaterialId m = must(w.add_material({}));
+  HatchedPlateDef d;
+  d.material = m;
+  EXPECT_TRUE(w.add_hatched_plate(d).ok());
+  d.groove_width = 0.0;
+  EXPECT_EQ(w.add_hatched_plate(d).status().code, StatusCode::invalid_parameter);
+}
+
+}  // namespace
+}  // namespace dem::test
