@@ -50,3 +50,8 @@ set_tests_properties(HostBuild.FastMathHostGetsTheSameBits PROPERTIES LABELS api
 add_test(NAME HostBuild.HelloThroughFindPackageAndAddSubdirectory
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(HostBuild.HelloThroughFindPackageAndAddSubdirectory PROPERTIES LABELS "api;slow" TIMEOUT 600)
+
+# The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles.
+add_test(NAME Tools.PlateStlMatchesThePeerDeck
+         COMMAND bash -c "python3 ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py hatched $<TARGET_FILE_DIR:dem_tests>/plate_hatched.stl 2>&1 | grep -q '27698 triangles, 2757 studs'")
+set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/scenes.hpp"
+#include "hatched_plate.hpp"
 
 namespace dem::test {
 namespace {
@@ -212,6 +213,7 @@ TEST(HatchedPlate, OnlyWholeStudsInsideTheRadius) {
   const MaterialId m = must(w.add_material({}));
   HatchedPlateDef d;
   d.material = m;
+  EXPECT_EQ(detail::HatchedPlate::from(d).stud_count(), 2757u);
   EXPECT_TRUE(w.add_hatched_plate(d).ok());
   d.groove_width = 0.0;
   EXPECT_EQ(w.add_hatched_plate(d).status().code, StatusCode::invalid_parameter);
