@@ -102,32 +102,7 @@ void BM_Kick(benchmark::State& state, Isa isa) {
   auto& w = impl();
   auto& p = w.store;
   const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
-  for (auto _ : state) {
-    const dem::kernels::KickArgs k{p.vel_x.data(),
-                                   p.vel_y.data(),
-                                   p.vel_z.data(),
-                                   p.omega_x.data(),
-                                   p.omega_y.data(),
-                                   p.omega_z.data(),
-                                   p.force_x.data(),
-                                   p.force_y.data(),
-                                   p.force_z.data(),
-                                   p.contact_x.data(),
-                                   p.contact_y.data(),
-                                   p.contact_z.data(),
-                                   p.mass.data(),
-                                   p.torque_x.data(),
-                                   p.torque_y.data(),
-                                   p.torque_z.data(),
-                                   p.inv_mass.data(),
-                                   p.inv_inertia.data(),
-                                   {0, 0, -9.81},
-                                   0.0,
-                                   true,
-                                   0,
-                                   p.size()};
-    benchmark::DoNotOptimize(t->kick(k));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(t->kick(w.kick_args(0.0, true, 0, p.size())));
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * p.size()));
 }
 

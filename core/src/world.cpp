@@ -47,6 +47,16 @@ Status check_wall_count(const World::Impl& w) {
   return Status::error(StatusCode::invalid_state, "at most 256 walls per world");
 }
 
+/// Appends a validated wall; plates also register their geometry. Returns its id.
+WallId push_wall(World::Impl& w, const WallRecord& r, const detail::HatchedPlate* plate) {
+  w.walls.push_back(r);
+  w.plate_of_wall.push_back(plate ? static_cast<std::int32_t>(w.plates.size()) : -1);
+  if (plate) w.plates.push_back(*plate);
+  w.rebuild_needed = true;
+  w.forces_valid = false;
+  return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+}
+
 ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   auto mean = [](double x, double y) { return 0.5 * (x + y); };
   return {mean(a.k_load, b.k_load),
@@ -154,11 +164,7 @@ Result<WallId> World::add_plane_wall(const PlaneWallDef& d) noexcept {
                   0.0,
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
-    w.walls.push_back(r);
-    w.plate_of_wall.push_back(-1);
-    w.rebuild_needed = true;
-    w.forces_valid = false;
-    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+    return push_wall(w, r, nullptr);
   });
 }
 
@@ -183,11 +189,7 @@ Result<WallId> World::add_cylinder_wall(const CylinderWallDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    w.walls.push_back(r);
-    w.plate_of_wall.push_back(-1);
-    w.rebuild_needed = true;
-    w.forces_valid = false;
-    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+    return push_wall(w, r, nullptr);
   });
 }
 
@@ -211,11 +213,7 @@ Result<WallId> World::add_disk_wall(const DiskWallDef& d) noexcept {
                   d.angular_velocity,
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
-    w.walls.push_back(r);
-    w.plate_of_wall.push_back(-1);
-    w.rebuild_needed = true;
-    w.forces_valid = false;
-    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+    return push_wall(w, r, nullptr);
   });
 }
 
@@ -249,12 +247,7 @@ Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    w.walls.push_back(r);
-    w.plate_of_wall.push_back(static_cast<std::int32_t>(w.plates.size()));
-    w.plates.push_back(plate);
-    w.rebuild_needed = true;
-    w.forces_valid = false;
-    return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
+    return push_wall(w, r, &plate);
   });
 }
 

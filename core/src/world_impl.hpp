@@ -104,6 +104,7 @@ struct World::Impl {
   Status prepare();  ///< resolve dt, tables, first forces
   Status step_once();
   bool kick(double half_dt, bool new_forces);  ///< true if a velocity became non-finite
+  kernels::KickArgs kick_args(double half_dt, bool new_forces, std::size_t begin, std::size_t end);
   double drift_and_max_displacement2();        ///< returns max |x - x_ref|^2 (+inf: a centre left the domain)
   void evaluate_forces();
   void sum_contact_forces();

@@ -11,6 +11,17 @@ namespace {
 constexpr std::size_t kPlateBlock = 512;
 constexpr int kMaxTouches = 16;  // a sphere over a crossing touches 4 studs and the floor
 
+/// The geometry the plate pass hands to the law: overlap, normal and surface velocity.
+void store_touch(detail::LiveContacts& rows, std::size_t r, const detail::PlateTouch& t) {
+  rows.overlap[r] = t.overlap;
+  rows.nx[r] = t.normal[0];
+  rows.ny[r] = t.normal[1];
+  rows.nz[r] = t.normal[2];
+  rows.uw_x[r] = t.velocity[0];
+  rows.uw_y[r] = t.velocity[1];
+  rows.uw_z[r] = t.velocity[2];
+}
+
 struct RowsFrozenSide final : detail::FrozenSide {
   const detail::LiveContacts* rows;
   const std::uint32_t* list;
@@ -123,13 +134,7 @@ void World::Impl::plate_filter() {
           if ((rows.key[r] & 0xffffffu) != tch.feature) continue;
           found = true;
           if (k < kMaxTouches) matched[k] = true;
-          rows.overlap[r] = tch.overlap;
-          rows.nx[r] = tch.normal[0];
-          rows.ny[r] = tch.normal[1];
-          rows.nz[r] = tch.normal[2];
-          rows.uw_x[r] = tch.velocity[0];
-          rows.uw_y[r] = tch.velocity[1];
-          rows.uw_z[r] = tch.velocity[2];
+          store_touch(rows, r, tch);
           if (tch.tunnelled && !rows.tunnelled[r]) {
             rows.tunnelled[r] = 1;
             ++out.tunnelled;
@@ -171,13 +176,7 @@ void World::Impl::update_plate_rows() {
       const std::size_t r = rows.size() - 1;
       rows.slot[r] = pb.candidate;
       const detail::PlateTouch& t = pb.touch;
-      rows.overlap[r] = t.overlap;
-      rows.nx[r] = t.normal[0];
-      rows.ny[r] = t.normal[1];
-      rows.nz[r] = t.normal[2];
-      rows.uw_x[r] = t.velocity[0];
-      rows.uw_y[r] = t.velocity[1];
-      rows.uw_z[r] = t.velocity[2];
+      store_touch(rows, r, t);
       rows.frozen_x[r] = t.frozen[0];
       rows.frozen_y[r] = t.frozen[1];
       rows.frozen_z[r] = t.frozen[2];

@@ -97,35 +97,39 @@ Status World::Impl::prepare() {
   return Status::success();
 }
 
-bool World::Impl::kick(double half_dt, bool new_forces) {
+kernels::KickArgs World::Impl::kick_args(double half_dt, bool new_forces, std::size_t begin, std::size_t end) {
   detail::ParticleStore& p = store;
-  const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  return {p.vel_x.data(),
+          p.vel_y.data(),
+          p.vel_z.data(),
+          p.omega_x.data(),
+          p.omega_y.data(),
+          p.omega_z.data(),
+          p.force_x.data(),
+          p.force_y.data(),
+          p.force_z.data(),
+          p.contact_x.data(),
+          p.contact_y.data(),
+          p.contact_z.data(),
+          p.mass.data(),
+          p.torque_x.data(),
+          p.torque_y.data(),
+          p.torque_z.data(),
+          p.inv_mass.data(),
+          p.inv_inertia.data(),
+          {config.gravity.x, config.gravity.y, config.gravity.z},
+          half_dt,
+          new_forces,
+          begin,
+          end};
+}
+
+bool World::Impl::kick(double half_dt, bool new_forces) {
+  const std::size_t n = store.size();
+  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
   std::vector<char> bad(nblocks, 0);
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    const kernels::KickArgs k{p.vel_x.data(),
-                              p.vel_y.data(),
-                              p.vel_z.data(),
-                              p.omega_x.data(),
-                              p.omega_y.data(),
-                              p.omega_z.data(),
-                              p.force_x.data(),
-                              p.force_y.data(),
-                              p.force_z.data(),
-                              p.contact_x.data(),
-                              p.contact_y.data(),
-                              p.contact_z.data(),
-                              p.mass.data(),
-                              p.torque_x.data(),
-                              p.torque_y.data(),
-                              p.torque_z.data(),
-                              p.inv_mass.data(),
-                              p.inv_inertia.data(),
-                              {config.gravity.x, config.gravity.y, config.gravity.z},
-                              half_dt,
-                              new_forces,
-                              begin,
-                              end};
-    bad[blk] = kernels->kick(k) ? 1 : 0;
+  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+    bad[blk] = kernels->kick(kick_args(half_dt, new_forces, begin, end)) ? 1 : 0;
   });
   for (char b : bad)
     if (b) return true;
