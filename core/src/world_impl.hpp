@@ -50,10 +50,11 @@ struct World::Impl {
   };
   std::vector<BlockLists> pair_blocks, wall_blocks;
   std::size_t pair_rows_before = 0, wall_rows_before = 0;  ///< rows older than this step's begins
-  /// Per-step contact adjacency (CSR over all particles): entries row << 2 | tag (0 pair as a,
-  /// 1 pair as b, 2 wall), each particle's entries sorted by partner id, then wall key.
-  std::vector<std::uint32_t> multi_contact;  ///< particles with two or more contacts this step
-  std::vector<std::uint32_t> touch_start, touch_entry;
+  /// Per-step contact sums: contact ends bucketed by particle block, then per block (in
+  /// parallel) a CSR of entries row << 2 | tag sorted by partner id, then wall key.
+  std::vector<std::uint32_t> touch_start;     ///< per particle block: first bucketed contact end
+  std::vector<std::uint32_t> touch_particle;  ///< bucketed contact ends: their particle
+  std::vector<std::uint32_t> touch_entry;     ///< their entries; then each block's sorted CSR
   std::vector<std::uint8_t> scratch_flags;
   std::vector<std::uint32_t> scratch_rows;
   // ---- hatched plates (world_plates.cpp): one candidate per particle near a plate ----

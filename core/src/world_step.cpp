@@ -227,91 +227,82 @@ void World::Impl::evaluate_forces() {
 void World::Impl::sum_contact_forces() {
   detail::ParticleStore& q = store;
   const std::size_t n = q.size();
-  const std::size_t np = pair_rows.size(), nw = wall_rows.size(), npl = plate_rows.size();
-  const std::uint32_t* pa = pair_rows.a.data();
-  const std::uint32_t* pb = pair_rows.b.data();
-  const std::uint32_t* wa = wall_rows.a.data();
-  const std::uint32_t* pla = plate_rows.a.data();
-  // 1. this step's contact adjacency (counting sort by particle): end[i] starts as the count
-  touch_start.assign(n + 1, 0);
-  std::uint32_t* end = touch_start.data() + 1;  // end[i] = one past particle i's last entry
-  multi_contact.clear();
-  auto count = [&](std::uint32_t i) {
-    if (++end[i] == 2) multi_contact.push_back(i);  // only these need sorting
+  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
+  // 1. every contact end (particle, entry = row << 2 | tag) bucketed by particle block (serial,
+  //    proportional to the contacts); tags: 0 pair as a, 1 pair as b, 2 wall, 3 plate
+  struct Side {
+    const detail::LiveContacts* rows;
+    const std::uint32_t* particle;
+    std::uint32_t tag;
   };
-  for (std::size_t r = 0; r < np; ++r) {
-    count(pa[r]);
-    count(pb[r]);
+  const Side sides[4] = {{&pair_rows, pair_rows.a.data(), 0u},
+                         {&pair_rows, pair_rows.b.data(), 1u},
+                         {&wall_rows, wall_rows.a.data(), 2u},
+                         {&plate_rows, plate_rows.a.data(), 3u}};
+  touch_start.assign(nblocks + 1, 0);
+  std::uint32_t* bucket = touch_start.data();
+  for (const Side& side : sides)
+    for (std::size_t r = 0; r < side.rows->size(); ++r) ++bucket[side.particle[r] / kParticleBlock + 1];
+  for (std::size_t b = 0; b < nblocks; ++b) bucket[b + 1] += bucket[b];
+  const std::uint32_t total = bucket[nblocks];
+  touch_particle.resize(total);
+  touch_entry.resize(2 * static_cast<std::size_t>(total));  // [0, total): bucketed; [total, 2 total): per particle
+  {
+    std::vector<std::uint32_t> fill(touch_start.begin(), touch_start.end() - 1);
+    for (const Side& side : sides)
+      for (std::size_t r = 0; r < side.rows->size(); ++r) {
+        const std::uint32_t i = side.particle[r], at = fill[i / kParticleBlock]++;
+        touch_particle[at] = i;
+        touch_entry[at] = static_cast<std::uint32_t>(r << 2) | side.tag;
+      }
   }
-  for (std::size_t r = 0; r < nw; ++r) count(wa[r]);
-  for (std::size_t r = 0; r < npl; ++r) count(pla[r]);
-  std::uint32_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) {  // end[i] becomes the fill cursor = segment begin
-    const std::uint32_t c = end[i];
-    end[i] = total;
-    total += c;
-  }
-  touch_entry.resize(total);
-  std::uint32_t* entry = touch_entry.data();
-  for (std::size_t r = 0; r < np; ++r) {
-    entry[end[pa[r]]++] = static_cast<std::uint32_t>(r << 2);
-    entry[end[pb[r]]++] = static_cast<std::uint32_t>((r << 2) | 1u);
-  }
-  for (std::size_t r = 0; r < nw; ++r) entry[end[wa[r]]++] = static_cast<std::uint32_t>((r << 2) | 2u);
-  for (std::size_t r = 0; r < npl; ++r) entry[end[pla[r]]++] = static_cast<std::uint32_t>((r << 2) | 3u);
-  const std::uint32_t* begin = touch_start.data();  // segment i = [begin[i], end[i]) = [start[i], start[i+1])
-  // 2. a fixed order per particle, given by stable ids: pair partners by id, then walls by key
-  const std::uint64_t* pkey = pair_rows.key.data();
-  const std::uint64_t* wkey = wall_rows.key.data();
-  const std::uint64_t* plkey = plate_rows.key.data();
-  auto order_key = [&](std::uint32_t e) -> std::uint64_t {  // walls and plates: by (wall, feature)
+  // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
+  //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
+  const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
+                                  plate_rows.key.data()};
+  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
     const std::uint32_t r = e >> 2, tag = e & 3u;
-    if (tag == 2u) return (std::uint64_t{1} << 63) | (wkey[r] & 0xffffffffu);
-    if (tag == 3u) return (std::uint64_t{1} << 63) | (plkey[r] & 0xffffffffu);
-    return tag == 0u ? (pkey[r] & 0xffffffffu) : (pkey[r] >> 32);
+    const std::uint64_t k = keys[tag][r];
+    if (tag >= 2u) return (std::uint64_t{1} << 63) | (k & 0xffffffffu);
+    return tag == 0u ? (k & 0xffffffffu) : (k >> 32);
   };
-  for (std::uint32_t i : multi_contact) {  // segments are short (a few contacts): insertion sort
-    for (std::uint32_t e = begin[i] + 1; e < end[i]; ++e) {
-      const std::uint32_t v = entry[e];
-      const std::uint64_t key = order_key(v);
-      std::uint32_t j = e;
-      for (; j > begin[i] && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
-      entry[j] = v;
-    }
-  }
-  // 3. the sums in that order, streamed over all particles (0 without contacts; the kick adds m g)
   const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
                                              plate_rows.columns()};
   double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
   double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
-  for_blocks(n, kParticleBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+    const std::uint32_t b0 = touch_start[blk], b1 = touch_start[blk + 1];
+    std::vector<std::uint32_t> start(last - first + 1, 0);  // local CSR of this block
+    for (std::uint32_t k = b0; k < b1; ++k) ++start[touch_particle[k] - first + 1];
+    for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
+    std::uint32_t* entry = touch_entry.data() + total + b0;
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::uint32_t k = b0; k < b1; ++k) entry[fill[touch_particle[k] - first]++] = touch_entry[k];
+    }
     for (std::size_t i = first; i < last; ++i) {
-      double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;
-      for (std::uint32_t e = begin[i]; e < end[i]; ++e) {
+      const std::uint32_t s0 = start[i - first], s1 = start[i - first + 1];
+      for (std::uint32_t e = s0 + 1; e < s1; ++e) {  // segments are short: insertion sort
+        const std::uint32_t v = entry[e];
+        const std::uint64_t key = order_key(v);
+        std::uint32_t j = e;
+        for (; j > s0 && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
+        entry[j] = v;
+      }
+      double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // 0 without contacts; the kick adds m g
+      for (std::uint32_t e = s0; e < s1; ++e) {
         const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
         const kernels::ContactColumns& c = by_tag[tag];
         if (tag == 1u) {
-          fx = fx - c.fa_x[r];
-          fy = fy - c.fa_y[r];
-          fz = fz - c.fa_z[r];
-          mx = mx + c.tb_x[r];
-          my = my + c.tb_y[r];
-          mz = mz + c.tb_z[r];
+          fx = fx - c.fa_x[r]; fy = fy - c.fa_y[r]; fz = fz - c.fa_z[r];
+          mx = mx + c.tb_x[r]; my = my + c.tb_y[r]; mz = mz + c.tb_z[r];
         } else {
-          fx = fx + c.fa_x[r];
-          fy = fy + c.fa_y[r];
-          fz = fz + c.fa_z[r];
-          mx = mx + c.ta_x[r];
-          my = my + c.ta_y[r];
-          mz = mz + c.ta_z[r];
+          fx = fx + c.fa_x[r]; fy = fy + c.fa_y[r]; fz = fz + c.fa_z[r];
+          mx = mx + c.ta_x[r]; my = my + c.ta_y[r]; mz = mz + c.ta_z[r];
         }
       }
-      cx[i] = fx;
-      cy[i] = fy;
-      cz[i] = fz;
-      tx[i] = mx;
-      ty[i] = my;
-      tz[i] = mz;
+      cx[i] = fx; cy[i] = fy; cz[i] = fz;
+      tx[i] = mx; ty[i] = my; tz[i] = mz;
     }
   });
 }
