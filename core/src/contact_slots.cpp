@@ -1,5 +1,6 @@
 #include "contact_slots.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dem::detail {
@@ -31,6 +32,21 @@ void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t
     col->push_back(0.0);
   tunnelled.push_back(0);
   impact_speed.push_back(std::nan(""));  // set by the first law evaluation
+}
+
+void LiveContacts::sort_by_particles() {
+  const std::size_t n = size();
+  std::vector<std::uint64_t> order(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::uint64_t lo = a[r] < b[r] ? a[r] : b[r], hi = a[r] < b[r] ? b[r] : a[r];
+    (void)hi;
+    order[r] = (lo << 32) | r;  // unique: ties keep their current order
+  }
+  std::sort(order.begin(), order.end());
+  for_each_column([&](auto& col) {
+    auto copy = col;
+    for (std::size_t r = 0; r < n; ++r) col[r] = copy[order[r] & 0xffffffffu];
+  });
 }
 
 kernels::ContactColumns LiveContacts::columns() {

@@ -61,6 +61,9 @@ struct LiveContacts {
     }
   }
   kernels::ContactColumns columns();
+  /// Reorders the rows by their particles' memory indices (min(a, b), then max), so that the law's
+  /// gathers walk the particle columns forward. Row order never changes a result's bits.
+  void sort_by_particles();
 
   template <class F>
   void for_each_column(F&& f) {
