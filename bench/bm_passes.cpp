@@ -125,17 +125,17 @@ void BM_Drift(benchmark::State& state, Isa isa) {
 // plate, in the plate's frame (items = particles near the plate), and the law of those contacts.
 void BM_HatchedPlateGeometry(benchmark::State& state) {
   auto& w = dem::detail::WorldTestAccess::impl(hatched_bed());
-  for (auto _ : state) w.plate_filter();
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.plate_candidates.size()));
-  state.counters["near_plate"] = static_cast<double>(w.plate_candidates.size());
-  state.counters["plate_contacts"] = static_cast<double>(w.plate_rows.size());
+  for (auto _ : state) w.feature_filter();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.feature_candidates.size()));
+  state.counters["near_plate"] = static_cast<double>(w.feature_candidates.size());
+  state.counters["plate_contacts"] = static_cast<double>(w.feature_rows.size());
 }
 
 void BM_HatchedPlateLaw(benchmark::State& state, Isa isa) {
   if (!usable(state, isa)) return;
   auto& w = dem::detail::WorldTestAccess::impl(hatched_bed());
   const dem::kernels::KernelTable* t = dem::kernels::table_for(isa);
-  dem::detail::LiveContacts rows = w.plate_rows;
+  dem::detail::LiveContacts rows = w.feature_rows;
   const auto cols = columns(w.store);
   for (auto _ : state)
     t->surface_law({cols, rows.columns(), w.law_table.data(), w.walls_now.data(), w.dt, 0, rows.size()});

@@ -2,7 +2,7 @@ add_library(dem_core STATIC
   src/world.cpp
   src/world_contacts.cpp
   src/world_step.cpp
-  src/world_plates.cpp
+  src/world_feature_walls.cpp
   src/hatched_plate.cpp
   src/neighbour_search.cpp
   src/contact_slots.cpp

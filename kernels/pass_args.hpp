@@ -51,8 +51,8 @@ struct WallGeometry {
   double velocity[3];       ///< [m/s]
 };
 inline constexpr double kWallPlane = 0.0, kWallCylinder = 1.0, kWallDisk = 2.0;
-/// Multi-feature walls (kind >= this) have their own geometry pass and never enter wall_filter.
-inline constexpr double kWallHatchedPlate = 3.0;
+/// Feature walls (hatched plates, meshes; kind >= this) have their own geometry pass.
+inline constexpr double kWallFeatures = 3.0;
 
 /// Filter over candidate slots [begin, end): a slot touching (overlap > 0) without a row begins
 /// a contact; a slot with a row no longer touching ends it. Lists preallocated to (end - begin).

@@ -53,20 +53,24 @@ std::uint32_t HatchedPlate::stud_count() const {
   return c;
 }
 
-PlateFrame plate_frame(const HatchedPlate& p, double time) {
-  const double theta = p.orientation + p.angular_velocity * time;
+WallFrame HatchedPlate::frame(double time) const {
+  const double theta = orientation + angular_velocity * time;
   return {std::cos(theta), std::sin(theta)};
 }
 
-bool near_plate(const HatchedPlate& p, const double x[3], double r, double margin) {
+double HatchedPlate::feature_height(std::uint32_t feature) const { return feature == 0 ? INFINITY : depth; }
+
+bool HatchedPlate::near(const double x[3], double r, double margin) const {
+  const HatchedPlate& p = *this;
   const double q[3] = {x[0] - p.center[0], x[1] - p.center[1], x[2] - p.center[2]};
   const double u = dot(q, p.e1), v = dot(q, p.e2), w = dot(q, p.n);
   const double reach = p.radius + r + margin;
   return w < p.depth + r + margin && u * u + v * v < reach * reach;
 }
 
-int plate_touches(const HatchedPlate& p, const PlateFrame& f, const double x[3], double r, const FrozenSide& frozen,
-                  PlateTouch* out, int capacity) {
+int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
+                          int capacity) const {
+  const HatchedPlate& p = *this;
   const double q[3] = {x[0] - p.center[0], x[1] - p.center[1], x[2] - p.center[2]};
   const double u0 = dot(q, p.e1), v0 = dot(q, p.e2), w = dot(q, p.n);
   // into the plate's rotated frame (rotation by -theta)
@@ -75,7 +79,7 @@ int plate_touches(const HatchedPlate& p, const PlateFrame& f, const double x[3],
   // m: outward normal of the acting surface, side: the side to keep (both in the plate frame)
   auto emit = [&](std::uint32_t feature, double overlap, const double m[3], const double side[3], bool tunnelled) {
     if (count >= capacity) return;
-    PlateTouch& t = out[count++];
+    FeatureTouch& t = out[count++];
     t.feature = feature;
     t.overlap = overlap;
     t.tunnelled = tunnelled;

@@ -14,10 +14,11 @@
 #include <cstdint>
 
 #include "dem/walls.hpp"
+#include "feature_wall.hpp"
 
 namespace dem::detail {
 
-struct HatchedPlate {
+struct HatchedPlate final : FeatureWall {
   double center[3], e1[3], e2[3], n[3];
   double radius, stud, groove, depth, pitch;
   double orientation, angular_velocity;  ///< grid angle at t = 0 [rad]; about n [rad/s]
@@ -29,35 +30,12 @@ struct HatchedPlate {
     return 1u + static_cast<std::uint32_t>((i + lattice) * (2 * lattice + 1) + (j + lattice));
   }
   [[nodiscard]] std::uint32_t stud_count() const;
+
+  [[nodiscard]] WallFrame frame(double time) const override;
+  int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
+              int capacity) const override;
+  [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
+  [[nodiscard]] double feature_height(std::uint32_t feature) const override;
 };
-
-/// The plate's rotation at one time: theta = orientation + omega t.
-struct PlateFrame {
-  double cos_theta, sin_theta;
-};
-PlateFrame plate_frame(const HatchedPlate& p, double time);
-
-struct PlateTouch {
-  std::uint32_t feature;
-  double overlap;      ///< > 0 [m]
-  double normal[3];    ///< particle -> plate, lab frame
-  double velocity[3];  ///< plate surface velocity at the contact point, lab frame [m/s]
-  double frozen[3];    ///< outward normal of the side, plate frame (kept from first touch)
-  bool tunnelled;
-};
-
-/// How the touch finder learns an existing contact's frozen side: returns false if the feature
-/// has no live contact with this particle.
-struct FrozenSide {
-  virtual bool of(std::uint32_t feature, double out[3]) const = 0;
-  virtual ~FrozenSide() = default;
-};
-
-/// All features touching the sphere (centre x, radius r) at this frame; at most `capacity`.
-int plate_touches(const HatchedPlate& p, const PlateFrame& f, const double x[3], double r, const FrozenSide& frozen,
-                  PlateTouch* out, int capacity);
-
-/// True if the sphere lies within `margin` of the plate's stud layer (candidate search).
-bool near_plate(const HatchedPlate& p, const double x[3], double r, double margin);
 
 }  // namespace dem::detail

@@ -10,6 +10,7 @@
 #include <tbb/global_control.h>
 #include <tbb/info.h>
 
+#include "hatched_plate.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
 
@@ -47,11 +48,11 @@ Status check_wall_count(const World::Impl& w) {
   return Status::error(StatusCode::invalid_state, "at most 256 walls per world");
 }
 
-/// Appends a validated wall; plates also register their geometry. Returns its id.
-WallId push_wall(World::Impl& w, const WallRecord& r, const detail::HatchedPlate* plate) {
+/// Appends a validated wall; feature walls (plates, meshes) also hand over their geometry.
+WallId push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<detail::FeatureWall> features) {
   w.walls.push_back(r);
-  w.plate_of_wall.push_back(plate ? static_cast<std::int32_t>(w.plates.size()) : -1);
-  if (plate) w.plates.push_back(*plate);
+  w.feature_wall_of.push_back(features ? static_cast<std::int32_t>(w.feature_walls.size()) : -1);
+  if (features) w.feature_walls.push_back(std::move(features));
   w.rebuild_needed = true;
   w.forces_valid = false;
   return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
@@ -239,7 +240,7 @@ Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
                         "2000 studs across the radius)");
     if (!s.ok()) return s;
     const detail::HatchedPlate plate = detail::HatchedPlate::from(d);
-    WallRecord r{{kernels::kWallHatchedPlate,
+    WallRecord r{{kernels::kWallFeatures,
                   {d.center.x, d.center.y, d.center.z},
                   {plate.n[0], plate.n[1], plate.n[2]},
                   d.radius,
@@ -247,7 +248,7 @@ Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    return push_wall(w, r, &plate);
+    return push_wall(w, r, std::make_unique<detail::HatchedPlate>(plate));
   });
 }
 

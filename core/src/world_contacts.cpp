@@ -168,7 +168,7 @@ void World::Impl::rebuild() {
   wall_slot_start.assign(walls_now.size() + 1, 0);
   std::size_t nws = 0;
   for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
-    if (walls_now[wi].kind < kernels::kWallHatchedPlate)  // plates have their own candidates
+    if (walls_now[wi].kind < kernels::kWallFeatures)  // plates have their own candidates
       nws += kernels->wall_candidates({columns, &walls_now[wi], extra, 0, n, wa.data() + nws});
     wall_slot_start[wi + 1] = static_cast<std::uint32_t>(nws);
   }
@@ -247,7 +247,7 @@ void World::Impl::rebuild() {
   wall_rows.sort_by_particles();
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
-  rebuild_plate_candidates(extra);
+  rebuild_feature_candidates(extra);
 
   p.ref_x = p.pos_x;
   p.ref_y = p.pos_y;
@@ -269,10 +269,10 @@ void World::Impl::finish_events() {
   };
   begun(pair_rows, pair_rows_before, false);
   begun(wall_rows, wall_rows_before, true);
-  begun(plate_rows, plate_rows_before, true);
+  begun(feature_rows, feature_rows_before, true);
   pair_rows_before = pair_rows.size();
   wall_rows_before = wall_rows.size();
-  plate_rows_before = plate_rows.size();
+  feature_rows_before = feature_rows.size();
   std::sort(events.begin(), events.end(), [](const ContactEvent& l, const ContactEvent& r) {
     if (l.contact.kind != r.contact.kind) return l.contact.kind < r.contact.kind;
     if (l.contact.a != r.contact.a) return l.contact.a < r.contact.a;
@@ -286,7 +286,7 @@ std::vector<ContactView> World::contacts() const {
   const Impl& w = *impl_;
   std::vector<ContactView> out;
   for (int pass = 0; pass < 3; ++pass) {
-    const detail::LiveContacts& c = pass == 0 ? w.pair_rows : pass == 1 ? w.wall_rows : w.plate_rows;
+    const detail::LiveContacts& c = pass == 0 ? w.pair_rows : pass == 1 ? w.wall_rows : w.feature_rows;
     std::vector<std::size_t> order(c.size());
     for (std::size_t r = 0; r < c.size(); ++r) order[r] = r;
     std::sort(order.begin(), order.end(), [&](std::size_t l, std::size_t r) { return c.key[l] < c.key[r]; });

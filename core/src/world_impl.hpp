@@ -13,7 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include "contact_slots.hpp"
-#include "hatched_plate.hpp"
+#include "feature_wall.hpp"
 #include "dem/world.hpp"
 #include "kernel_table.hpp"
 #include "neighbour_search.hpp"
@@ -57,26 +57,27 @@ struct World::Impl {
   std::vector<std::uint32_t> touch_entry;     ///< their entries; then each block's sorted CSR
   std::vector<std::uint8_t> scratch_flags;
   std::vector<std::uint32_t> scratch_rows;
-  // ---- hatched plates (world_plates.cpp): one candidate per particle near a plate ----
-  std::vector<detail::HatchedPlate> plates;
-  std::vector<std::int32_t> plate_of_wall;  ///< wall index -> plate index, -1 for analytic walls
-  struct PlateCandidate {
+  // ---- feature walls (world_feature_walls.cpp): hatched plates, meshes; one candidate per
+  //      particle near such a wall, every touching feature its own contact ----
+  std::vector<std::unique_ptr<detail::FeatureWall>> feature_walls;
+  std::vector<std::int32_t> feature_wall_of;  ///< wall index -> feature wall, -1 for analytic walls
+  struct FeatureCandidate {
     std::uint32_t particle, wall;
   };
-  std::vector<PlateCandidate> plate_candidates;  ///< particle-major, ascending
-  detail::LiveContacts plate_rows;               ///< slot = candidate index
-  struct PlateBegin {
+  std::vector<FeatureCandidate> feature_candidates;  ///< particle-major, ascending
+  detail::LiveContacts feature_rows;                 ///< slot = candidate index
+  struct FeatureBegin {
     std::uint32_t candidate;
-    detail::PlateTouch touch;
+    detail::FeatureTouch touch;
   };
-  struct PlateBlock {
-    std::vector<PlateBegin> began;
+  struct FeatureBlock {
+    std::vector<FeatureBegin> began;
     std::vector<std::uint32_t> ended;  ///< rows
     std::uint64_t tunnelled = 0;
   };
-  std::vector<PlateBlock> plate_blocks;
-  std::vector<std::uint32_t> plate_row_start, plate_row_list;  ///< rows per candidate, this step
-  std::size_t plate_rows_before = 0;
+  std::vector<FeatureBlock> feature_blocks;
+  std::vector<std::uint32_t> feature_row_start, feature_row_list;  ///< rows per candidate, this step
+  std::size_t feature_rows_before = 0;
   OverlapStatistics overlaps;
 
   const kernels::KernelTable* kernels = nullptr;
@@ -106,7 +107,7 @@ struct World::Impl {
   Status step_once();
   bool kick(double half_dt, bool new_forces);  ///< true if a velocity became non-finite
   kernels::KickArgs kick_args(double half_dt, bool new_forces, std::size_t begin, std::size_t end);
-  double drift_and_max_displacement2();        ///< returns max |x - x_ref|^2 (+inf: a centre left the domain)
+  double drift_and_max_displacement2();  ///< returns max |x - x_ref|^2 (+inf: a centre left the domain)
   void evaluate_forces();
   void sum_contact_forces();
   Status check_finite();
@@ -136,10 +137,10 @@ struct World::Impl {
   void finish_events();  ///< ids for new contacts, sorted event list
   ContactView view_of(const detail::LiveContacts& c, std::size_t r, bool wall) const;
 
-  // ---- world_plates.cpp ----
-  void rebuild_plate_candidates(double margin);  ///< and re-link plate rows (after a re-sort)
-  void plate_filter();                           ///< geometry of touching studs, begins and ends
-  void update_plate_rows();
+  // ---- world_feature_walls.cpp ----
+  void rebuild_feature_candidates(double margin);  ///< and re-link plate rows (after a re-sort)
+  void feature_filter();                           ///< geometry of touching studs, begins and ends
+  void update_feature_rows();
   /// Records an ended contact: its event and its overlap class.
   void record_end(const detail::LiveContacts& rows, std::size_t r, bool wall);
 

@@ -196,11 +196,11 @@ void World::Impl::evaluate_forces() {
   filter(pair_slots, pair_blocks, kernels->pair_filter);
   const auto t1 = Clock::now();
   filter(wall_slots, wall_blocks, kernels->wall_filter);
-  plate_filter();
+  feature_filter();
   const auto t2 = Clock::now();
   // 2. rows: ended contacts leave, new ones join (serial, in block order)
   update_rows();
-  update_plate_rows();
+  update_feature_rows();
   const auto t3 = Clock::now();
   // 3. the contact law over the dense live rows
   auto law = [&](detail::LiveContacts& rows, auto pass) {
@@ -212,7 +212,7 @@ void World::Impl::evaluate_forces() {
   law(pair_rows, kernels->pair_law);
   const auto t4 = Clock::now();
   law(wall_rows, kernels->wall_law);
-  law(plate_rows, kernels->surface_law);
+  law(feature_rows, kernels->surface_law);
   const auto t5 = Clock::now();
   using std::chrono::duration;
   phase.pair_contacts += duration<double>(t1 - t0).count() + duration<double>(t4 - t3).count();
@@ -238,7 +238,7 @@ void World::Impl::sum_contact_forces() {
   const Side sides[4] = {{&pair_rows, pair_rows.a.data(), 0u},
                          {&pair_rows, pair_rows.b.data(), 1u},
                          {&wall_rows, wall_rows.a.data(), 2u},
-                         {&plate_rows, plate_rows.a.data(), 3u}};
+                         {&feature_rows, feature_rows.a.data(), 3u}};
   touch_start.assign(nblocks + 1, 0);
   std::uint32_t* bucket = touch_start.data();
   for (const Side& side : sides)
@@ -259,7 +259,7 @@ void World::Impl::sum_contact_forces() {
   // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
   //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
   const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
-                                  plate_rows.key.data()};
+                                  feature_rows.key.data()};
   auto order_key = [&](std::uint32_t e) -> std::uint64_t {
     const std::uint32_t r = e >> 2, tag = e & 3u;
     const std::uint64_t k = keys[tag][r];
@@ -267,7 +267,7 @@ void World::Impl::sum_contact_forces() {
     return tag == 0u ? (k & 0xffffffffu) : (k >> 32);
   };
   const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
-                                             plate_rows.columns()};
+                                             feature_rows.columns()};
   double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
   double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
   for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
@@ -294,15 +294,27 @@ void World::Impl::sum_contact_forces() {
         const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
         const kernels::ContactColumns& c = by_tag[tag];
         if (tag == 1u) {
-          fx = fx - c.fa_x[r]; fy = fy - c.fa_y[r]; fz = fz - c.fa_z[r];
-          mx = mx + c.tb_x[r]; my = my + c.tb_y[r]; mz = mz + c.tb_z[r];
+          fx = fx - c.fa_x[r];
+          fy = fy - c.fa_y[r];
+          fz = fz - c.fa_z[r];
+          mx = mx + c.tb_x[r];
+          my = my + c.tb_y[r];
+          mz = mz + c.tb_z[r];
         } else {
-          fx = fx + c.fa_x[r]; fy = fy + c.fa_y[r]; fz = fz + c.fa_z[r];
-          mx = mx + c.ta_x[r]; my = my + c.ta_y[r]; mz = mz + c.ta_z[r];
+          fx = fx + c.fa_x[r];
+          fy = fy + c.fa_y[r];
+          fz = fz + c.fa_z[r];
+          mx = mx + c.ta_x[r];
+          my = my + c.ta_y[r];
+          mz = mz + c.ta_z[r];
         }
       }
-      cx[i] = fx; cy[i] = fy; cz[i] = fz;
-      tx[i] = mx; ty[i] = my; tz[i] = mz;
+      cx[i] = fx;
+      cy[i] = fy;
+      cz[i] = fz;
+      tx[i] = mx;
+      ty[i] = my;
+      tz[i] = mz;
     }
   });
 }

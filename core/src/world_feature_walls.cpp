@@ -1,5 +1,6 @@
-// Hatched plates in the world: candidates (particles near a plate), the per-step geometry pass
-// that finds every touching stud in the plate's frame, and the rows of those contacts.
+// Feature walls in the world (hatched plates, meshes): candidates (particles near such a wall),
+// the per-step geometry pass that finds every touching feature in the wall's frame, and the
+// rows of those contacts.
 #include <algorithm>
 #include <cmath>
 
@@ -12,7 +13,7 @@ constexpr std::size_t kPlateBlock = 512;
 constexpr int kMaxTouches = 16;  // a sphere over a crossing touches 4 studs and the floor
 
 /// The geometry the plate pass hands to the law: overlap, normal and surface velocity.
-void store_touch(detail::LiveContacts& rows, std::size_t r, const detail::PlateTouch& t) {
+void store_touch(detail::LiveContacts& rows, std::size_t r, const detail::FeatureTouch& t) {
   rows.overlap[r] = t.overlap;
   rows.nx[r] = t.normal[0];
   rows.ny[r] = t.normal[1];
@@ -41,34 +42,34 @@ struct RowsFrozenSide final : detail::FrozenSide {
 };
 }  // namespace
 
-void World::Impl::rebuild_plate_candidates(double margin) {
+void World::Impl::rebuild_feature_candidates(double margin) {
   const detail::ParticleStore& p = store;
-  plate_candidates.clear();
-  if (plates.empty()) return;
+  feature_candidates.clear();
+  if (feature_walls.empty()) return;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
     for (std::size_t w = 0; w < walls.size(); ++w)
-      if (plate_of_wall[w] >= 0 &&
-          detail::near_plate(plates[static_cast<std::size_t>(plate_of_wall[w])], x, p.radius[i], margin))
-        plate_candidates.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
+      if (feature_wall_of[w] >= 0 &&
+          feature_walls[static_cast<std::size_t>(feature_wall_of[w])]->near(x, p.radius[i], margin))
+        feature_candidates.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
   }
   // re-link live rows: new particle index and candidate; a row without a candidate has separated
-  scratch_flags.assign(plate_rows.size(), 0);
+  scratch_flags.assign(feature_rows.size(), 0);
   bool any = false;
-  for (std::size_t r = 0; r < plate_rows.size(); ++r) {
-    const std::uint64_t k = plate_rows.key[r];
+  for (std::size_t r = 0; r < feature_rows.size(); ++r) {
+    const std::uint64_t k = feature_rows.key[r];
     const std::int64_t ia = index_of_id[k >> 32];
     const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
-    const auto it = std::lower_bound(plate_candidates.begin(), plate_candidates.end(), PlateCandidate{0, 0},
-                                     [&](const PlateCandidate& c, const PlateCandidate&) {
+    const auto it = std::lower_bound(feature_candidates.begin(), feature_candidates.end(), FeatureCandidate{0, 0},
+                                     [&](const FeatureCandidate& c, const FeatureCandidate&) {
                                        return c.particle < static_cast<std::uint64_t>(ia) ||
                                               (c.particle == static_cast<std::uint64_t>(ia) && c.wall < wall);
                                      });
     const bool found =
-        ia >= 0 && it != plate_candidates.end() && it->particle == static_cast<std::uint32_t>(ia) && it->wall == wall;
+        ia >= 0 && it != feature_candidates.end() && it->particle == static_cast<std::uint32_t>(ia) && it->wall == wall;
     if (found) {
-      plate_rows.a[r] = static_cast<std::uint32_t>(ia);
-      plate_rows.slot[r] = static_cast<std::uint32_t>(it - plate_candidates.begin());
+      feature_rows.a[r] = static_cast<std::uint32_t>(ia);
+      feature_rows.slot[r] = static_cast<std::uint32_t>(it - feature_candidates.begin());
     } else {
       scratch_flags[r] = 1;
       any = true;
@@ -76,61 +77,61 @@ void World::Impl::rebuild_plate_candidates(double margin) {
   }
   if (any) {
     scratch_rows.clear();
-    for (std::size_t r = 0; r < plate_rows.size(); ++r)
+    for (std::size_t r = 0; r < feature_rows.size(); ++r)
       if (scratch_flags[r]) {
-        record_end(plate_rows, r, true);
+        record_end(feature_rows, r, true);
         scratch_rows.push_back(static_cast<std::uint32_t>(r));
       }
-    plate_rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
+    feature_rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
   }
 }
 
-void World::Impl::plate_filter() {
-  const std::size_t nc = plate_candidates.size();
+void World::Impl::feature_filter() {
+  const std::size_t nc = feature_candidates.size();
   // this step's rows per candidate (counting sort)
-  plate_row_start.assign(nc + 1, 0);
-  for (std::size_t r = 0; r < plate_rows.size(); ++r) ++plate_row_start[plate_rows.slot[r] + 1];
-  for (std::size_t c = 0; c < nc; ++c) plate_row_start[c + 1] += plate_row_start[c];
-  plate_row_list.resize(plate_rows.size());
+  feature_row_start.assign(nc + 1, 0);
+  for (std::size_t r = 0; r < feature_rows.size(); ++r) ++feature_row_start[feature_rows.slot[r] + 1];
+  for (std::size_t c = 0; c < nc; ++c) feature_row_start[c + 1] += feature_row_start[c];
+  feature_row_list.resize(feature_rows.size());
   {
-    std::vector<std::uint32_t> fill(plate_row_start.begin(), plate_row_start.end() - 1);
-    for (std::size_t r = 0; r < plate_rows.size(); ++r)
-      plate_row_list[fill[plate_rows.slot[r]]++] = static_cast<std::uint32_t>(r);
+    std::vector<std::uint32_t> fill(feature_row_start.begin(), feature_row_start.end() - 1);
+    for (std::size_t r = 0; r < feature_rows.size(); ++r)
+      feature_row_list[fill[feature_rows.slot[r]]++] = static_cast<std::uint32_t>(r);
   }
   const std::size_t nblocks = (nc + kPlateBlock - 1) / kPlateBlock;
-  if (plate_blocks.size() < nblocks) plate_blocks.resize(nblocks);
-  for (auto& b : plate_blocks) {
+  if (feature_blocks.size() < nblocks) feature_blocks.resize(nblocks);
+  for (auto& b : feature_blocks) {
     b.began.clear();
     b.ended.clear();
     b.tunnelled = 0;
   }
   const double t = static_cast<double>(step) * dt;
-  std::vector<detail::PlateFrame> frames(plates.size());
-  for (std::size_t k = 0; k < plates.size(); ++k) frames[k] = detail::plate_frame(plates[k], t);
-  detail::LiveContacts& rows = plate_rows;
+  std::vector<detail::WallFrame> frames(feature_walls.size());
+  for (std::size_t k = 0; k < feature_walls.size(); ++k) frames[k] = feature_walls[k]->frame(t);
+  detail::LiveContacts& rows = feature_rows;
   const detail::ParticleStore& p = store;
   for_blocks(nc, kPlateBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    PlateBlock& out = plate_blocks[blk];
-    detail::PlateTouch touches[kMaxTouches];
+    FeatureBlock& out = feature_blocks[blk];
+    detail::FeatureTouch touches[kMaxTouches];
     bool matched[kMaxTouches];  // rows of a candidate are the features it touched last step
     for (std::size_t c = begin; c < end; ++c) {
-      const PlateCandidate& cand = plate_candidates[c];
-      const auto plate = static_cast<std::size_t>(plate_of_wall[cand.wall]);
+      const FeatureCandidate& cand = feature_candidates[c];
+      const auto plate = static_cast<std::size_t>(feature_wall_of[cand.wall]);
       const std::uint32_t i = cand.particle;
       RowsFrozenSide frozen;
       frozen.rows = &rows;
-      frozen.list = plate_row_list.data();
-      frozen.begin = plate_row_start[c];
-      frozen.end = plate_row_start[c + 1];
+      frozen.list = feature_row_list.data();
+      frozen.begin = feature_row_start[c];
+      frozen.end = feature_row_start[c + 1];
       const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
-      const int n = detail::plate_touches(plates[plate], frames[plate], x, p.radius[i], frozen, touches, kMaxTouches);
+      const int n = feature_walls[plate]->touches(frames[plate], x, p.radius[i], frozen, touches, kMaxTouches);
       const std::uint32_t live = frozen.end - frozen.begin;
       for (std::uint32_t k = 0; k < live && k < kMaxTouches; ++k) matched[k] = false;
       for (int q = 0; q < n; ++q) {
-        const detail::PlateTouch& tch = touches[q];
+        const detail::FeatureTouch& tch = touches[q];
         bool found = false;
         for (std::uint32_t k = 0; k < live && !found; ++k) {
-          const std::uint32_t r = plate_row_list[frozen.begin + k];
+          const std::uint32_t r = feature_row_list[frozen.begin + k];
           if ((rows.key[r] & 0xffffffu) != tch.feature) continue;
           found = true;
           if (k < kMaxTouches) matched[k] = true;
@@ -143,26 +144,26 @@ void World::Impl::plate_filter() {
         if (!found) out.began.push_back({static_cast<std::uint32_t>(c), tch});
       }
       for (std::uint32_t k = 0; k < live; ++k)
-        if (k >= kMaxTouches || !matched[k]) out.ended.push_back(plate_row_list[frozen.begin + k]);
+        if (k >= kMaxTouches || !matched[k]) out.ended.push_back(feature_row_list[frozen.begin + k]);
     }
   });
 }
 
-void World::Impl::update_plate_rows() {
-  detail::LiveContacts& rows = plate_rows;
+void World::Impl::update_feature_rows() {
+  detail::LiveContacts& rows = feature_rows;
   scratch_rows.clear();
-  for (const PlateBlock& b : plate_blocks) {
+  for (const FeatureBlock& b : feature_blocks) {
     scratch_rows.insert(scratch_rows.end(), b.ended.begin(), b.ended.end());
     overlaps.tunnelled_contacts += b.tunnelled;
   }
   std::sort(scratch_rows.begin(), scratch_rows.end());
   for (std::uint32_t r : scratch_rows) record_end(rows, r, true);
   rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
-  plate_rows_before = rows.size();
+  feature_rows_before = rows.size();
   const auto nmat = static_cast<std::uint32_t>(materials.size());
-  for (const PlateBlock& b : plate_blocks)  // block order: the row order is fixed by data
-    for (const PlateBegin& pb : b.began) {
-      const PlateCandidate& cand = plate_candidates[pb.candidate];
+  for (const FeatureBlock& b : feature_blocks)  // block order: the row order is fixed by data
+    for (const FeatureBegin& pb : b.began) {
+      const FeatureCandidate& cand = feature_candidates[pb.candidate];
       const std::uint32_t i = cand.particle;
       const std::uint64_t key =
           (std::uint64_t{store.id[i]} << 32) | (std::uint64_t{cand.wall} << 24) | pb.touch.feature;
@@ -175,7 +176,7 @@ void World::Impl::update_plate_rows() {
       rows.begin(one, 0, step);
       const std::size_t r = rows.size() - 1;
       rows.slot[r] = pb.candidate;
-      const detail::PlateTouch& t = pb.touch;
+      const detail::FeatureTouch& t = pb.touch;
       store_touch(rows, r, t);
       rows.frozen_x[r] = t.frozen[0];
       rows.frozen_y[r] = t.frozen[1];
@@ -196,9 +197,13 @@ void World::Impl::record_end(const detail::LiveContacts& rows, std::size_t r, bo
   double stud_height = INFINITY;
   if (wall) {
     const auto w = static_cast<std::uint32_t>((k >> 24) & 0xffu);
-    const bool plate = w < plate_of_wall.size() && plate_of_wall[w] >= 0;
-    cls = !plate ? &overlaps.wall : ((k & 0xffffffu) == 0 ? &overlaps.plate_floor : &overlaps.plate_stud);
-    if (plate) stud_height = plates[static_cast<std::size_t>(plate_of_wall[w])].depth;
+    const bool plate = w < feature_wall_of.size() && feature_wall_of[w] >= 0;
+    cls = !plate
+              ? &overlaps.wall
+              : (std::isinf(feature_walls[static_cast<std::size_t>(feature_wall_of[w])]->feature_height(k & 0xffffffu))
+                     ? &overlaps.plate_floor
+                     : &overlaps.plate_stud);
+    if (plate) stud_height = feature_walls[static_cast<std::size_t>(feature_wall_of[w])]->feature_height(k & 0xffffffu);
   }
   const std::int64_t i = index_of_id[k >> 32];
   const double radius = i >= 0 ? store.radius[static_cast<std::size_t>(i)] : 0.0;
