@@ -142,6 +142,25 @@ void BM_HatchedPlateLaw(benchmark::State& state, Isa isa) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
 }
 
+dem::World& mesh_bed() {
+  static dem::World w = [] {
+    dem::bench::DenseBedSpec spec;
+    spec.settle_steps = 2000;
+    spec.mesh_plate = true;
+    return dem::bench::make_dense_bed(spec);
+  }();
+  return w;
+}
+
+// The same plate as a triangle mesh (STL geometry): binned triangles, closest point per patch.
+void BM_StlPlateGeometry(benchmark::State& state) {
+  auto& w = dem::detail::WorldTestAccess::impl(mesh_bed());
+  for (auto _ : state) w.feature_filter();
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.feature_candidates.size()));
+  state.counters["near_plate"] = static_cast<double>(w.feature_candidates.size());
+  state.counters["plate_contacts"] = static_cast<double>(w.feature_rows.size());
+}
+
 void BM_ContactSum(benchmark::State& state) {
   auto& w = impl();
   for (auto _ : state) w.sum_contact_forces();
@@ -169,6 +188,7 @@ DEM_PER_ISA(BM_Kick);
 DEM_PER_ISA(BM_Drift);
 DEM_PER_ISA(BM_HatchedPlateLaw);
 BENCHMARK(BM_HatchedPlateGeometry);
+BENCHMARK(BM_StlPlateGeometry);
 BENCHMARK(BM_ContactSum);
 BENCHMARK(BM_NeighbourRebuild)->Unit(benchmark::kMicrosecond);
 

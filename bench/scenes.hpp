@@ -11,6 +11,55 @@
 
 namespace dem::bench {
 
+/// The cross-hatched plate as a triangle mesh, the same geometry as HatchedPlateDef (and as
+/// tools/make_plate_stl.py): studs as open boxes (10 triangles), the floor a disk of `segments`
+/// triangles at z = z0, stud tops at z0 + depth. Outward normals.
+struct PlateMesh {
+  std::vector<Vec3> vertices;
+  std::vector<std::uint32_t> triangles;  ///< 3 per triangle
+  std::size_t studs = 0;
+};
+inline PlateMesh make_plate_mesh(double radius, double stud, double groove, double depth, int segments, double z0,
+                                 bool with_studs = true) {
+  PlateMesh m;
+  auto vertex = [&](double x, double y, double z) {
+    m.vertices.push_back({x, y, z});
+    return static_cast<std::uint32_t>(m.vertices.size() - 1);
+  };
+  auto tri = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    m.triangles.insert(m.triangles.end(), {a, b, c});
+  };
+  const std::uint32_t centre = vertex(0, 0, z0);
+  std::vector<std::uint32_t> rim;
+  for (int k = 0; k < segments; ++k)
+    rim.push_back(vertex(radius * std::cos(2 * M_PI * k / segments), radius * std::sin(2 * M_PI * k / segments), z0));
+  for (int k = 0; k < segments; ++k) tri(centre, rim[k], rim[(k + 1) % segments]);
+  if (!with_studs) return m;
+  const double pitch = stud + groove, half = 0.5 * stud;
+  const int n = static_cast<int>(radius / pitch) + 1;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j) {
+      const double u = std::abs(i) * pitch + half, v = std::abs(j) * pitch + half;
+      if (u * u + v * v > radius * radius) continue;
+      const double x0 = i * pitch - half, x1 = i * pitch + half, y0 = j * pitch - half, y1 = j * pitch + half,
+                   z1 = z0 + depth;
+      const std::uint32_t b00 = vertex(x0, y0, z0), b10 = vertex(x1, y0, z0), b11 = vertex(x1, y1, z0),
+                          b01 = vertex(x0, y1, z0);
+      const std::uint32_t t00 = vertex(x0, y0, z1), t10 = vertex(x1, y0, z1), t11 = vertex(x1, y1, z1),
+                          t01 = vertex(x0, y1, z1);
+      tri(t00, t10, t11);
+      tri(t00, t11, t01);
+      const std::uint32_t bottom[4] = {b00, b10, b11, b01}, top[4] = {t00, t10, t11, t01};
+      for (int e = 0; e < 4; ++e) {
+        const int f = (e + 1) % 4;
+        tri(bottom[e], bottom[f], top[f]);
+        tri(bottom[e], top[f], top[e]);
+      }
+      ++m.studs;
+    }
+  return m;
+}
+
 struct DenseBedSpec {
   std::size_t particles = 12000;
   int threads = 1;
@@ -20,6 +69,7 @@ struct DenseBedSpec {
   std::uint64_t seed = 1;
   double polydispersity = 0.1;  ///< radii uniform in r (1 +- this)
   bool hatched_plate = false;   ///< the analytic cross-hatched plate instead of a flat disk
+  bool mesh_plate = false;      ///< the cross-hatched plate as a triangle mesh
   double skin = -1.0;           ///< WorldConfig::skin (negative: automatic, r_min / 2)
 };
 
@@ -37,7 +87,17 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   MaterialDef pellet;
   pellet.contact.normal_damping_ratio = 0.05;
   const MaterialId m = w.add_material(pellet).value();
-  if (s.hatched_plate) {
+  if (s.mesh_plate) {
+    const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);
+    MeshWallDef def;
+    def.vertices = mesh.vertices.data();
+    def.vertex_count = mesh.vertices.size();
+    def.triangles = mesh.triangles.data();
+    def.triangle_count = mesh.triangles.size() / 3;
+    def.angular_velocity = s.plate_rpm * 2 * M_PI / 60.0;
+    def.material = m;
+    if (!w.add_mesh_wall(def)) throw std::runtime_error("add_mesh_wall failed");
+  } else if (s.hatched_plate) {
     HatchedPlateDef plate;
     plate.center = {0, 0, -0.0015};  // stud tops at z = 0
     plate.radius = radius;

@@ -4,6 +4,8 @@ add_library(dem_core STATIC
   src/world_step.cpp
   src/world_feature_walls.cpp
   src/hatched_plate.cpp
+  src/mesh_body.cpp
+  src/stl_reader.cpp
   src/neighbour_search.cpp
   src/contact_slots.cpp
   src/validate.cpp

@@ -11,6 +11,7 @@
 #include <tbb/info.h>
 
 #include "hatched_plate.hpp"
+#include "mesh_body.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
 
@@ -249,6 +250,54 @@ Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
                   {0.0, 0.0, 0.0}},
                  d.material};
     return push_wall(w, r, std::make_unique<detail::HatchedPlate>(plate));
+  });
+}
+
+Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
+  return guarded([&]() -> Result<WallId> {
+    Impl& w = *impl_;
+    Status s = check_wall_count(w);
+    if (s.ok()) s = detail::check_finite_vec("mesh.origin", d.origin, 1e6);
+    if (s.ok()) s = detail::check_direction("mesh.axis", d.axis);
+    if (s.ok()) s = check_range("mesh.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
+    if (s.ok()) s = check_material(w, "mesh.material", d.material);
+    if (!s.ok()) return s;
+    detail::TriangleMesh mesh;
+    if (d.stl_path) {
+      Result<detail::TriangleMesh> read = detail::read_stl(d.stl_path, d.stl_scale);
+      if (!read) return read.status();
+      mesh = std::move(read).value();
+    } else {
+      if (d.vertex_count == 0 || d.triangle_count == 0 || !d.vertices || !d.triangles)
+        return Status::error(StatusCode::invalid_parameter,
+                             "parameter 'mesh' needs stl_path or vertices and triangles (none given)");
+      for (std::size_t i = 0; i < d.vertex_count; ++i) {
+        if (Status c = detail::check_finite_vec("mesh.vertices[" + std::to_string(i) + "]", d.vertices[i], 1e6);
+            !c.ok())
+          return c;
+        mesh.vertices.push_back({d.vertices[i].x, d.vertices[i].y, d.vertices[i].z});
+      }
+      for (std::size_t t = 0; t < d.triangle_count; ++t) {
+        std::array<std::uint32_t, 3> tri{d.triangles[3 * t], d.triangles[3 * t + 1], d.triangles[3 * t + 2]};
+        for (std::uint32_t k : tri)
+          if (k >= d.vertex_count)
+            return Status::error(StatusCode::invalid_parameter,
+                                 "parameter 'mesh.triangles[" + std::to_string(t) + "]' names vertex " +
+                                     std::to_string(k) + " (allowed [0, " + std::to_string(d.vertex_count) + "))");
+        mesh.triangles.push_back(tri);
+      }
+    }
+    const Vec3 n = normalised(d.axis);
+    const double origin[3] = {d.origin.x, d.origin.y, d.origin.z}, axis[3] = {n.x, n.y, n.z};
+    WallRecord r{{kernels::kWallFeatures,
+                  {d.origin.x, d.origin.y, d.origin.z},
+                  {n.x, n.y, n.z},
+                  0.0,
+                  0.0,
+                  d.angular_velocity,
+                  {0.0, 0.0, 0.0}},
+                 d.material};
+    return push_wall(w, r, std::make_unique<detail::MeshBody>(std::move(mesh), origin, axis, d.angular_velocity));
   });
 }
 

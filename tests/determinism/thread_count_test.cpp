@@ -10,7 +10,7 @@
 namespace dem::test {
 namespace {
 
-std::uint64_t run(int threads, KernelPath path, bool hatched = false) {
+std::uint64_t run(int threads, KernelPath path, bool hatched = false, bool mesh = false) {
   // lets 3 and 8 threads really run on a 2-core machine
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 8);
   bench::DenseBedSpec spec;
@@ -18,6 +18,7 @@ std::uint64_t run(int threads, KernelPath path, bool hatched = false) {
   spec.threads = threads;
   spec.path = path;
   spec.hatched_plate = hatched;
+  spec.mesh_plate = mesh;
   World w = bench::make_dense_bed(spec);
   const StepStatus s = w.advance_steps(600);
   EXPECT_TRUE(s.ok()) << s.status.message;
@@ -39,6 +40,12 @@ TEST(Determinism, ThreadCountDoesNotChangeABit) {
 TEST(Determinism, ThreadCountDoesNotChangeABitOnAHatchedPlate) {
   const std::uint64_t one = run(1, KernelPath::automatic, true);
   for (int threads : {2, 3, 8}) EXPECT_EQ(run(threads, KernelPath::automatic, true), one) << threads << " threads";
+}
+
+TEST(Determinism, ThreadCountDoesNotChangeABitOnAnStlPlate) {
+  const std::uint64_t one = run(1, KernelPath::automatic, false, true);
+  for (int threads : {2, 3, 8})
+    EXPECT_EQ(run(threads, KernelPath::automatic, false, true), one) << threads << " threads";
 }
 
 }  // namespace

@@ -18,11 +18,12 @@ struct Outcome {
   std::string path;
 };
 
-Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps, bool hatched = false) {
+Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps, bool hatched = false, bool mesh = false) {
   bench::DenseBedSpec spec;
   spec.particles = particles;
   spec.path = path;
   spec.hatched_plate = hatched;
+  spec.mesh_plate = mesh;
   World w = bench::make_dense_bed(spec);
   const StepStatus s = w.advance_steps(steps);
   EXPECT_TRUE(s.ok()) << s.status.message;
@@ -62,6 +63,16 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsOnAHatchedPlate) {
   const Outcome wide = run(path, oracle_particles() / 2, oracle_steps(), true);
   EXPECT_EQ(wide.contacts, ref.contacts);
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference on the hatched plate";
+}
+
+TEST_P(Oracle, WidePathGivesTheReferenceBitsOnAnStlPlate) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  const Outcome ref = run(KernelPath::reference, oracle_particles() / 2, oracle_steps(), false, true);
+  const Outcome wide = run(path, oracle_particles() / 2, oracle_steps(), false, true);
+  EXPECT_EQ(wide.contacts, ref.contacts);
+  EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference on the mesh plate";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, Oracle,

@@ -39,6 +39,7 @@ class Result {
   T* operator->() { return &std::get<T>(v_); }
   const T* operator->() const { return &std::get<T>(v_); }
   T& operator*() & { return std::get<T>(v_); }
+  const T& operator*() const& { return std::get<T>(v_); }
   /// The error; a success Status when ok().
   [[nodiscard]] Status status() const { return ok() ? Status{} : std::get<Status>(v_); }
 

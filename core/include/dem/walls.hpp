@@ -2,6 +2,9 @@
 // Kinematics: every wall translates at `velocity` (position at time t = reference + velocity t)
 // and turns about its own axis at `angular_velocity` (which moves its surface, not its shape).
 #pragma once
+#include <cstddef>
+#include <cstdint>
+
 #include "dem/ids.hpp"
 
 namespace dem {
@@ -51,6 +54,22 @@ struct HatchedPlateDef {
   double groove_depth = 0.0015;  ///< stud height above the groove floor [m], > 0
   double orientation = 0.0;      ///< grid angle about the normal at t = 0 [rad]
   double angular_velocity = 0;   ///< about `normal` [rad/s]
+  MaterialId material{};
+};
+
+/// A triangle mesh as a wall: from an STL file (ASCII or binary) or from arrays, static or
+/// turning about an axis. Triangles' vertex order gives their outward normal (right hand), the
+/// side particles are on. See ARCHITECTURE.md for how patches become contacts.
+struct MeshWallDef {
+  const char* stl_path = nullptr;  ///< read this file if set; else vertices/triangles below
+  double stl_scale = 1.0;          ///< file units to metres (1e-3 for a file in mm); > 0
+  const Vec3* vertices = nullptr;  ///< [m]
+  std::size_t vertex_count = 0;
+  const std::uint32_t* triangles = nullptr;  ///< 3 vertex indices per triangle
+  std::size_t triangle_count = 0;
+  Vec3 origin{0, 0, 0};         ///< a point on the rotation axis [m]
+  Vec3 axis{0, 0, 1};           ///< [-], non-zero
+  double angular_velocity = 0;  ///< about `axis` [rad/s]
   MaterialId material{};
 };
 

@@ -60,6 +60,7 @@ class World {
   Result<WallId> add_cylinder_wall(const CylinderWallDef& def) noexcept;
   Result<WallId> add_disk_wall(const DiskWallDef& def) noexcept;
   Result<WallId> add_hatched_plate(const HatchedPlateDef& def) noexcept;
+  Result<WallId> add_mesh_wall(const MeshWallDef& def) noexcept;
 
   Result<ParticleId> add_sphere(const SphereDef& def) noexcept;
   /// Adds spheres at rest; returns the id of the first (ids are consecutive).

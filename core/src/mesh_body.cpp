@@ -1,0 +1,330 @@
+#include "mesh_body.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace dem::detail {
+
+namespace {
+using V3 = std::array<double, 3>;
+V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double dot(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+V3 cross(const V3& a, const V3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+V3 axpy(const V3& a, double s, const V3& d) { return {a[0] + s * d[0], a[1] + s * d[1], a[2] + s * d[2]}; }
+
+/// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+V3 closest_on_triangle(const V3& p, const V3& a, const V3& b, const V3& c) {
+  const V3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
+  const double d1 = dot(ab, ap), d2 = dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const V3 bp = sub(p, b);
+  const double d3 = dot(ab, bp), d4 = dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return axpy(a, d1 / (d1 - d3), ab);
+  const V3 cp = sub(p, c);
+  const double d5 = dot(ab, cp), d6 = dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return axpy(a, d2 / (d2 - d6), ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return axpy(b, (d4 - d3) / ((d4 - d3) + (d5 - d6)), sub(c, b));
+  const double denom = 1.0 / (va + vb + vc);
+  const double v = vb * denom, w = vc * denom;
+  return axpy(axpy(a, v, ab), w, ac);
+}
+
+std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+}  // namespace
+
+MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity)
+    : mesh_(std::move(mesh)), omega_(angular_velocity) {
+  for (int k = 0; k < 3; ++k) {
+    origin_[k] = origin[k];
+    axis_[k] = axis[k];
+  }
+  const auto& v = mesh_.vertices;
+  const auto& t = mesh_.triangles;
+  const std::size_t nt = t.size();
+  normal_.resize(nt);
+  bound_.resize(nt);
+  double extent = 0.0;
+  for (std::size_t i = 0; i < nt; ++i) {
+    const V3 n = cross(sub(v[t[i][1]], v[t[i][0]]), sub(v[t[i][2]], v[t[i][0]]));
+    const double len = std::sqrt(dot(n, n));
+    normal_[i] = len > 0 ? V3{n[0] / len, n[1] / len, n[2] / len} : V3{0, 0, 0};
+    V3 c{0, 0, 0};
+    for (int e = 0; e < 3; ++e) c = axpy(c, 1.0 / 3.0, v[t[i][e]]);
+    double rad = 0.0;
+    for (int e = 0; e < 3; ++e) rad = std::max(rad, std::sqrt(dot(sub(v[t[i][e]], c), sub(v[t[i][e]], c))));
+    bound_[i] = {c[0], c[1], c[2], rad * (1.0 + 1e-12)};
+    for (int e = 0; e < 3; ++e)
+      extent = std::max(extent,
+                        std::sqrt(dot(sub(v[t[i][e]], v[t[i][(e + 1) % 3]]), sub(v[t[i][e]], v[t[i][(e + 1) % 3]]))));
+  }
+  // patches: union across shared edges that are flat or convex (the neighbour's far vertex lies
+  // on or below this triangle's plane)
+  std::vector<std::uint32_t> parent(nt);
+  std::iota(parent.begin(), parent.end(), 0u);
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>> edges;
+  for (std::uint32_t i = 0; i < nt; ++i)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = t[i][e], b = t[i][(e + 1) % 3];
+      edges[{std::min(a, b), std::max(a, b)}].push_back(i);
+    }
+  const double flat = 1e-9 * std::max(extent, 1e-12);
+  for (const auto& [edge, tris] : edges)
+    for (std::size_t x = 0; x < tris.size(); ++x)
+      for (std::size_t y = x + 1; y < tris.size(); ++y) {
+        const std::uint32_t t1 = tris[x], t2 = tris[y];
+        std::uint32_t far = t[t2][0];
+        for (int e = 0; e < 3; ++e)
+          if (t[t2][e] != edge.first && t[t2][e] != edge.second) far = t[t2][e];
+        const double side = dot(normal_[t1], sub(v[far], v[edge.first]));
+        if (side <= flat) parent[find(parent, t1)] = find(parent, t2);
+      }
+  patch_.resize(nt);
+  std::map<std::uint32_t, std::uint32_t> id;
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    const std::uint32_t root = find(parent, i);
+    const auto [it, fresh] = id.emplace(root, static_cast<std::uint32_t>(id.size()));
+    patch_[i] = it->second;
+  }
+  patches_ = static_cast<std::uint32_t>(id.size());
+  patch_vertices_.assign(patches_, {});
+  for (std::uint32_t i = 0; i < nt; ++i)
+    for (int e = 0; e < 3; ++e) patch_vertices_[patch_[i]].push_back(t[i][e]);
+  patch_centroid_.assign(patches_, {0, 0, 0});
+  patch_height_.assign(patches_, 0.0);
+  for (std::uint32_t p = 0; p < patches_; ++p) {
+    auto& pv = patch_vertices_[p];
+    std::sort(pv.begin(), pv.end());
+    pv.erase(std::unique(pv.begin(), pv.end()), pv.end());
+    V3 c{0, 0, 0};
+    for (std::uint32_t k : pv) c = axpy(c, 1.0 / static_cast<double>(pv.size()), v[k]);
+    patch_centroid_[p] = c;
+  }
+  {  // a patch's height: its extent along the axis (the stud height for a plate's stud)
+    std::vector<double> lo(patches_, INFINITY), hi(patches_, -INFINITY);
+    for (std::uint32_t p = 0; p < patches_; ++p)
+      for (std::uint32_t k : patch_vertices_[p]) {
+        const double s = dot(sub(v[k], V3{origin_[0], origin_[1], origin_[2]}), V3{axis_[0], axis_[1], axis_[2]});
+        lo[p] = std::min(lo[p], s);
+        hi[p] = std::max(hi[p], s);
+      }
+    for (std::uint32_t p = 0; p < patches_; ++p) patch_height_[p] = hi[p] - lo[p];
+  }
+  // bounds about the axis
+  radial_max_ = 0.0;
+  axial_min_ = INFINITY;
+  axial_max_ = -INFINITY;
+  const V3 o{origin_[0], origin_[1], origin_[2]}, ax{axis_[0], axis_[1], axis_[2]};
+  V3 hi{-INFINITY, -INFINITY, -INFINITY};
+  for (int k = 0; k < 3; ++k) lo_[k] = INFINITY;
+  for (const V3& p : v) {
+    const V3 q = sub(p, o);
+    const double s = dot(q, ax);
+    const V3 radial = axpy(q, -s, ax);
+    radial_max_ = std::max(radial_max_, std::sqrt(dot(radial, radial)));
+    axial_min_ = std::min(axial_min_, s);
+    axial_max_ = std::max(axial_max_, s);
+    for (int k = 0; k < 3; ++k) {
+      lo_[k] = std::min(lo_[k], p[k]);
+      hi[k] = std::max(hi[k], p[k]);
+    }
+  }
+  // bins: about a typical triangle (the median longest edge), at most 256 per axis
+  const double span = std::max({hi[0] - lo_[0], hi[1] - lo_[1], hi[2] - lo_[2], 1e-9});
+  std::vector<double> longest(nt);
+  for (std::size_t i = 0; i < nt; ++i)
+    for (int e = 0; e < 3; ++e) {
+      const V3 d = sub(v[t[i][e]], v[t[i][(e + 1) % 3]]);
+      longest[i] = std::max(longest[i], std::sqrt(dot(d, d)));
+    }
+  std::nth_element(longest.begin(), longest.begin() + static_cast<std::ptrdiff_t>(nt / 2), longest.end());
+  cell_ = std::max(span / 256.0, longest[nt / 2]);
+  for (int k = 0; k < 3; ++k) dims_[k] = std::max(1, static_cast<int>(std::ceil((hi[k] - lo_[k]) / cell_)) + 1);
+  const std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
+  auto cell_range = [&](std::uint32_t i, int lo_c[3], int hi_c[3]) {
+    for (int k = 0; k < 3; ++k) {
+      double a = INFINITY, b = -INFINITY;
+      for (int e = 0; e < 3; ++e) {
+        a = std::min(a, v[t[i][e]][k]);
+        b = std::max(b, v[t[i][e]][k]);
+      }
+      lo_c[k] = std::clamp(static_cast<int>(std::floor((a - lo_[k]) / cell_)), 0, dims_[k] - 1);
+      hi_c[k] = std::clamp(static_cast<int>(std::floor((b - lo_[k]) / cell_)), 0, dims_[k] - 1);
+    }
+  };
+  bin_start_.assign(ncell + 1, 0);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::uint32_t> fill;
+    if (pass == 1) {
+      for (std::size_t c = 0; c < ncell; ++c) bin_start_[c + 1] += bin_start_[c];
+      bin_tri_.resize(bin_start_[ncell]);
+      fill.assign(bin_start_.begin(), bin_start_.end() - 1);
+    }
+    for (std::uint32_t i = 0; i < nt; ++i) {
+      int a[3], b[3];
+      cell_range(i, a, b);
+      const double reach2 = 0.75 * cell_ * cell_ * (1.0 + 1e-9);  // (half the cell diagonal)^2
+      for (int z = a[2]; z <= b[2]; ++z)
+        for (int y = a[1]; y <= b[1]; ++y)
+          for (int x = a[0]; x <= b[0]; ++x) {
+            // long thin triangles (a floor fan) cross few of their bounding box's cells: a cell can
+            // meet the triangle only if its centre lies within half a diagonal of it
+            const V3 centre{lo_[0] + (x + 0.5) * cell_, lo_[1] + (y + 0.5) * cell_, lo_[2] + (z + 0.5) * cell_};
+            const V3 d = sub(centre, closest_on_triangle(centre, v[t[i][0]], v[t[i][1]], v[t[i][2]]));
+            if (dot(d, d) > reach2) continue;
+            const std::size_t c = static_cast<std::size_t>(x) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+            if (pass == 0)
+              ++bin_start_[c + 1];
+            else
+              bin_tri_[fill[c]++] = i;
+          }
+    }
+  }
+}
+
+WallFrame MeshBody::frame(double time) const {
+  const double theta = omega_ * time;
+  return {std::cos(theta), std::sin(theta)};
+}
+
+double MeshBody::feature_height(std::uint32_t feature) const {
+  const double h = feature < patches_ ? patch_height_[feature] : 0.0;
+  return h > 0.0 ? h : INFINITY;  // a flat patch (a floor) has no stud height
+}
+
+bool MeshBody::near(const double x[3], double r, double margin) const {
+  const V3 q{x[0] - origin_[0], x[1] - origin_[1], x[2] - origin_[2]};
+  const V3 ax{axis_[0], axis_[1], axis_[2]};
+  const double s = dot(q, ax);
+  const V3 radial = axpy(q, -s, ax);
+  const double reach = radial_max_ + r + margin;
+  return s > axial_min_ - r - margin && s < axial_max_ + r + margin && dot(radial, radial) < reach * reach;
+}
+
+int MeshBody::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
+                      int capacity) const {
+  const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
+  // into the mesh frame: rotate x - o by -theta about the axis (Rodrigues)
+  const V3 q = sub(V3{x[0], x[1], x[2]}, o);
+  const double c = f.cos_theta, s = -f.sin_theta;
+  const V3 kq = cross(k, q);
+  const double kd = dot(k, q);
+  const V3 p{o[0] + q[0] * c + kq[0] * s + k[0] * kd * (1 - c), o[1] + q[1] * c + kq[1] * s + k[1] * kd * (1 - c),
+             o[2] + q[2] * c + kq[2] * s + k[2] * kd * (1 - c)};
+  // candidate triangles from the bins; per patch, the closest point
+  int lo_c[3], hi_c[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - r - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + r - lo_[a]) / cell_)), 0, dims_[a] - 1);
+  }
+  // per patch: the closest point over the triangles the centre is in front of, and whether the
+  // centre is in front of any queried triangle at all (if not, it lies inside the patch)
+  struct Best {
+    std::uint32_t patch, triangle;
+    double d2;
+    V3 point;
+    bool any_front;
+  };
+  Best best[64];
+  int nbest = 0;
+  thread_local std::vector<std::uint32_t> seen;
+  thread_local std::uint32_t epoch = 0;
+  if (seen.size() < mesh_.triangles.size()) seen.assign(mesh_.triangles.size(), 0);
+  if (++epoch == 0) std::fill(seen.begin(), seen.end(), 0u), epoch = 1;
+  const auto& v = mesh_.vertices;
+  const auto& t = mesh_.triangles;
+  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
+    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
+      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
+        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
+          const std::uint32_t i = bin_tri_[b];
+          if (seen[i] == epoch) continue;  // a triangle in several cells is tested once
+          seen[i] = epoch;
+          // far triangles first by their bounding sphere; a live contact's patch is always tested
+          // (its inside test needs every nearby face)
+          const V3 bc{bound_[i][0], bound_[i][1], bound_[i][2]};
+          const double reach = bound_[i][3] + r;
+          const V3 dc = sub(p, bc);
+          if (dot(dc, dc) > reach * reach) {
+            double unused[3];
+            if (!frozen.of(patch_[i], unused)) continue;
+          }
+          const V3 cp = closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]);
+          const V3 d = sub(p, cp);
+          const double d2 = dot(d, d);
+          const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;  // the centre's side of the plane
+          int slot = -1;
+          for (int m = 0; m < nbest; ++m)
+            if (best[m].patch == patch_[i]) slot = m;
+          if (slot < 0) {
+            if (nbest == 64) continue;
+            slot = nbest++;
+            best[slot] = {patch_[i], i, INFINITY, cp, false};
+          }
+          Best& e = best[slot];
+          e.any_front = e.any_front || front;
+          if (front && (d2 < e.d2 || (d2 == e.d2 && i < e.triangle))) {
+            e.triangle = i;
+            e.d2 = d2;
+            e.point = cp;
+          }
+          if (!front && e.d2 == INFINITY) e.triangle = std::min(e.triangle, i);  // a face of an inside patch
+        }
+      }
+  int count = 0;
+  const V3 omega{omega_ * axis_[0], omega_ * axis_[1], omega_ * axis_[2]};
+  for (int m = 0; m < nbest && count < capacity; ++m) {
+    const Best& b = best[m];
+    double side[3];
+    const bool known = frozen.of(b.patch, side);
+    V3 mo{0, 0, 0};  // outward normal of the acting surface, mesh frame
+    double overlap;
+    bool tunnelled = false;
+    if (b.d2 < r * r && b.d2 > 0.0) {  // outside the patch: its closest point decides
+      const double dist = std::sqrt(b.d2);
+      const V3 d = sub(p, b.point);
+      mo = {d[0] / dist, d[1] / dist, d[2] / dist};
+      overlap = r - dist;
+      if (!known) side[0] = mo[0], side[1] = mo[1], side[2] = mo[2];
+    } else if (!b.any_front && known) {  // inside the patch, a live contact: the frozen side's plane
+      mo = {side[0], side[1], side[2]};
+      double support = -INFINITY;
+      for (std::uint32_t vk : patch_vertices_[b.patch]) support = std::max(support, dot(mo, v[vk]));
+      overlap = r - (dot(mo, p) - support);
+      if (overlap <= 0.0) continue;
+      tunnelled = dot(mo, sub(p, patch_centroid_[b.patch])) < 0.0;
+    } else {
+      continue;
+    }
+    FeatureTouch& tch = out[count++];
+    tch.feature = b.patch;
+    tch.overlap = overlap;
+    tch.tunnelled = tunnelled;
+    for (int a = 0; a < 3; ++a) tch.frozen[a] = side[a];
+    // outward normal back to the lab (rotate by +theta), the contact normal points particle -> wall
+    const V3 kn = cross(k, mo);
+    const double kdn = dot(k, mo);
+    const double cs = f.cos_theta, sn = f.sin_theta;
+    for (int a = 0; a < 3; ++a) tch.normal[a] = 0.0 - (mo[a] * cs + kn[a] * sn + k[a] * kdn * (1 - cs));
+    const double lever = r - 0.5 * overlap;
+    const V3 cpt{x[0] + lever * tch.normal[0] - o[0], x[1] + lever * tch.normal[1] - o[1],
+                 x[2] + lever * tch.normal[2] - o[2]};
+    const V3 u = cross(omega, cpt);
+    for (int a = 0; a < 3; ++a) tch.velocity[a] = u[a];
+  }
+  return count;
+}
+
+}  // namespace dem::detail
