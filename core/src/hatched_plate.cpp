@@ -37,12 +37,14 @@ HatchedPlate HatchedPlate::from(const HatchedPlateDef& d) {
   p.orientation = d.orientation;
   p.angular_velocity = d.angular_velocity;
   p.lattice = static_cast<int>(std::floor(d.radius / p.pitch)) + 1;
+  p.whole_studs = d.rim == RimTreatment::whole_studs;
   return p;
 }
 
 bool HatchedPlate::stud_exists(int i, int j) const {
   if (std::abs(i) > lattice || std::abs(j) > lattice) return false;
-  const double u = std::abs(i) * pitch + 0.5 * stud, v = std::abs(j) * pitch + 0.5 * stud;
+  const double corner = whole_studs ? 0.5 * stud : 0.0;
+  const double u = std::abs(i) * pitch + corner, v = std::abs(j) * pitch + corner;
   return u * u + v * v <= radius * radius;
 }
 

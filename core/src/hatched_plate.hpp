@@ -23,6 +23,7 @@ struct HatchedPlate final : FeatureWall {
   double radius, stud, groove, depth, pitch;
   double orientation, angular_velocity;  ///< grid angle at t = 0 [rad]; about n [rad/s]
   int lattice;                           ///< N: studs have |i|, |j| <= N
+  bool whole_studs;                      ///< rim treatment: corners (true) or centres inside
 
   static HatchedPlate from(const HatchedPlateDef& d);
   [[nodiscard]] bool stud_exists(int i, int j) const;

@@ -214,6 +214,11 @@ TEST(HatchedPlate, OnlyWholeStudsInsideTheRadius) {
   HatchedPlateDef d;
   d.material = m;
   EXPECT_EQ(detail::HatchedPlate::from(d).stud_count(), 2757u);
+  d.rim = RimTreatment::stud_centres_inside;  // studs overhanging the rim are kept too
+  const std::uint32_t with_overhang = detail::HatchedPlate::from(d).stud_count();
+  EXPECT_GT(with_overhang, 2757u);
+  EXPECT_LT(with_overhang, 2757u + 4 * 60);  // a ring of at most ~2 pi R / pitch studs
+  d.rim = RimTreatment::whole_studs;
   EXPECT_TRUE(w.add_hatched_plate(d).ok());
   d.groove_width = 0.0;
   EXPECT_EQ(w.add_hatched_plate(d).status().code, StatusCode::invalid_parameter);

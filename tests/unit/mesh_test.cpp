@@ -83,6 +83,28 @@ TEST(StlReader, BadFilesAreNamedWithFileAndLine) {
             std::string::npos);
 }
 
+TEST(StlReader, MeshWallFromAFileInMillimetres) {
+  const std::string path = ::testing::TempDir() + "dem_square_mm.stl";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << binary_of(detail::parse_stl(kCubeAscii, "c", 1000.0).value());  // a 1 m square written in mm
+  }
+  World w = must(World::create({}));
+  const MaterialId m = must(w.add_material({}));
+  MeshWallDef d;
+  d.stl_path = path.c_str();
+  d.stl_scale = 1e-3;
+  d.material = m;
+  EXPECT_TRUE(w.add_mesh_wall(d).ok());
+  d.stl_path = "/nonexistent.stl";
+  const Status s = w.add_mesh_wall(d).status();
+  EXPECT_EQ(s.code, StatusCode::invalid_parameter);
+  EXPECT_NE(s.message.find("/nonexistent.stl"), std::string::npos);
+  MeshWallDef none;
+  none.material = m;
+  EXPECT_NE(w.add_mesh_wall(none).status().message.find("mesh"), std::string::npos);
+}
+
 /// A flat square of side 2a at z = 0, n x n squares of two triangles each, normals +z.
 bench::PlateMesh flat_square(double a, int n) {
   bench::PlateMesh m;

@@ -45,6 +45,12 @@ struct DiskWallDef {
 /// dimensions): 3 mm studs, 2 mm grooves, 1.5 mm deep (pitch 5 mm), grid along x and y with a
 /// stud on the axis, only whole studs inside the radius (as the LIGGGHTS peer deck's mesh); the
 /// groove floor extends to the radius. Stud tops lie at centre + groove_depth * normal.
+/// Which studs a plate keeps at its rim.
+enum class RimTreatment : std::uint8_t {
+  whole_studs,         ///< only studs whose four corners lie within the radius (the peer deck's mesh)
+  stud_centres_inside  ///< every stud whose centre lies within the radius (studs may overhang it)
+};
+
 struct HatchedPlateDef {
   Vec3 center{0, 0, 0};          ///< [m]
   Vec3 normal{0, 0, 1};          ///< [-], non-zero
@@ -54,6 +60,7 @@ struct HatchedPlateDef {
   double groove_depth = 0.0015;  ///< stud height above the groove floor [m], > 0
   double orientation = 0.0;      ///< grid angle about the normal at t = 0 [rad]
   double angular_velocity = 0;   ///< about `normal` [rad/s]
+  RimTreatment rim = RimTreatment::whole_studs;
   MaterialId material{};
 };
 
