@@ -153,8 +153,15 @@ inline ContactHistory<typename P::V> load_history(const ContactColumns& c, std::
 template <class P>
 inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKinematics<typename P::V>& k,
                         const ContactForce<typename P::V>& f, const ContactHistory<typename P::V>& h,
-                        const typename P::V& lever_a, const typename P::V& lever_b, const typename P::V& dt) {
+                        const typename P::V& lever_a, const typename P::V& lever_b, const typename P::V& dt,
+                        const typename P::V& ax, const typename P::V& ay, const typename P::V& az) {
   using V = typename P::V;
+  // where the normal force peaks: the contact point x_a + lever_a n (the collision's location)
+  const V old_max = P::load(c.max_normal_force + r);
+  const typename P::M peak = f.normal > old_max;
+  P::store(c.peak_x + r, vselect(peak, ax + lever_a * k.nx, P::load(c.peak_x + r)));
+  P::store(c.peak_y + r, vselect(peak, ay + lever_a * k.ny, P::load(c.peak_y + r)));
+  P::store(c.peak_z + r, vselect(peak, az + lever_a * k.nz, P::load(c.peak_z + r)));
   const V fx = f.tx - f.normal * k.nx, fy = f.ty - f.normal * k.ny, fz = f.tz - f.normal * k.nz;
   // torque = lever * (n x F_t) on both bodies
   const V cx = k.ny * f.tz - k.nz * f.ty, cy = k.nz * f.tx - k.nx * f.tz, cz = k.nx * f.ty - k.ny * f.tx;
@@ -196,7 +203,8 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   k.sqrt_m_eff = vsqrt(ma * mb / (ma + mb));
   ContactHistory<V> h = load_history<P>(g.rows, r);
   const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
-  finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt);
+  finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
+                 gather<P>(p.pos_z, ia));
 }
 
 /// A particle against a surface whose overlap, normal (particle -> wall) and velocity at the
@@ -216,7 +224,8 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
   ContactHistory<V> h = load_history<P>(g.rows, r);
   const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
-  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt);
+  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
+                 gather<P>(p.pos_z, ia));
 }
 
 template <class P>
@@ -267,25 +276,25 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   const std::size_t n = g.end - r;
   // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
   alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
-  alignas(64) double cols[27][W];
-  double* const src[27] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
+  alignas(64) double cols[30][W];
+  double* const src[30] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
                            c.work,        c.overlap,  c.nx,       c.ny,       c.nz,
                            c.normal_force, c.fa_x,    c.fa_y,     c.fa_z,     c.ta_x,
                            c.ta_y,        c.ta_z,     c.tb_x,     c.tb_y,     c.tb_z,
-                           c.vr_x,        c.vr_y,     c.vr_z,     c.uw_x,     c.uw_y,
-                           c.uw_z};
+                           c.vr_x,        c.vr_y,     c.vr_z,     c.peak_x,   c.peak_y,
+                           c.peak_z,      c.uw_x,     c.uw_y,     c.uw_z};
   for (std::size_t l = 0; l < W; ++l) {
     const std::size_t from = r + (l < n ? l : n - 1);
     a[l] = c.a[from]; b[l] = c.b[from]; law[l] = c.law[from];
-    for (std::size_t q = 0; q < 27; ++q) cols[q][l] = src[q] ? src[q][from] : 0.0;
+    for (std::size_t q = 0; q < 30; ++q) cols[q][l] = src[q][from];
   }
   LawArgs t = g;
   t.rows = {a, b, law, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6], cols[7], cols[8], cols[9],
             cols[10], cols[11], cols[12], cols[13], cols[14], cols[15], cols[16], cols[17], cols[18], cols[19],
-            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26]};
+            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26], cols[27], cols[28], cols[29]};
   batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
   for (std::size_t l = 0; l < n; ++l)
-    for (std::size_t q = 0; q < 24; ++q) src[q][r + l] = cols[q][l];
+    for (std::size_t q = 0; q < 27; ++q) src[q][r + l] = cols[q][l];  // outputs; uw_* are inputs
 }
 
 template <class P>

@@ -36,6 +36,7 @@ struct ContactColumns {
   double *max_normal_force, *impact_speed, *work;
   double *overlap, *nx, *ny, *nz, *normal_force;
   double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
+  double *peak_x, *peak_y, *peak_z;  ///< contact point where the normal force peaked [m]
   double *uw_x, *uw_y, *uw_z;  ///< surface rows: wall velocity at the contact point (input)
 };
 

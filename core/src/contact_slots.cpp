@@ -27,7 +27,7 @@ void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t
                     &work,         &overlap,  &nx,       &ny,       &nz,
                     &normal_force, &fa_x,     &fa_y,     &fa_z,     &ta_x,
                     &ta_y,         &ta_z,     &tb_x,     &tb_y,     &tb_z,
-                    &vr_x,         &vr_y,     &vr_z,     &uw_x,     &uw_y,
+                    &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,   &peak_z,   &uw_x,     &uw_y,
                     &uw_z,         &frozen_x, &frozen_y, &frozen_z})
     col->push_back(0.0);
   tunnelled.push_back(0);
@@ -77,6 +77,9 @@ kernels::ContactColumns LiveContacts::columns() {
           vr_x.data(),
           vr_y.data(),
           vr_z.data(),
+          peak_x.data(),
+          peak_y.data(),
+          peak_z.data(),
           uw_x.data(),
           uw_y.data(),
           uw_z.data()};

@@ -39,6 +39,7 @@ struct LiveContacts {
   AlignedVector<double> ta_x, ta_y, ta_z;                   ///< torque on a [N m]
   AlignedVector<double> tb_x, tb_y, tb_z;                   ///< torque on b (pairs) [N m]
   AlignedVector<double> vr_x, vr_y, vr_z;                   ///< v_a - v_b at the contact point [m/s]
+  AlignedVector<double> peak_x, peak_y, peak_z;             ///< contact point where F_n peaked so far [m]
   // multi-feature walls (the hatched plate): geometry found by the plate filter
   AlignedVector<double> uw_x, uw_y, uw_z;              ///< wall surface velocity at the contact point [m/s]
   AlignedVector<double> frozen_x, frozen_y, frozen_z;  ///< side frozen at first touch (plate frame)
@@ -79,7 +80,7 @@ struct LiveContacts {
                     &impact_speed, &work,         &overlap,  &nx,       &ny,
                     &nz,           &normal_force, &fa_x,     &fa_y,     &fa_z,
                     &ta_x,         &ta_y,         &ta_z,     &tb_x,     &tb_y,
-                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &uw_x,
+                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,   &peak_z,   &uw_x,
                     &uw_y,         &uw_z,         &frozen_x, &frozen_y, &frozen_z})
       f(*c);
   }

@@ -65,6 +65,7 @@ ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, b
   v.relative_velocity = {c.vr_x[r], c.vr_y[r], c.vr_z[r]};
   v.start_step = c.start_step[r];
   v.max_normal_force = c.max_normal_force[r];
+  v.peak_position = {c.peak_x[r], c.peak_y[r], c.peak_z[r]};
   v.impact_speed = c.impact_speed[r];
   v.dissipated_work = c.work[r];
   return v;

@@ -38,7 +38,9 @@ TEST(ContactApi, TwoParticleCollisionGivesOneBeginOneEndAndAConsistentView) {
   EXPECT_EQ(end.contact.start_step, begin.step);
   ASSERT_FALSE(seen.empty());
   double max_force = 0;
+  Vec3 at_max{};
   for (const ContactView& c : seen) {
+    if (c.normal_force > max_force) at_max = c.peak_position;
     EXPECT_EQ(c.contact_id, begin.contact.contact_id);
     EXPECT_GT(c.overlap, 0.0);
     EXPECT_GE(c.normal_force, 0.0);
@@ -51,6 +53,12 @@ TEST(ContactApi, TwoParticleCollisionGivesOneBeginOneEndAndAConsistentView) {
     EXPECT_LE(ft, mat.contact.friction * c.normal_force * (1 + 1e-12) + 1e-300);
   }
   EXPECT_DOUBLE_EQ(end.contact.max_normal_force, max_force);
+  // the collision's location: the contact point of the step with the largest normal force, which
+  // lies between the two centres (a at the origin, b near x = 4 mm)
+  EXPECT_EQ(end.contact.peak_position.x, at_max.x);
+  EXPECT_EQ(end.contact.peak_position.y, at_max.y);
+  EXPECT_GT(end.contact.peak_position.x, 0.0015);
+  EXPECT_LT(end.contact.peak_position.x, 0.0025);
   EXPECT_GT(begin.contact.impact_speed, 0.0);
   // e = 0.25: 1 - e^2 of the normal kinetic energy (and some tangential) is dissipated
   EXPECT_GT(end.contact.dissipated_work, 0.0);

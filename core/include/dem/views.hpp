@@ -40,6 +40,7 @@ struct ContactView {
   Vec3 relative_velocity{};   ///< v_a - v_b at the contact point [m/s]
   std::uint64_t start_step = 0;
   double max_normal_force = 0;  ///< [N]
+  Vec3 peak_position{};         ///< contact point where the normal force peaked [m]
   double impact_speed = 0;      ///< normal approach speed at first touch [m/s]
   double dissipated_work = 0;   ///< work the contact force has taken out so far [J]
 };
