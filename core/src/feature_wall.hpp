@@ -31,6 +31,8 @@ class FeatureWall {
  public:
   virtual ~FeatureWall() = default;
   [[nodiscard]] virtual WallFrame frame(double time) const = 0;
+  /// Changes the angular velocity at `time`, keeping the angle continuous there.
+  virtual void set_angular_velocity(double omega, double time) = 0;
   /// All features touching the sphere (lab centre x, radius r); at most `capacity`.
   virtual int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
                       int capacity) const = 0;

@@ -33,6 +33,10 @@ struct HatchedPlate final : FeatureWall {
   [[nodiscard]] std::uint32_t stud_count() const;
 
   [[nodiscard]] WallFrame frame(double time) const override;
+  void set_angular_velocity(double omega, double time) override {
+    orientation += (angular_velocity - omega) * time;
+    angular_velocity = omega;
+  }
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;

@@ -194,7 +194,7 @@ MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[
 }
 
 WallFrame MeshBody::frame(double time) const {
-  const double theta = omega_ * time;
+  const double theta = phase_ + omega_ * time;
   return {std::cos(theta), std::sin(theta)};
 }
 

@@ -23,6 +23,10 @@ class MeshBody final : public FeatureWall {
   MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity);
 
   [[nodiscard]] WallFrame frame(double time) const override;
+  void set_angular_velocity(double omega, double time) override {
+    phase_ += (omega_ - omega) * time;
+    omega_ = omega;
+  }
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
@@ -41,6 +45,7 @@ class MeshBody final : public FeatureWall {
   std::vector<std::array<double, 3>> patch_centroid_;
   std::vector<double> patch_height_;  ///< extent along the patch's mean normal (0 for a flat patch)
   double origin_[3], axis_[3], omega_;
+  double phase_ = 0.0;  ///< theta = phase + omega t
   // bins of triangles over the mesh's bounding box (its own frame)
   double lo_[3], cell_;
   int dims_[3];

@@ -301,6 +301,22 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
   });
 }
 
+Status World::set_wall_angular_velocity(WallId wall, double omega) noexcept {
+  Impl& w = *impl_;
+  if (wall.value >= w.walls.size())
+    return Status::error(StatusCode::invalid_parameter, "parameter 'wall' = " + std::to_string(wall.value) +
+                                                            " names no wall (allowed [0, " +
+                                                            std::to_string(w.walls.size()) + "))");
+  if (Status s = check_range("angular_velocity", omega, -1e5, Bound::closed, 1e5, Bound::closed); !s.ok()) return s;
+  if (w.walls[wall.value].at_rest.kind == kernels::kWallPlane && omega != 0.0)
+    return Status::error(StatusCode::invalid_parameter, "parameter 'angular_velocity': a plane wall cannot turn");
+  w.walls[wall.value].at_rest.angular_velocity = omega;
+  if (const std::int32_t f = w.feature_wall_of[wall.value]; f >= 0)
+    w.feature_walls[static_cast<std::size_t>(f)]->set_angular_velocity(omega, static_cast<double>(w.step) * w.dt);
+  w.update_walls_now();
+  return Status::success();
+}
+
 Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
   return guarded([&]() -> Result<ParticleId> {
     Impl& w = *impl_;

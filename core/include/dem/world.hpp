@@ -61,6 +61,9 @@ class World {
   Result<WallId> add_disk_wall(const DiskWallDef& def) noexcept;
   Result<WallId> add_hatched_plate(const HatchedPlateDef& def) noexcept;
   Result<WallId> add_mesh_wall(const MeshWallDef& def) noexcept;
+  /// Sets a wall's angular velocity about its axis from now on [rad/s] (a plate starting to
+  /// turn); the plate's angle stays continuous.
+  Status set_wall_angular_velocity(WallId wall, double angular_velocity) noexcept;
 
   Result<ParticleId> add_sphere(const SphereDef& def) noexcept;
   /// Adds spheres at rest; returns the id of the first (ids are consecutive).

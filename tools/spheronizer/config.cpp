@@ -1,0 +1,226 @@
+#include "config.hpp"
+
+#include <cmath>
+#include <functional>
+#include <map>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace spheronizer {
+
+const char* ref_toml() {
+  return R"(# The seed's REF case (Table 2): 600 g of r = 2 mm pellets at 1000 rpm.
+[process]
+ROT = 1000.0      # plate speed [rpm]
+LOAD = 600.0      # pellet mass [g]
+PS = 2.0          # pellet radius [mm]
+CoR = 0.25        # coefficient of restitution, eq. 4
+ST = 0.8          # loading stiffness K1, particle-particle [N/mm]
+ST_wall = 0.8     # loading stiffness K1, particle-wall [N/mm] (the seed: = ST)
+CoF = 1.0         # coefficient of friction
+
+[material]
+density = 1500.0  # [kg/m^3] (not stated by the seed)
+damping = 0.0     # zeta of the viscous term (0: eq. 4's restitution exactly)
+
+[geometry]
+vessel_diameter = 300.0  # [mm]
+lid_height = 240.0       # above the stud tops [mm]
+plate = "hatched"        # hatched | flat | stl
+plate_stl = ""           # STL file for plate = "stl"
+plate_stl_scale = 1.0    # file units to metres
+stud = 3.0               # [mm]
+groove = 2.0             # [mm]
+groove_depth = 1.5       # [mm]
+
+[time]
+steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
+settle_s = 0.3
+spinup_min_s = 0.8
+spinup_max_s = 3.0
+average_s = 1.0
+
+[analysis]
+cell = 1.0                # poloidal-cut cell [mm]
+sample_interval_s = 0.001
+breakage_force = 0.28     # Table 1 [N]
+
+[run]
+threads = 2
+seed = 1
+out_dir = "out/run"
+)";
+}
+
+namespace {
+
+struct Key {
+  double lo, hi;  // allowed range, inclusive
+  std::function<void(Config&, double)> set_number;
+  std::function<double(const Config&)> get_number;
+  std::function<dem::Status(Config&, const std::string&)> set_text;  // text keys
+  std::function<std::string(const Config&)> get_text;
+};
+
+dem::Status bad(const std::string& key, const std::string& why) {
+  return dem::Status::error(dem::StatusCode::invalid_parameter, "key '" + key + "': " + why);
+}
+
+const std::map<std::string, Key>& keys() {
+  static const std::map<std::string, Key> k = [] {
+    std::map<std::string, Key> m;
+    auto num = [&](const std::string& name, double lo, double hi, double scale, double Config::*field) {
+      m[name] = {lo, hi, [=](Config& c, double v) { c.*field = v * scale; },
+                 [=](const Config& c) { return c.*field / scale; }, nullptr, nullptr};
+    };
+    num("process.ROT", 0.0, 1e5, 1.0, &Config::plate_rpm);
+    num("process.LOAD", 1e-3, 1e6, 1e-3, &Config::load_kg);
+    num("process.PS", 1e-3, 100.0, 1e-3, &Config::pellet_radius);
+    num("process.CoR", 1e-3, 1.0, 1.0, &Config::restitution);
+    num("process.ST", 1e-6, 1e9, 1e3, &Config::stiffness);
+    num("process.ST_wall", 1e-6, 1e9, 1e3, &Config::stiffness_wall);
+    num("process.CoF", 0.0, 100.0, 1.0, &Config::friction);
+    num("material.density", 1.0, 1e5, 1.0, &Config::density);
+    num("material.damping", 0.0, 10.0, 1.0, &Config::damping_ratio);
+    m["geometry.vessel_diameter"] = {1.0, 1e5, [](Config& c, double v) { c.vessel_radius = 0.5e-3 * v; },
+                                     [](const Config& c) { return 2e3 * c.vessel_radius; }, nullptr, nullptr};
+    num("geometry.lid_height", 1.0, 1e5, 1e-3, &Config::lid_height);
+    num("geometry.plate_stl_scale", 1e-12, 1e12, 1.0, &Config::plate_stl_scale);
+    num("geometry.stud", 1e-3, 1e3, 1e-3, &Config::stud);
+    num("geometry.groove", 1e-3, 1e3, 1e-3, &Config::groove);
+    num("geometry.groove_depth", 1e-3, 1e3, 1e-3, &Config::groove_depth);
+    num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
+    num("time.settle_s", 0.0, 100.0, 1.0, &Config::settle_s);
+    num("time.spinup_min_s", 0.0, 100.0, 1.0, &Config::spinup_min_s);
+    num("time.spinup_max_s", 0.0, 1000.0, 1.0, &Config::spinup_max_s);
+    num("time.average_s", 1e-4, 1000.0, 1.0, &Config::average_s);
+    num("analysis.cell", 1e-3, 1e3, 1e-3, &Config::cell);
+    num("analysis.sample_interval_s", 1e-6, 10.0, 1.0, &Config::sample_interval_s);
+    num("analysis.breakage_force", 0.0, 1e6, 1.0, &Config::breakage_force);
+    m["run.threads"] = {1, 1024, [](Config& c, double v) { c.threads = static_cast<int>(v); },
+                        [](const Config& c) { return static_cast<double>(c.threads); }, nullptr, nullptr};
+    m["run.seed"] = {0, 4294967295.0, [](Config& c, double v) { c.seed = static_cast<unsigned>(v); },
+                     [](const Config& c) { return static_cast<double>(c.seed); }, nullptr, nullptr};
+    m["geometry.plate"] = {0, 0, nullptr, nullptr,
+                           [](Config& c, const std::string& v) -> dem::Status {
+                             if (v == "hatched") c.plate = PlateKind::hatched;
+                             else if (v == "flat") c.plate = PlateKind::flat;
+                             else if (v == "stl") c.plate = PlateKind::stl;
+                             else return bad("geometry.plate", "'" + v + "' is not one of hatched, flat, stl");
+                             return dem::Status::success();
+                           },
+                           [](const Config& c) -> std::string {
+                             return c.plate == PlateKind::hatched ? "hatched" : c.plate == PlateKind::flat ? "flat" : "stl";
+                           }};
+    m["geometry.plate_stl"] = {0, 0, nullptr, nullptr,
+                               [](Config& c, const std::string& v) {
+                                 c.plate_stl = v;
+                                 return dem::Status::success();
+                               },
+                               [](const Config& c) { return c.plate_stl; }};
+    m["run.out_dir"] = {0, 0, nullptr, nullptr,
+                        [](Config& c, const std::string& v) {
+                          if (v.empty()) return bad("run.out_dir", "must not be empty");
+                          c.out_dir = v;
+                          return dem::Status::success();
+                        },
+                        [](const Config& c) { return c.out_dir; }};
+    return m;
+  }();
+  return k;
+}
+
+dem::Status set_number(Config& c, const std::string& key, const Key& k, double v) {
+  if (!std::isfinite(v) || v < k.lo || v > k.hi) {
+    std::ostringstream m;
+    m << "value " << v << " is outside the allowed range [" << k.lo << ", " << k.hi << "]";
+    return bad(key, m.str());
+  }
+  if ((key == "run.threads" || key == "run.seed") && v != std::floor(v)) return bad(key, "must be an integer");
+  k.set_number(c, v);
+  return dem::Status::success();
+}
+
+dem::Status check_consistency(const Config& c) {
+  if (c.spinup_max_s < c.spinup_min_s) return bad("time.spinup_max_s", "must be at least time.spinup_min_s");
+  if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
+  if (4 * c.pellet_radius >= c.vessel_radius) return bad("process.PS", "the pellets must be far smaller than the vessel");
+  return dem::Status::success();
+}
+
+}  // namespace
+
+dem::Status apply_toml(Config& c, const std::string& text, const std::string& origin) {
+  toml::table root;
+  try {
+    root = toml::parse(text, origin);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << origin << ":" << e.source().begin.line << ": " << e.description();
+    return dem::Status::error(dem::StatusCode::invalid_parameter, m.str());
+  }
+  bool wall_stiffness_given = false, stiffness_given = false;
+  for (const auto& [section, node] : root) {
+    const std::string s(section.str());
+    const toml::table* t = node.as_table();
+    if (!t) return bad(s, "expected a [" + s + "] table");
+    for (const auto& [name, value] : *t) {
+      const std::string key = s + "." + std::string(name.str());
+      const auto it = keys().find(key);
+      if (it == keys().end()) return bad(key, "unknown key (in " + origin + ")");
+      const Key& k = it->second;
+      wall_stiffness_given = wall_stiffness_given || key == "process.ST_wall";
+      stiffness_given = stiffness_given || key == "process.ST";
+      if (k.set_number) {
+        const std::optional<double> v = value.value<double>();
+        if (!v) return bad(key, "must be a number");
+        if (dem::Status st = set_number(c, key, k, *v); !st.ok()) return st;
+      } else {
+        const std::optional<std::string> v = value.value<std::string>();
+        if (!v) return bad(key, "must be a string");
+        if (dem::Status st = k.set_text(c, *v); !st.ok()) return st;
+      }
+    }
+  }
+  if (stiffness_given && !wall_stiffness_given) c.stiffness_wall = c.stiffness;  // the seed: both = ST
+  return check_consistency(c);
+}
+
+dem::Status apply_set(Config& c, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) return bad(assignment, "--set needs KEY=VALUE");
+  std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  static const std::map<std::string, std::string> short_names = {
+      {"ROT", "process.ROT"}, {"LOAD", "process.LOAD"}, {"PS", "process.PS"},   {"CoR", "process.CoR"},
+      {"ST", "process.ST"},   {"CoF", "process.CoF"},   {"average_s", "time.average_s"}, {"threads", "run.threads"}};
+  if (const auto s = short_names.find(key); s != short_names.end()) key = s->second;
+  const auto it = keys().find(key);
+  if (it == keys().end()) return bad(key, "unknown key");
+  if (it->second.set_number) {
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0') return bad(key, "'" + value + "' is not a number");
+    if (dem::Status st = set_number(c, key, it->second, v); !st.ok()) return st;
+    if (key == "process.ST" && assignment.rfind("ST=", 0) == 0) c.stiffness_wall = c.stiffness;  // as the seed
+  } else if (dem::Status st = it->second.set_text(c, value); !st.ok()) {
+    return st;
+  }
+  return check_consistency(c);
+}
+
+std::string to_toml(const Config& c) {
+  std::ostringstream out;
+  out.precision(17);
+  std::string section;
+  for (const auto& [key, k] : keys()) {
+    const std::string s = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
+    if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
+    if (k.get_number) out << name << " = " << k.get_number(c) << "\n";
+    else out << name << " = \"" << k.get_text(c) << "\"\n";
+  }
+  return out.str();
+}
+
+}  // namespace spheronizer

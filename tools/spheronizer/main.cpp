@@ -1,0 +1,89 @@
+// spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR]
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "config.hpp"
+#include "run.hpp"
+
+namespace {
+const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR]
+       spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
+
+Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
+1000 rpm on the cross-hatched plate), overridden by FILE (any subset of its keys) and by --set
+(ROT, LOAD, PS, CoR, ST, CoF, average_s, threads, or any section.key). Writes summary.json,
+fields.csv, plate_profile.csv, wall_profile.csv and config.toml into DIR (default out/run).
+)";
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string command = args[0];
+  if (command != "run" && command != "config") {
+    std::fprintf(stderr, "spheronizer: unknown command '%s'\n%s", command.c_str(), kUsage);
+    return 2;
+  }
+  spheronizer::Config c;
+  if (dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF"); !s.ok()) {
+    std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    return 1;
+  }
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    auto value = [&](const char* flag) -> const std::string* {
+      if (i + 1 >= args.size()) {
+        std::fprintf(stderr, "spheronizer: %s needs a value\n", flag);
+        return nullptr;
+      }
+      return &args[++i];
+    };
+    dem::Status s;
+    if (args[i] == "--help" || args[i] == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (args[i] == "--config") {
+      const std::string* f = value("--config");
+      if (!f) return 2;
+      std::ifstream in(*f);
+      if (!in) {
+        std::fprintf(stderr, "spheronizer: cannot open config '%s'\n", f->c_str());
+        return 1;
+      }
+      std::stringstream text;
+      text << in.rdbuf();
+      s = spheronizer::apply_toml(c, text.str(), *f);
+    } else if (args[i] == "--set") {
+      const std::string* kv = value("--set");
+      if (!kv) return 2;
+      s = spheronizer::apply_set(c, *kv);
+    } else if (args[i] == "--out") {
+      const std::string* d = value("--out");
+      if (!d) return 2;
+      s = spheronizer::apply_set(c, "run.out_dir=" + *d);
+    } else {
+      std::fprintf(stderr, "spheronizer: unknown option '%s'\n%s", args[i].c_str(), kUsage);
+      return 2;
+    }
+    if (!s.ok()) {
+      std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+      return 1;
+    }
+  }
+  if (command == "config") {
+    std::fputs(spheronizer::to_toml(c).c_str(), stdout);
+    return 0;
+  }
+  auto r = spheronizer::run(c, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+  if (!r) {
+    std::fprintf(stderr, "spheronizer: %s\n", r.status().message.c_str());
+    return 1;
+  }
+  std::fprintf(stderr, "spheronizer: done in %.1f s wall time, results in %s\n", r->wall_time_s, c.out_dir.c_str());
+  return 0;
+}

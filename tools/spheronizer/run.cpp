@@ -1,0 +1,324 @@
+#include "run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+namespace spheronizer {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+
+dem::Status to_status(const dem::StepStatus& s) { return s.status; }
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, f, a, b, c, d);
+  return buf;
+}
+}  // namespace
+
+dem::Result<Vessel> build_vessel(const Config& c) {
+  dem::WorldConfig wc;
+  const double R = c.vessel_radius;
+  wc.domain_min = {-R - 0.01, -R - 0.01, -c.groove_depth - 0.01};
+  wc.domain_max = {R + 0.01, R + 0.01, c.lid_height + 0.01};
+  wc.thread_count = c.threads;
+  wc.steps_per_quarter_period = c.steps_per_quarter_period;
+  auto w = dem::World::create(wc);
+  if (!w) return w.status();
+  Vessel v{std::move(w).value(), {}, {}, {}, 0, 0};
+  dem::MaterialDef pellet;
+  pellet.density = c.density;
+  pellet.contact = {c.stiffness, c.restitution, c.friction, 2.0 / 7.0, c.damping_ratio, 0.0};
+  auto mp = v.world.add_material(pellet);
+  if (!mp) return mp.status();
+  dem::MaterialDef steel = pellet;  // the walls' own law is set per pair below
+  auto mw = v.world.add_material(steel);
+  if (!mw) return mw.status();
+  dem::ContactLaw wall_law = pellet.contact;
+  wall_law.k_load = c.stiffness_wall;
+  if (dem::Status s = v.world.set_contact_law(*mp, *mw, wall_law); !s.ok()) return s;
+  const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
+  dem::Result<dem::WallId> plate = dem::Status::error(dem::StatusCode::internal_error, "no plate");
+  if (c.plate == PlateKind::hatched) {
+    dem::HatchedPlateDef d;
+    d.center = {0, 0, -c.groove_depth};  // analysis height z = 0 at the stud tops
+    d.radius = R;
+    d.stud_size = c.stud;
+    d.groove_width = c.groove;
+    d.groove_depth = c.groove_depth;
+    d.angular_velocity = 0.0;  // starts at rest for settling
+    d.material = *mw;
+    plate = v.world.add_hatched_plate(d);
+  } else if (c.plate == PlateKind::flat) {
+    plate = v.world.add_disk_wall({{0, 0, 0}, {0, 0, 1}, R, 0.0, {}, *mw});
+  } else {
+    dem::MeshWallDef d;
+    d.stl_path = c.plate_stl.c_str();
+    d.stl_scale = c.plate_stl_scale;
+    d.material = *mw;
+    plate = v.world.add_mesh_wall(d);
+  }
+  (void)omega;
+  if (!plate) return plate.status();
+  v.plate = *plate;
+  auto cyl = v.world.add_cylinder_wall({{0, 0, -c.groove_depth}, {0, 0, 1}, R, c.lid_height + c.groove_depth, 0.0, *mw});
+  if (!cyl) return cyl.status();
+  v.cylinder = *cyl;
+  auto lid = v.world.add_disk_wall({{0, 0, c.lid_height}, {0, 0, -1}, R, 0.0, {}, *mw});
+  if (!lid) return lid.status();
+  v.lid = *lid;
+  v.pellet_mass = c.density * 4.0 / 3.0 * M_PI * std::pow(c.pellet_radius, 3);
+  v.requested_particles = static_cast<std::uint64_t>(std::llround(c.load_kg / v.pellet_mass));
+  return v;
+}
+
+dem::Status fill(Vessel& v, const Config& c) {
+  const double r = c.pellet_radius, a = 2.1 * r;  // lattice spacing: 5 % clearance
+  const double rmax = c.vessel_radius - 1.5 * r;
+  std::mt19937_64 rng(c.seed);
+  std::uniform_real_distribution<double> jitter(-0.02 * r, 0.02 * r);
+  std::uint64_t n = 0;
+  const int half = static_cast<int>(rmax / a) + 1;
+  for (int k = 0; n < v.requested_particles; ++k) {
+    const double z = 1.5 * r + k * a;
+    if (z > c.lid_height - 1.5 * r)
+      return dem::Status::error(dem::StatusCode::invalid_parameter,
+                                "key 'process.LOAD': " + std::to_string(v.requested_particles) +
+                                    " pellets do not fit below the lid");
+    for (int j = -half; j <= half && n < v.requested_particles; ++j)
+      for (int i = -half; i <= half && n < v.requested_particles; ++i) {
+        const double x = i * a + (k % 2) * 0.5 * a, y = j * a;
+        if (std::hypot(x, y) > rmax) continue;
+        auto id = v.world.add_sphere({{x + jitter(rng), y + jitter(rng), z}, r, {}, {}, dem::MaterialId{0}});
+        if (!id) return id.status();
+        ++n;
+      }
+  }
+  return dem::Status::success();
+}
+
+namespace {
+CollisionClass class_of(const dem::ContactView& c, const Vessel& v) {
+  if (c.kind == dem::ContactKind::particle_particle) return CollisionClass::particle;
+  if (c.wall == v.plate) return CollisionClass::plate;
+  if (c.wall == v.lid) return CollisionClass::lid;
+  return CollisionClass::wall;
+}
+
+void json_pair(std::ostream& o, const char* key, const MeanStd& m) {
+  o << "{\"mean\": " << m.mean << ", \"std\": " << m.std << ", \"n\": " << m.n << "}";
+  (void)key;
+}
+}  // namespace
+
+dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress) {
+  const auto wall0 = Clock::now();
+  auto built = build_vessel(c);
+  if (!built) return built.status();
+  Vessel v = std::move(built).value();
+  if (dem::Status s = fill(v, c); !s.ok()) return s;
+  dem::World& w = v.world;
+  const double dt = w.time_step();
+  progress(fmt("spheronizer: %.0f pellets (r = %.2f mm), dt = %.3g s, %.1f steps per stiffest quarter-period",
+               static_cast<double>(v.requested_particles), 1e3 * c.pellet_radius, dt, w.steps_per_quarter_period()));
+  RunResult out;
+
+  auto advance_with_progress = [&](double duration, const char* phase) -> dem::Status {
+    const std::uint64_t total = static_cast<std::uint64_t>(std::llround(duration / dt));
+    const auto t0 = Clock::now();
+    auto last = t0;
+    std::uint64_t done = 0;
+    while (done < total) {
+      const std::uint64_t chunk = std::min<std::uint64_t>(total - done, 2000);
+      const dem::StepStatus s = w.advance_steps(chunk);
+      done += s.steps_done;
+      out.steps += s.steps_done;
+      if (!s.ok()) return s.status;
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last).count() > 2.0 || done == total) {
+        const double el = std::chrono::duration<double>(now - t0).count();
+        const double rate = static_cast<double>(done) / std::max(el, 1e-9);
+        progress(std::string("  ") + phase +
+                 fmt(": t = %.3f s, %.0f steps/s, ETA %.0f s", w.time(), rate,
+                     static_cast<double>(total - done) / std::max(rate, 1e-9)));
+        last = now;
+      }
+    }
+    return dem::Status::success();
+  };
+
+  // 1. settle on the static plate
+  if (dem::Status s = advance_with_progress(c.settle_s, "settling"); !s.ok()) return s;
+  // 2. the plate at full speed (no ramp, as the seed implies); steady state when the mean
+  //    toroidal speed plateaus (three 0.05 s windows within 3 %) after spinup_min_s
+  const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
+  if (dem::Status s = w.set_wall_angular_velocity(v.plate, omega); !s.ok()) return s;
+  const double spin_start = w.time();
+  auto mean_toroidal = [&]() {
+    const dem::ParticleView p = w.particles();
+    double s = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
+      if (rr > 0) s += (p.pos_x[i] * p.vel_y[i] - p.pos_y[i] * p.vel_x[i]) / rr;
+    }
+    return p.size() ? s / static_cast<double>(p.size()) : 0.0;
+  };
+  std::vector<double> window_means;
+  while (true) {
+    if (dem::Status s = advance_with_progress(0.05, "spin-up"); !s.ok()) return s;
+    window_means.push_back(mean_toroidal());
+    const double t = w.time() - spin_start;
+    const std::size_t k = window_means.size();
+    bool plateau = false;
+    if (k >= 3) {
+      const double m = window_means[k - 1];
+      plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) &&
+                std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
+    }
+    if ((t >= c.spinup_min_s && plateau) || t >= c.spinup_max_s) {
+      out.steady = plateau;
+      out.steady_state_time_s = t;
+      break;
+    }
+  }
+  progress(std::string(out.steady ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +
+           fmt(" after %.2f s of spinning, mean toroidal speed %.3f m/s", out.steady_state_time_s, window_means.back()));
+  // 3. averaging
+  const double R = c.vessel_radius;
+  const PoloidalGrid grid(c.cell, R, c.lid_height);
+  PoloidalFields fields(grid);
+  CollisionStatistics collisions(grid, R, c.breakage_force);
+  const std::uint64_t average_start = w.step();
+  w.add_observer({1, nullptr, [&](const dem::World& world, std::span<const dem::ContactEvent> ev) {
+                    for (const dem::ContactEvent& e : ev) {
+                      if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < average_start) continue;
+                      const dem::Vec3 pk = e.contact.peak_position;
+                      collisions.add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
+                                     static_cast<double>(e.step - e.contact.start_step) * world.time_step(),
+                                     e.contact.impact_speed, e.contact.dissipated_work);
+                    }
+                  }});
+  const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
+  w.add_observer({sample_every, [&](const dem::World& world) {
+                    const dem::ParticleView p = world.particles();
+                    for (std::size_t i = 0; i < p.size(); ++i) {
+                      const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
+                      const double cx = rr > 0 ? p.pos_x[i] / rr : 1.0, sy = rr > 0 ? p.pos_y[i] / rr : 0.0;
+                      fields.add(rr, p.pos_z[i], cx * p.vel_x[i] + sy * p.vel_y[i], p.vel_z[i],
+                                 cx * p.vel_y[i] - sy * p.vel_x[i]);
+                    }
+                  },
+                  nullptr});
+  const double average_t0 = w.time();
+  if (dem::Status s = advance_with_progress(c.average_s, "averaging"); !s.ok()) return s;
+  out.averaging_time_s = w.time() - average_t0;
+  out.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+
+  // 4. outputs
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(c.out_dir, ec);
+  if (ec) return dem::Status::error(dem::StatusCode::invalid_parameter, "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
+  const std::uint64_t np = w.particles().size();
+  const double window = out.averaging_time_s;
+  std::vector<double> ncp, ncf, ncw;
+  {
+    std::ofstream f(c.out_dir + "/fields.csv");
+    f << "r_mm,z_mm,samples,residence_per_m3,v_r_m_per_s,v_z_m_per_s,v_theta_m_per_s,"
+         "particle_collisions,particle_collision_rate_1e-4_per_s_mm3,particle_collision_force_N\n";
+    for (int iz = 0; iz < grid.nz; ++iz)
+      for (int ir = 0; ir < grid.nr; ++ir) {
+        const int k = iz * grid.nr + ir;
+        const double rate = collisions.particle_rate(k, window, np) * 1e-9 / 1e-4;
+        if (collisions.particle_count(k) > 0) ncp.push_back(rate);
+        f << 1e3 * (ir + 0.5) * c.cell << "," << 1e3 * (iz + 0.5) * c.cell << "," << fields.samples(k) << ","
+          << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << ","
+          << fields.mean_vtheta(k) << "," << collisions.particle_count(k) << "," << rate << ","
+          << collisions.mean_particle_force(k) << "\n";
+      }
+  }
+  {
+    std::ofstream f(c.out_dir + "/plate_profile.csv");
+    f << "r_mm,plate_collisions,plate_collision_rate_1e-4_per_s_mm2,plate_collision_force_N\n";
+    for (int ir = 0; ir < grid.nr; ++ir) {
+      const double rate = collisions.plate_rate(ir, window, np) * 1e-6 / 1e-4;
+      if (collisions.plate_count(ir) > 0) ncf.push_back(rate);
+      f << 1e3 * (ir + 0.5) * c.cell << "," << collisions.plate_count(ir) << "," << rate << ","
+        << collisions.mean_plate_force(ir) << "\n";
+    }
+  }
+  {
+    std::ofstream f(c.out_dir + "/wall_profile.csv");
+    f << "z_mm,wall_collisions,wall_collision_rate_eq7_as_printed_1e-4_per_s_mm2,"
+         "wall_collision_rate_per_area_1e-4_per_s_mm2,wall_collision_force_N\n";
+    for (int iz = 0; iz < grid.nz; ++iz) {
+      const double printed = collisions.wall_rate_as_printed(iz, window, np) * 1e-6 / 1e-4;
+      if (collisions.wall_count(iz) > 0) ncw.push_back(printed);
+      f << 1e3 * (iz + 0.5) * c.cell << "," << collisions.wall_count(iz) << "," << printed << ","
+        << printed / (2.0 * M_PI) << "," << collisions.mean_wall_force(iz) << "\n";
+    }
+  }
+  {
+    std::ofstream f(c.out_dir + "/config.toml");
+    f << to_toml(c);
+  }
+  const dem::OverlapStatistics ov = w.overlap_statistics();
+  std::ofstream j(c.out_dir + "/summary.json");
+  j.precision(10);
+  auto ms = [&](const MeanStd& m) {
+    std::ostringstream o;
+    o.precision(10);
+    json_pair(o, "", m);
+    return o.str();
+  };
+  j << "{\n";
+  j << "  \"velocity\": {\"poloidal\": " << ms(fields.poloidal_speed()) << ", \"toroidal\": " << ms(fields.toroidal_speed())
+    << ", \"unit\": \"m/s\"},\n";
+  j << "  \"collision_rate\": {\"particle\": " << ms(mean_std(ncp)) << ", \"plate\": " << ms(mean_std(ncf))
+    << ", \"wall\": " << ms(mean_std(ncw))
+    << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 as printed "
+       "(true per-area rate = value / 2 pi); mean and std over the bins with at least one collision\"},\n";
+  j << "  \"collision_force\": {\"particle\": " << ms(mean_std(collisions.forces(CollisionClass::particle)))
+    << ", \"plate\": " << ms(mean_std(collisions.forces(CollisionClass::plate)))
+    << ", \"wall\": " << ms(mean_std(collisions.forces(CollisionClass::wall)))
+    << ", \"lid\": " << ms(mean_std(collisions.forces(CollisionClass::lid))) << ", \"unit\": \"N, per collision\"},\n";
+  j << "  \"collisions\": {\"particle\": " << collisions.count(CollisionClass::particle)
+    << ", \"plate\": " << collisions.count(CollisionClass::plate) << ", \"wall\": " << collisions.count(CollisionClass::wall)
+    << ", \"lid\": " << collisions.count(CollisionClass::lid) << "},\n";
+  j << "  \"fraction_above_breakage_force\": {\"breakage_force_N\": " << c.breakage_force
+    << ", \"particle\": " << collisions.fraction_above_breakage(CollisionClass::particle)
+    << ", \"plate\": " << collisions.fraction_above_breakage(CollisionClass::plate)
+    << ", \"wall\": " << collisions.fraction_above_breakage(CollisionClass::wall) << "},\n";
+  j << "  \"particles\": " << np << ",\n  \"requested_particles\": " << v.requested_particles << ",\n";
+  j << "  \"steps\": " << out.steps << ",\n  \"time_step_s\": " << dt << ",\n";
+  j << "  \"steady_state_time_s\": " << out.steady_state_time_s << ",\n  \"steady_state_reached\": "
+    << (out.steady ? "true" : "false") << ",\n";
+  j << "  \"averaging_time_s\": " << out.averaging_time_s << ",\n";
+  j << "  \"lost_particles\": " << w.lost_particles().size() << ",\n";
+  j << "  \"tunnelled_particles\": " << ov.tunnelled_contacts << ",\n";
+  auto cls = [&](const dem::OverlapClass& o) {
+    std::ostringstream s;
+    s << "{\"contacts\": " << o.contacts << ", \"above_quarter_radius\": " << o.above_quarter_radius
+      << ", \"above_half_radius\": " << o.above_half_radius << ", \"above_stud_height\": " << o.above_stud_height
+      << ", \"max_overlap_over_radius\": " << o.max_overlap_over_radius << "}";
+    return s.str();
+  };
+  j << "  \"overlap_distribution\": {\"particle\": " << cls(ov.particle) << ", \"wall\": " << cls(ov.wall)
+    << ", \"plate_stud\": " << cls(ov.plate_stud) << ", \"plate_floor\": " << cls(ov.plate_floor) << "},\n";
+  j << "  \"wall_time_s\": " << out.wall_time_s << ",\n";
+  std::string info = dem::build_info() + "; kernel path " + w.kernel_path_name();
+  j << "  \"build_info\": \"" << info << "\",\n";
+  std::string cfg = to_toml(c);
+  std::string esc;
+  for (char ch : cfg) esc += ch == '"' ? std::string("\\\"") : ch == '\n' ? std::string("\\n") : std::string(1, ch);
+  j << "  \"configuration\": \"" << esc << "\"\n}\n";
+  return out;
+}
+
+}  // namespace spheronizer

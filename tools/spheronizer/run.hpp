@@ -1,0 +1,38 @@
+// The spheronizer run: filling by mass without overlap, settling on the static plate, the plate
+// at full speed, steady-state detection on the mean toroidal speed, time averaging, outputs.
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+#include <dem/dem.hpp>
+
+#include "analysis.hpp"
+#include "config.hpp"
+
+namespace spheronizer {
+
+struct Vessel {
+  dem::World world;
+  dem::WallId plate, cylinder, lid;
+  double pellet_mass = 0;
+  std::uint64_t requested_particles = 0;
+};
+
+/// The world of a case: materials, the plate (stud tops at z = 0), the cylinder and the lid.
+dem::Result<Vessel> build_vessel(const Config& c);
+/// Inserts round(LOAD / m_p) pellets on a jittered lattice inside the vessel, none overlapping.
+dem::Status fill(Vessel& v, const Config& c);
+
+struct RunResult {
+  double steady_state_time_s = 0;
+  bool steady = false;
+  double averaging_time_s = 0;
+  double wall_time_s = 0;
+  std::uint64_t steps = 0;
+};
+
+/// The whole run into c.out_dir; progress lines go to `progress` (stderr in the tool).
+dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress);
+
+}  // namespace spheronizer
