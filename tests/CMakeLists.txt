@@ -56,3 +56,8 @@ set_tests_properties(HostBuild.HelloThroughFindPackageAndAddSubdirectory PROPERT
 add_test(NAME Tools.PlateStlMatchesThePeerDeck
          COMMAND bash -c "python3 ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py hatched $<TARGET_FILE_DIR:dem_tests>/plate_hatched.stl 2>&1 | grep -q '27698 triangles, 2757 studs'")
 set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
+
+# The spheronizer tool's configuration, statistics and filling.
+add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/statistics_test.cpp)
+target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest_main)
+gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)

@@ -71,8 +71,12 @@ const std::map<std::string, Key>& keys() {
   static const std::map<std::string, Key> k = [] {
     std::map<std::string, Key> m;
     auto num = [&](const std::string& name, double lo, double hi, double scale, double Config::*field) {
-      m[name] = {lo, hi, [=](Config& c, double v) { c.*field = v * scale; },
-                 [=](const Config& c) { return c.*field / scale; }, nullptr, nullptr};
+      m[name] = {lo,
+                 hi,
+                 [=](Config& c, double v) { c.*field = v * scale; },
+                 [=](const Config& c) { return c.*field / scale; },
+                 nullptr,
+                 nullptr};
     };
     num("process.ROT", 0.0, 1e5, 1.0, &Config::plate_rpm);
     num("process.LOAD", 1e-3, 1e6, 1e-3, &Config::load_kg);
@@ -83,8 +87,12 @@ const std::map<std::string, Key>& keys() {
     num("process.CoF", 0.0, 100.0, 1.0, &Config::friction);
     num("material.density", 1.0, 1e5, 1.0, &Config::density);
     num("material.damping", 0.0, 10.0, 1.0, &Config::damping_ratio);
-    m["geometry.vessel_diameter"] = {1.0, 1e5, [](Config& c, double v) { c.vessel_radius = 0.5e-3 * v; },
-                                     [](const Config& c) { return 2e3 * c.vessel_radius; }, nullptr, nullptr};
+    m["geometry.vessel_diameter"] = {1.0,
+                                     1e5,
+                                     [](Config& c, double v) { c.vessel_radius = 0.5e-3 * v; },
+                                     [](const Config& c) { return 2e3 * c.vessel_radius; },
+                                     nullptr,
+                                     nullptr};
     num("geometry.lid_height", 1.0, 1e5, 1e-3, &Config::lid_height);
     num("geometry.plate_stl_scale", 1e-12, 1e12, 1.0, &Config::plate_stl_scale);
     num("geometry.stud", 1e-3, 1e3, 1e-3, &Config::stud);
@@ -98,28 +106,50 @@ const std::map<std::string, Key>& keys() {
     num("analysis.cell", 1e-3, 1e3, 1e-3, &Config::cell);
     num("analysis.sample_interval_s", 1e-6, 10.0, 1.0, &Config::sample_interval_s);
     num("analysis.breakage_force", 0.0, 1e6, 1.0, &Config::breakage_force);
-    m["run.threads"] = {1, 1024, [](Config& c, double v) { c.threads = static_cast<int>(v); },
-                        [](const Config& c) { return static_cast<double>(c.threads); }, nullptr, nullptr};
-    m["run.seed"] = {0, 4294967295.0, [](Config& c, double v) { c.seed = static_cast<unsigned>(v); },
-                     [](const Config& c) { return static_cast<double>(c.seed); }, nullptr, nullptr};
-    m["geometry.plate"] = {0, 0, nullptr, nullptr,
-                           [](Config& c, const std::string& v) -> dem::Status {
-                             if (v == "hatched") c.plate = PlateKind::hatched;
-                             else if (v == "flat") c.plate = PlateKind::flat;
-                             else if (v == "stl") c.plate = PlateKind::stl;
-                             else return bad("geometry.plate", "'" + v + "' is not one of hatched, flat, stl");
-                             return dem::Status::success();
-                           },
-                           [](const Config& c) -> std::string {
-                             return c.plate == PlateKind::hatched ? "hatched" : c.plate == PlateKind::flat ? "flat" : "stl";
-                           }};
-    m["geometry.plate_stl"] = {0, 0, nullptr, nullptr,
+    m["run.threads"] = {1,
+                        1024,
+                        [](Config& c, double v) { c.threads = static_cast<int>(v); },
+                        [](const Config& c) { return static_cast<double>(c.threads); },
+                        nullptr,
+                        nullptr};
+    m["run.seed"] = {0,
+                     4294967295.0,
+                     [](Config& c, double v) { c.seed = static_cast<unsigned>(v); },
+                     [](const Config& c) { return static_cast<double>(c.seed); },
+                     nullptr,
+                     nullptr};
+    m["geometry.plate"] = {
+        0,
+        0,
+        nullptr,
+        nullptr,
+        [](Config& c, const std::string& v) -> dem::Status {
+          if (v == "hatched")
+            c.plate = PlateKind::hatched;
+          else if (v == "flat")
+            c.plate = PlateKind::flat;
+          else if (v == "stl")
+            c.plate = PlateKind::stl;
+          else
+            return bad("geometry.plate", "'" + v + "' is not one of hatched, flat, stl");
+          return dem::Status::success();
+        },
+        [](const Config& c) -> std::string {
+          return c.plate == PlateKind::hatched ? "hatched" : c.plate == PlateKind::flat ? "flat" : "stl";
+        }};
+    m["geometry.plate_stl"] = {0,
+                               0,
+                               nullptr,
+                               nullptr,
                                [](Config& c, const std::string& v) {
                                  c.plate_stl = v;
                                  return dem::Status::success();
                                },
                                [](const Config& c) { return c.plate_stl; }};
-    m["run.out_dir"] = {0, 0, nullptr, nullptr,
+    m["run.out_dir"] = {0,
+                        0,
+                        nullptr,
+                        nullptr,
                         [](Config& c, const std::string& v) {
                           if (v.empty()) return bad("run.out_dir", "must not be empty");
                           c.out_dir = v;
@@ -145,7 +175,8 @@ dem::Status set_number(Config& c, const std::string& key, const Key& k, double v
 dem::Status check_consistency(const Config& c) {
   if (c.spinup_max_s < c.spinup_min_s) return bad("time.spinup_max_s", "must be at least time.spinup_min_s");
   if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
-  if (4 * c.pellet_radius >= c.vessel_radius) return bad("process.PS", "the pellets must be far smaller than the vessel");
+  if (4 * c.pellet_radius >= c.vessel_radius)
+    return bad("process.PS", "the pellets must be far smaller than the vessel");
   return dem::Status::success();
 }
 
@@ -193,8 +224,9 @@ dem::Status apply_set(Config& c, const std::string& assignment) {
   std::string key = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
   static const std::map<std::string, std::string> short_names = {
-      {"ROT", "process.ROT"}, {"LOAD", "process.LOAD"}, {"PS", "process.PS"},   {"CoR", "process.CoR"},
-      {"ST", "process.ST"},   {"CoF", "process.CoF"},   {"average_s", "time.average_s"}, {"threads", "run.threads"}};
+      {"ROT", "process.ROT"},          {"LOAD", "process.LOAD"},  {"PS", "process.PS"},
+      {"CoR", "process.CoR"},          {"ST", "process.ST"},      {"CoF", "process.CoF"},
+      {"average_s", "time.average_s"}, {"threads", "run.threads"}};
   if (const auto s = short_names.find(key); s != short_names.end()) key = s->second;
   const auto it = keys().find(key);
   if (it == keys().end()) return bad(key, "unknown key");
@@ -217,8 +249,10 @@ std::string to_toml(const Config& c) {
   for (const auto& [key, k] : keys()) {
     const std::string s = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
     if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
-    if (k.get_number) out << name << " = " << k.get_number(c) << "\n";
-    else out << name << " = \"" << k.get_text(c) << "\"\n";
+    if (k.get_number)
+      out << name << " = " << k.get_number(c) << "\n";
+    else
+      out << name << " = \"" << k.get_text(c) << "\"\n";
   }
   return out.str();
 }

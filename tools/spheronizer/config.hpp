@@ -13,28 +13,28 @@ enum class PlateKind { hatched, flat, stl };
 
 struct Config {
   // process and pellets (seed Table 2), SI
-  double plate_rpm = 1000.0;         ///< ROT [rpm]
-  double load_kg = 0.600;            ///< LOAD [kg] (g in the file)
-  double pellet_radius = 0.002;      ///< PS [m] (mm in the file)
-  double restitution = 0.25;         ///< CoR, eq. 4
-  double stiffness = 800.0;          ///< ST, K1 particle-particle [N/m] (N/mm in the file)
-  double stiffness_wall = 800.0;     ///< ST_wall, K1 particle-wall [N/m]; default = ST
-  double friction = 1.0;             ///< CoF
-  double density = 1500.0;           ///< [kg/m^3], not stated by the seed
-  double damping_ratio = 0.0;        ///< zeta of the viscous term
+  double plate_rpm = 1000.0;      ///< ROT [rpm]
+  double load_kg = 0.600;         ///< LOAD [kg] (g in the file)
+  double pellet_radius = 0.002;   ///< PS [m] (mm in the file)
+  double restitution = 0.25;      ///< CoR, eq. 4
+  double stiffness = 800.0;       ///< ST, K1 particle-particle [N/m] (N/mm in the file)
+  double stiffness_wall = 800.0;  ///< ST_wall, K1 particle-wall [N/m]; default = ST
+  double friction = 1.0;          ///< CoF
+  double density = 1500.0;        ///< [kg/m^3], not stated by the seed
+  double damping_ratio = 0.0;     ///< zeta of the viscous term
   // geometry
-  double vessel_radius = 0.150;      ///< [m]
-  double lid_height = 0.240;         ///< above the stud tops [m]
+  double vessel_radius = 0.150;  ///< [m]
+  double lid_height = 0.240;     ///< above the stud tops [m]
   PlateKind plate = PlateKind::hatched;
-  std::string plate_stl;             ///< for plate = "stl" (metres, or set plate_stl_scale)
+  std::string plate_stl;  ///< for plate = "stl" (metres, or set plate_stl_scale)
   double plate_stl_scale = 1.0;
   double stud = 0.003, groove = 0.002, groove_depth = 0.0015;  ///< [m]
   // time
   double steps_per_quarter_period = 10.0;
-  double settle_s = 0.3;             ///< settling on the static plate [s]
-  double spinup_min_s = 0.8;         ///< the seed: steady after about 0.8 s
+  double settle_s = 0.3;      ///< settling on the static plate [s]
+  double spinup_min_s = 0.8;  ///< the seed: steady after about 0.8 s
   double spinup_max_s = 3.0;
-  double average_s = 1.0;            ///< averaging window [s]
+  double average_s = 1.0;  ///< averaging window [s]
   // analysis and run
   double cell = 0.001;               ///< poloidal-cut cell [m]
   double sample_interval_s = 0.001;  ///< how often particles are sampled for fields [s]

@@ -67,7 +67,8 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   (void)omega;
   if (!plate) return plate.status();
   v.plate = *plate;
-  auto cyl = v.world.add_cylinder_wall({{0, 0, -c.groove_depth}, {0, 0, 1}, R, c.lid_height + c.groove_depth, 0.0, *mw});
+  auto cyl =
+      v.world.add_cylinder_wall({{0, 0, -c.groove_depth}, {0, 0, 1}, R, c.lid_height + c.groove_depth, 0.0, *mw});
   if (!cyl) return cyl.status();
   v.cylinder = *cyl;
   auto lid = v.world.add_disk_wall({{0, 0, c.lid_height}, {0, 0, -1}, R, 0.0, {}, *mw});
@@ -88,9 +89,9 @@ dem::Status fill(Vessel& v, const Config& c) {
   for (int k = 0; n < v.requested_particles; ++k) {
     const double z = 1.5 * r + k * a;
     if (z > c.lid_height - 1.5 * r)
-      return dem::Status::error(dem::StatusCode::invalid_parameter,
-                                "key 'process.LOAD': " + std::to_string(v.requested_particles) +
-                                    " pellets do not fit below the lid");
+      return dem::Status::error(
+          dem::StatusCode::invalid_parameter,
+          "key 'process.LOAD': " + std::to_string(v.requested_particles) + " pellets do not fit below the lid");
     for (int j = -half; j <= half && n < v.requested_particles; ++j)
       for (int i = -half; i <= half && n < v.requested_particles; ++i) {
         const double x = i * a + (k % 2) * 0.5 * a, y = j * a;
@@ -187,8 +188,9 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       break;
     }
   }
-  progress(std::string(out.steady ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +
-           fmt(" after %.2f s of spinning, mean toroidal speed %.3f m/s", out.steady_state_time_s, window_means.back()));
+  progress(
+      std::string(out.steady ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +
+      fmt(" after %.2f s of spinning, mean toroidal speed %.3f m/s", out.steady_state_time_s, window_means.back()));
   // 3. averaging
   const double R = c.vessel_radius;
   const PoloidalGrid grid(c.cell, R, c.lid_height);
@@ -205,7 +207,8 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                     }
                   }});
   const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
-  w.add_observer({sample_every, [&](const dem::World& world) {
+  w.add_observer({sample_every,
+                  [&](const dem::World& world) {
                     const dem::ParticleView p = world.particles();
                     for (std::size_t i = 0; i < p.size(); ++i) {
                       const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
@@ -224,7 +227,9 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(c.out_dir, ec);
-  if (ec) return dem::Status::error(dem::StatusCode::invalid_parameter, "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
+  if (ec)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
   const std::uint64_t np = w.particles().size();
   const double window = out.averaging_time_s;
   std::vector<double> ncp, ncf, ncw;
@@ -238,9 +243,8 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
         const double rate = collisions.particle_rate(k, window, np) * 1e-9 / 1e-4;
         if (collisions.particle_count(k) > 0) ncp.push_back(rate);
         f << 1e3 * (ir + 0.5) * c.cell << "," << 1e3 * (iz + 0.5) * c.cell << "," << fields.samples(k) << ","
-          << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << ","
-          << fields.mean_vtheta(k) << "," << collisions.particle_count(k) << "," << rate << ","
-          << collisions.mean_particle_force(k) << "\n";
+          << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << "," << fields.mean_vtheta(k)
+          << "," << collisions.particle_count(k) << "," << rate << "," << collisions.mean_particle_force(k) << "\n";
       }
   }
   {
@@ -278,18 +282,20 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     return o.str();
   };
   j << "{\n";
-  j << "  \"velocity\": {\"poloidal\": " << ms(fields.poloidal_speed()) << ", \"toroidal\": " << ms(fields.toroidal_speed())
-    << ", \"unit\": \"m/s\"},\n";
+  j << "  \"velocity\": {\"poloidal\": " << ms(fields.poloidal_speed())
+    << ", \"toroidal\": " << ms(fields.toroidal_speed()) << ", \"unit\": \"m/s\"},\n";
   j << "  \"collision_rate\": {\"particle\": " << ms(mean_std(ncp)) << ", \"plate\": " << ms(mean_std(ncf))
     << ", \"wall\": " << ms(mean_std(ncw))
-    << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 as printed "
+    << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 as "
+       "printed "
        "(true per-area rate = value / 2 pi); mean and std over the bins with at least one collision\"},\n";
   j << "  \"collision_force\": {\"particle\": " << ms(mean_std(collisions.forces(CollisionClass::particle)))
     << ", \"plate\": " << ms(mean_std(collisions.forces(CollisionClass::plate)))
     << ", \"wall\": " << ms(mean_std(collisions.forces(CollisionClass::wall)))
     << ", \"lid\": " << ms(mean_std(collisions.forces(CollisionClass::lid))) << ", \"unit\": \"N, per collision\"},\n";
   j << "  \"collisions\": {\"particle\": " << collisions.count(CollisionClass::particle)
-    << ", \"plate\": " << collisions.count(CollisionClass::plate) << ", \"wall\": " << collisions.count(CollisionClass::wall)
+    << ", \"plate\": " << collisions.count(CollisionClass::plate)
+    << ", \"wall\": " << collisions.count(CollisionClass::wall)
     << ", \"lid\": " << collisions.count(CollisionClass::lid) << "},\n";
   j << "  \"fraction_above_breakage_force\": {\"breakage_force_N\": " << c.breakage_force
     << ", \"particle\": " << collisions.fraction_above_breakage(CollisionClass::particle)
@@ -297,8 +303,8 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << ", \"wall\": " << collisions.fraction_above_breakage(CollisionClass::wall) << "},\n";
   j << "  \"particles\": " << np << ",\n  \"requested_particles\": " << v.requested_particles << ",\n";
   j << "  \"steps\": " << out.steps << ",\n  \"time_step_s\": " << dt << ",\n";
-  j << "  \"steady_state_time_s\": " << out.steady_state_time_s << ",\n  \"steady_state_reached\": "
-    << (out.steady ? "true" : "false") << ",\n";
+  j << "  \"steady_state_time_s\": " << out.steady_state_time_s
+    << ",\n  \"steady_state_reached\": " << (out.steady ? "true" : "false") << ",\n";
   j << "  \"averaging_time_s\": " << out.averaging_time_s << ",\n";
   j << "  \"lost_particles\": " << w.lost_particles().size() << ",\n";
   j << "  \"tunnelled_particles\": " << ov.tunnelled_contacts << ",\n";
