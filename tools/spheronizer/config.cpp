@@ -45,6 +45,7 @@ average_s = 1.0
 cell = 1.0                # poloidal-cut cell [mm]
 sample_interval_s = 0.001
 breakage_force = 0.28     # Table 1 [N]
+vtu_interval_s = 0.1      # VTU particle snapshots during averaging [s] (0: none)
 
 [run]
 threads = 2
@@ -106,6 +107,7 @@ const std::map<std::string, Key>& keys() {
     num("analysis.cell", 1e-3, 1e3, 1e-3, &Config::cell);
     num("analysis.sample_interval_s", 1e-6, 10.0, 1.0, &Config::sample_interval_s);
     num("analysis.breakage_force", 0.0, 1e6, 1.0, &Config::breakage_force);
+    num("analysis.vtu_interval_s", 0.0, 1e3, 1.0, &Config::vtu_interval_s);
     m["run.threads"] = {1,
                         1024,
                         [](Config& c, double v) { c.threads = static_cast<int>(v); },

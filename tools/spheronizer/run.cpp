@@ -1,5 +1,7 @@
 #include "run.hpp"
 
+#include "vtu.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,8 +14,6 @@ namespace spheronizer {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-
-dem::Status to_status(const dem::StepStatus& s) { return s.status; }
 
 std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
   char buf[256];
@@ -219,17 +219,33 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                   },
                   nullptr});
   const double average_t0 = w.time();
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(c.out_dir + "/vtu", ec);
+  if (ec)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
+  PvdSeries series(c.out_dir + "/particles.pvd");
+  int snapshot = 0;
+  dem::Status vtu_status;
+  if (c.vtu_interval_s > 0.0) {
+    const std::uint64_t every = std::max<std::uint64_t>(1, std::llround(c.vtu_interval_s / dt));
+    auto snap = [&](const dem::World& world) {
+      if (!vtu_status.ok()) return;
+      char name[64];
+      std::snprintf(name, sizeof name, "vtu/particles_%04d.vtu", snapshot++);
+      vtu_status = write_vtu(c.out_dir + "/" + name, world.particles());
+      if (vtu_status.ok()) vtu_status = series.add(world.time(), name);
+    };
+    snap(w);
+    w.add_observer({every, snap, nullptr});
+  }
   if (dem::Status s = advance_with_progress(c.average_s, "averaging"); !s.ok()) return s;
+  if (!vtu_status.ok()) return vtu_status;
   out.averaging_time_s = w.time() - average_t0;
   out.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   // 4. outputs
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(c.out_dir, ec);
-  if (ec)
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
   const std::uint64_t np = w.particles().size();
   const double window = out.averaging_time_s;
   std::vector<double> ncp, ncf, ncw;
