@@ -61,3 +61,16 @@ set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/statistics_test.cpp)
 target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest_main)
 gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+
+# A short spun-up run at 1500 rpm (1,989 pellets, 0.25 s): no particle lost or tunnelled, outputs
+# (summary, fields, VTU series, figures) complete and consistent.
+add_test(NAME Spheronizer.ShortRunAt1500RpmLosesNoParticle
+         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600)
+# every example case is a valid configuration
+file(GLOB DEM_SPHERONIZER_CASES ${PROJECT_SOURCE_DIR}/examples/spheronizer/cases/*.toml)
+foreach(case ${DEM_SPHERONIZER_CASES})
+  get_filename_component(name ${case} NAME_WE)
+  add_test(NAME Spheronizer.Case.${name} COMMAND $<TARGET_FILE:spheronizer> config --config ${case})
+  set_tests_properties(Spheronizer.Case.${name} PROPERTIES LABELS unit)
+endforeach()

@@ -1,5 +1,6 @@
 // spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR]
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -15,7 +16,8 @@ const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
 1000 rpm on the cross-hatched plate), overridden by FILE (any subset of its keys) and by --set
 (ROT, LOAD, PS, CoR, ST, CoF, average_s, threads, or any section.key). Writes summary.json,
-fields.csv, plate_profile.csv, wall_profile.csv and config.toml into DIR (default out/run).
+fields.csv, plate_profile.csv, wall_profile.csv, config.toml, particles.pvd with vtu/ snapshots and
+fig_*.png into DIR (default out/run).
 )";
 }  // namespace
 
@@ -85,5 +87,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::fprintf(stderr, "spheronizer: done in %.1f s wall time, results in %s\n", r->wall_time_s, c.out_dir.c_str());
+  // figures like the seed's Figs 4-10, drawn by Debian's matplotlib
+  const std::string plot =
+      std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_spheronizer.py '" + c.out_dir + "'";
+  if (std::system(plot.c_str()) != 0)
+    std::fprintf(stderr, "spheronizer: warning: figures not drawn (needs /usr/bin/python3 with python3-matplotlib)\n");
   return 0;
 }

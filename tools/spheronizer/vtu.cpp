@@ -13,7 +13,8 @@ dem::Status write_vtu(const std::string& path, const dem::ParticleView& p) {
     << " <UnstructuredGrid>\n  <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n";
   f << "   <Points>\n    <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << p.pos_x[i] << " " << p.pos_y[i] << " " << p.pos_z[i] << "\n";
-  f << "    </DataArray>\n   </Points>\n   <Cells>\n    <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  f << "    </DataArray>\n   </Points>\n   <Cells>\n    <DataArray type=\"Int64\" Name=\"connectivity\" "
+       "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << i << "\n";
   f << "    </DataArray>\n    <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << i + 1 << "\n";
@@ -24,7 +25,8 @@ dem::Status write_vtu(const std::string& path, const dem::ParticleView& p) {
   for (std::size_t i = 0; i < n; ++i) f << p.id[i] << "\n";
   f << "    </DataArray>\n    <DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << p.radius[i] << "\n";
-  f << "    </DataArray>\n    <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  f << "    </DataArray>\n    <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
+       "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << p.vel_x[i] << " " << p.vel_y[i] << " " << p.vel_z[i] << "\n";
   f << "    </DataArray>\n    <DataArray type=\"Float64\" Name=\"angular_velocity\" NumberOfComponents=\"3\" "
        "format=\"ascii\">\n";
