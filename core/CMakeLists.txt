@@ -3,6 +3,7 @@ add_library(dem_core STATIC
   src/world_contacts.cpp
   src/world_step.cpp
   src/world_feature_walls.cpp
+  src/world_state.cpp
   src/hatched_plate.cpp
   src/mesh_body.cpp
   src/stl_reader.cpp

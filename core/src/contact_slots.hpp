@@ -80,8 +80,9 @@ struct LiveContacts {
                     &impact_speed, &work,         &overlap,  &nx,       &ny,
                     &nz,           &normal_force, &fa_x,     &fa_y,     &fa_z,
                     &ta_x,         &ta_y,         &ta_z,     &tb_x,     &tb_y,
-                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,   &peak_z,   &uw_x,
-                    &uw_y,         &uw_z,         &frozen_x, &frozen_y, &frozen_z})
+                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &peak_x,
+                    &peak_y,       &peak_z,       &uw_x,     &uw_y,     &uw_z,
+                    &frozen_x,     &frozen_y,     &frozen_z})
       f(*c);
   }
 };

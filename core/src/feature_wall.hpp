@@ -33,6 +33,9 @@ class FeatureWall {
   [[nodiscard]] virtual WallFrame frame(double time) const = 0;
   /// Changes the angular velocity at `time`, keeping the angle continuous there.
   virtual void set_angular_velocity(double omega, double time) = 0;
+  /// The angle's state (theta = phase + omega t), for saving and restoring a run.
+  virtual void angle_state(double& phase, double& omega) const = 0;
+  virtual void set_angle_state(double phase, double omega) = 0;
   /// All features touching the sphere (lab centre x, radius r); at most `capacity`.
   virtual int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
                       int capacity) const = 0;

@@ -33,6 +33,14 @@ struct HatchedPlate final : FeatureWall {
   [[nodiscard]] std::uint32_t stud_count() const;
 
   [[nodiscard]] WallFrame frame(double time) const override;
+  void angle_state(double& phase, double& omega) const override {
+    phase = orientation;
+    omega = angular_velocity;
+  }
+  void set_angle_state(double phase, double omega) override {
+    orientation = phase;
+    angular_velocity = omega;
+  }
   void set_angular_velocity(double omega, double time) override {
     orientation += (angular_velocity - omega) * time;
     angular_velocity = omega;

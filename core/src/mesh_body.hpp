@@ -23,6 +23,14 @@ class MeshBody final : public FeatureWall {
   MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity);
 
   [[nodiscard]] WallFrame frame(double time) const override;
+  void angle_state(double& phase, double& omega) const override {
+    phase = phase_;
+    omega = omega_;
+  }
+  void set_angle_state(double phase, double omega) override {
+    phase_ = phase;
+    omega_ = omega;
+  }
   void set_angular_velocity(double omega, double time) override {
     phase_ += (omega_ - omega) * time;
     omega_ = omega;

@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <iosfwd>
 #include <memory>
 #include <span>
 #include <string>
@@ -79,6 +80,15 @@ class World {
   StepStatus advance(double duration) noexcept;
 
   void add_observer(Observer observer) noexcept;
+
+  /// Writes the dynamic state (particles, contacts with their history, step, ids, wall angles,
+  /// lost particles, overlap statistics) as binary. A world built the same way (same materials,
+  /// walls and configuration) that reads it continues with the same bits, on any kernel path and
+  /// thread count.
+  Status write_state(std::ostream& out) const noexcept;
+  /// Replaces this world's dynamic state by one written by write_state. Its materials and walls
+  /// must match the writer's (checked by count and kind); particles added before are replaced.
+  Status read_state(std::istream& in) noexcept;
 
   [[nodiscard]] ParticleView particles() const noexcept;
   /// Live contacts of the last force evaluation, pair contacts first, each sorted by stable ids.

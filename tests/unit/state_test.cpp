@@ -1,0 +1,59 @@
+// A run continued from a written state has the same bits as the uninterrupted one, also when it
+// continues on another kernel path and thread count.
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "../../bench/scenes.hpp"
+#include "../support/scenes.hpp"
+
+namespace dem::test {
+namespace {
+
+World bed(KernelPath path, int threads) {
+  bench::DenseBedSpec spec;
+  spec.particles = 3000;
+  spec.hatched_plate = true;  // pair, wall and plate contacts all carry history
+  spec.path = path;
+  spec.threads = threads;
+  return bench::make_dense_bed(spec);
+}
+
+TEST(State, ContinuedRunEqualsTheUninterruptedOneOnAnyPathAndThreadCount) {
+  tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 2);
+  World a = bed(KernelPath::automatic, 2);
+  ASSERT_TRUE(a.advance_steps(400).ok());
+  std::stringstream state;
+  ASSERT_TRUE(a.write_state(state).ok());
+  const std::uint64_t contacts_at_save = a.contacts().size();
+  ASSERT_GT(contacts_at_save, 100u);
+  ASSERT_TRUE(a.advance_steps(400).ok());
+  const std::uint64_t uninterrupted = a.state_hash();
+
+  World b = bed(KernelPath::sse2, 1);
+  ASSERT_TRUE(b.read_state(state).ok());
+  EXPECT_EQ(b.step(), 400u);
+  EXPECT_EQ(b.contacts().size(), contacts_at_save);
+  ASSERT_TRUE(b.advance_steps(400).ok());
+  EXPECT_EQ(b.state_hash(), uninterrupted);
+  EXPECT_EQ(b.contacts().size(), a.contacts().size());
+}
+
+TEST(State, BadStatesAreRefused) {
+  World w = bed(KernelPath::automatic, 1);
+  std::stringstream garbage("not a state");
+  EXPECT_NE(w.read_state(garbage).message.find("bad magic"), std::string::npos);
+  std::stringstream full;
+  ASSERT_TRUE(w.write_state(full).ok());
+  std::string bytes = full.str();
+  std::stringstream truncated(bytes.substr(0, bytes.size() / 2));
+  EXPECT_NE(w.read_state(truncated).message.find("truncated"), std::string::npos);
+  WorldConfig cfg;
+  World other = must(World::create(cfg));  // no materials, no walls
+  std::stringstream again(bytes);
+  EXPECT_NE(other.read_state(again).message.find("materials"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace dem::test
