@@ -75,3 +75,6 @@ foreach(case ${DEM_SPHERONIZER_CASES})
   add_test(NAME Spheronizer.Case.${name} COMMAND $<TARGET_FILE:spheronizer> config --config ${case})
   set_tests_properties(Spheronizer.Case.${name} PROPERTIES LABELS unit)
 endforeach()
+add_test(NAME Spheronizer.RestartContinuesWithTheSameResults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_restart.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/restart-run)
+set_tests_properties(Spheronizer.RestartContinuesWithTheSameResults PROPERTIES LABELS "slow" TIMEOUT 600)

@@ -1,6 +1,8 @@
 #include "analysis.hpp"
 
 #include <cmath>
+#include <istream>
+#include <ostream>
 
 namespace spheronizer {
 
@@ -139,6 +141,67 @@ double CollisionStatistics::fraction_above_breakage(CollisionClass c) const {
   std::uint64_t above = 0;
   for (double x : f) above += x > breakage_ ? 1 : 0;
   return static_cast<double>(above) / static_cast<double>(f.size());
+}
+
+namespace {
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+bool get(std::istream& i, T& v) {
+  i.read(reinterpret_cast<char*>(&v), sizeof v);
+  return static_cast<bool>(i);
+}
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  put(o, static_cast<std::uint64_t>(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+template <class T>
+bool get_vec(std::istream& i, std::vector<T>& v, std::uint64_t expected = ~std::uint64_t{0}) {
+  std::uint64_t n = 0;
+  if (!get(i, n) || (expected != ~std::uint64_t{0} && n != expected) || n > (std::uint64_t{1} << 34)) return false;
+  v.resize(n);
+  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  return static_cast<bool>(i);
+}
+}  // namespace
+
+void PoloidalFields::write(std::ostream& o) const {
+  put_vec(o, count_);
+  put_vec(o, sum_vr_);
+  put_vec(o, sum_vz_);
+  put_vec(o, sum_vt_);
+  for (double x : {sp_sum_, sp_sum2_, vt_sum_, vt_sum2_}) put(o, x);
+  put(o, total_);
+}
+
+bool PoloidalFields::read(std::istream& i) {
+  const std::uint64_t n = count_.size();
+  return get_vec(i, count_, n) && get_vec(i, sum_vr_, n) && get_vec(i, sum_vz_, n) && get_vec(i, sum_vt_, n) &&
+         get(i, sp_sum_) && get(i, sp_sum2_) && get(i, vt_sum_) && get(i, vt_sum2_) && get(i, total_);
+}
+
+void CollisionStatistics::write(std::ostream& o) const {
+  for (std::uint64_t x : n_) put(o, x);
+  put_vec(o, cell_n_);
+  put_vec(o, plate_n_);
+  put_vec(o, wall_n_);
+  put_vec(o, cell_f_);
+  put_vec(o, plate_f_);
+  put_vec(o, wall_f_);
+  for (const auto& f : forces_) put_vec(o, f);
+}
+
+bool CollisionStatistics::read(std::istream& i) {
+  for (std::uint64_t& x : n_)
+    if (!get(i, x)) return false;
+  bool ok = get_vec(i, cell_n_, cell_n_.size()) && get_vec(i, plate_n_, plate_n_.size()) &&
+            get_vec(i, wall_n_, wall_n_.size()) && get_vec(i, cell_f_, cell_f_.size()) &&
+            get_vec(i, plate_f_, plate_f_.size()) && get_vec(i, wall_f_, wall_f_.size());
+  for (auto& f : forces_) ok = ok && get_vec(i, f);
+  return ok;
 }
 
 }  // namespace spheronizer

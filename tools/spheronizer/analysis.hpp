@@ -3,6 +3,7 @@
 // nothing of the engine's internals.
 #pragma once
 #include <cstdint>
+#include <iosfwd>
 #include <vector>
 
 namespace spheronizer {
@@ -43,6 +44,8 @@ class PoloidalFields {
   /// Over all samples: poloidal speed sqrt(v_r^2 + v_z^2) and toroidal speed v_theta [m/s].
   [[nodiscard]] MeanStd poloidal_speed() const;
   [[nodiscard]] MeanStd toroidal_speed() const;
+  void write(std::ostream& out) const;
+  bool read(std::istream& in);  ///< false if truncated or of another grid
 
  private:
   PoloidalGrid g_;
@@ -75,6 +78,8 @@ class CollisionStatistics {
   [[nodiscard]] double mean_wall_force(int iz) const;
   [[nodiscard]] const std::vector<double>& forces(CollisionClass c) const { return forces_[static_cast<int>(c)]; }
   [[nodiscard]] double fraction_above_breakage(CollisionClass c) const;
+  void write(std::ostream& out) const;
+  bool read(std::istream& in);
 
  private:
   PoloidalGrid g_;

@@ -51,6 +51,8 @@ vtu_interval_s = 0.1      # VTU particle snapshots during averaging [s] (0: none
 threads = 2
 seed = 1
 out_dir = "out/run"
+restart_every_s = 0.1  # simulated seconds between restart files (0: none)
+stop_after_s = 0.0     # stop this invocation after so much simulated time (0: run to the end)
 )";
 }
 
@@ -108,6 +110,8 @@ const std::map<std::string, Key>& keys() {
     num("analysis.sample_interval_s", 1e-6, 10.0, 1.0, &Config::sample_interval_s);
     num("analysis.breakage_force", 0.0, 1e6, 1.0, &Config::breakage_force);
     num("analysis.vtu_interval_s", 0.0, 1e3, 1.0, &Config::vtu_interval_s);
+    num("run.restart_every_s", 0.0, 1e6, 1.0, &Config::restart_every_s);
+    num("run.stop_after_s", 0.0, 1e6, 1.0, &Config::stop_after_s);
     m["run.threads"] = {1,
                         1024,
                         [](Config& c, double v) { c.threads = static_cast<int>(v); },
@@ -244,12 +248,15 @@ dem::Status apply_set(Config& c, const std::string& assignment) {
   return check_consistency(c);
 }
 
-std::string to_toml(const Config& c) {
+std::string to_toml(const Config& c, bool with_run_environment) {
   std::ostringstream out;
   out.precision(17);
   std::string section;
   for (const auto& [key, k] : keys()) {
     const std::string s = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
+    if (!with_run_environment &&
+        (key == "run.threads" || key == "run.out_dir" || key == "run.restart_every_s" || key == "run.stop_after_s"))
+      continue;
     if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
     if (k.get_number)
       out << name << " = " << k.get_number(c) << "\n";

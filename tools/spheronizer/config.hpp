@@ -43,6 +43,9 @@ struct Config {
   int threads = 2;
   unsigned seed = 1;
   std::string out_dir = "out/run";
+  double restart_every_s = 0.1;  ///< write out_dir/restart.bin every this much simulated time; 0: never
+  double stop_after_s = 0.0;     ///< stop after this much simulated time in this invocation; 0: run to the end
+  std::string restart_from;      ///< continue from this restart file (--restart)
 };
 
 /// The REF case of the seed as TOML (the embedded default).
@@ -53,7 +56,9 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
 /// Applies KEY=VALUE (KEY as in the file, e.g. ROT, LOAD, time.average_s; short names ROT, LOAD,
 /// PS, CoR, ST, CoF, average_s, threads work too).
 dem::Status apply_set(Config& c, const std::string& assignment);
-/// The resolved configuration as TOML (round-trips through apply_toml).
-std::string to_toml(const Config& c);
+/// The resolved configuration as TOML (round-trips through apply_toml). Without the run
+/// environment, the keys that cannot change a result are left out (threads, output folder,
+/// restart cadence), so that a continued run's summary equals the uninterrupted one's.
+std::string to_toml(const Config& c, bool with_run_environment = true);
 
 }  // namespace spheronizer

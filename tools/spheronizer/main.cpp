@@ -10,14 +10,16 @@
 #include "run.hpp"
 
 namespace {
-const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR]
+const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE]
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
 
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
 1000 rpm on the cross-hatched plate), overridden by FILE (any subset of its keys) and by --set
 (ROT, LOAD, PS, CoR, ST, CoF, average_s, threads, or any section.key). Writes summary.json,
 fields.csv, plate_profile.csv, wall_profile.csv, config.toml, particles.pvd with vtu/ snapshots and
-fig_*.png into DIR (default out/run).
+fig_*.png into DIR (default out/run). Every run.restart_every_s of simulated time it writes
+DIR/restart.bin; `--restart DIR/restart.bin` (with the same configuration) continues a stopped or
+crashed run with the same bits, on any kernel path and thread count.
 )";
 }  // namespace
 
@@ -64,6 +66,10 @@ int main(int argc, char** argv) {
       const std::string* kv = value("--set");
       if (!kv) return 2;
       s = spheronizer::apply_set(c, *kv);
+    } else if (args[i] == "--restart") {
+      const std::string* f = value("--restart");
+      if (!f) return 2;
+      c.restart_from = *f;
     } else if (args[i] == "--out") {
       const std::string* d = value("--out");
       if (!d) return 2;
@@ -86,6 +92,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "spheronizer: %s\n", r.status().message.c_str());
     return 1;
   }
+  if (!r->finished) return 0;  // stopped by stop_after_s: a restart file is in the out dir
   std::fprintf(stderr, "spheronizer: done in %.1f s wall time, results in %s\n", r->wall_time_s, c.out_dir.c_str());
   // figures like the seed's Figs 4-10, drawn by Debian's matplotlib
   const std::string plot =

@@ -3,6 +3,7 @@
 #include "vtu.hpp"
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -118,49 +119,178 @@ void json_pair(std::ostream& o, const char* key, const MeanStd& m) {
 }
 }  // namespace
 
+namespace {
+/// Where a run stands: enough to continue it from a restart file with the same bits.
+struct RunState {
+  int phase = 0;  // 0 settling, 1 spin-up, 2 averaging, 3 done
+  double spin_start = 0;
+  std::uint64_t average_start = 0;
+  double average_t0 = 0;
+  int snapshot = 0;
+  bool steady = false;
+  double steady_time = 0;
+  std::uint64_t steps = 0;
+};
+constexpr char kRestartMagic[8] = {'S', 'P', 'H', 'R', 'S', 'T', '0', '1'};
+}  // namespace
+
 dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress) {
   const auto wall0 = Clock::now();
   auto built = build_vessel(c);
   if (!built) return built.status();
   Vessel v = std::move(built).value();
-  if (dem::Status s = fill(v, c); !s.ok()) return s;
   dem::World& w = v.world;
+  const double R = c.vessel_radius;
+  const PoloidalGrid grid(c.cell, R, c.lid_height);
+  PoloidalFields fields(grid);
+  CollisionStatistics collisions(grid, R, c.breakage_force);
+  PvdSeries series(c.out_dir + "/particles.pvd");
+  RunState st;
+  std::vector<double> window_means;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(c.out_dir + "/vtu", ec);
+  if (ec)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
+
+  if (c.restart_from.empty()) {
+    if (dem::Status s = fill(v, c); !s.ok()) return s;
+  } else {  // continue: the vessel is built the same way, the state comes from the file
+    std::ifstream in(c.restart_from, std::ios::binary);
+    char magic[8];
+    in.read(magic, 8);
+    if (!in || std::memcmp(magic, kRestartMagic, 8) != 0)
+      return dem::Status::error(dem::StatusCode::invalid_parameter,
+                                "restart '" + c.restart_from + "': not a restart file");
+    in.read(reinterpret_cast<char*>(&st), sizeof st);
+    std::uint64_t nw = 0, ne = 0;
+    in.read(reinterpret_cast<char*>(&nw), sizeof nw);
+    window_means.resize(in && nw < 1000000 ? nw : 0);
+    in.read(reinterpret_cast<char*>(window_means.data()),
+            static_cast<std::streamsize>(window_means.size() * sizeof(double)));
+    in.read(reinterpret_cast<char*>(&ne), sizeof ne);
+    std::vector<std::pair<double, std::string>> entries(in && ne < 1000000 ? ne : 0);
+    for (auto& e : entries) {
+      std::uint32_t len = 0;
+      in.read(reinterpret_cast<char*>(&e.first), sizeof e.first);
+      in.read(reinterpret_cast<char*>(&len), sizeof len);
+      e.second.resize(in && len < 4096 ? len : 0);
+      in.read(e.second.data(), static_cast<std::streamsize>(e.second.size()));
+    }
+    series.restore(std::move(entries));
+    if (!in || !fields.read(in) || !collisions.read(in))
+      return dem::Status::error(dem::StatusCode::invalid_parameter, "restart '" + c.restart_from + "': truncated");
+    if (dem::Status s = w.read_state(in); !s.ok())
+      return dem::Status::error(s.code, "restart '" + c.restart_from + "': " + s.message);
+  }
   const double dt = w.time_step();
   progress(fmt("spheronizer: %.0f pellets (r = %.2f mm), dt = %.3g s, %.1f steps per stiffest quarter-period",
-               static_cast<double>(v.requested_particles), 1e3 * c.pellet_radius, dt, w.steps_per_quarter_period()));
+               static_cast<double>(w.particles().size()), 1e3 * c.pellet_radius, dt, w.steps_per_quarter_period()));
   RunResult out;
 
-  auto advance_with_progress = [&](double duration, const char* phase) -> dem::Status {
-    const std::uint64_t total = static_cast<std::uint64_t>(std::llround(duration / dt));
-    const auto t0 = Clock::now();
-    auto last = t0;
-    std::uint64_t done = 0;
-    while (done < total) {
-      const std::uint64_t chunk = std::min<std::uint64_t>(total - done, 2000);
-      const dem::StepStatus s = w.advance_steps(chunk);
-      done += s.steps_done;
+  auto write_restart = [&]() -> dem::Status {
+    const std::string tmp = c.out_dir + "/restart.bin.tmp";
+    {
+      std::ofstream f(tmp, std::ios::binary);
+      f.write(kRestartMagic, 8);
+      st.steps = out.steps;
+      f.write(reinterpret_cast<const char*>(&st), sizeof st);
+      const std::uint64_t nw = window_means.size(), ne = series.entries().size();
+      f.write(reinterpret_cast<const char*>(&nw), sizeof nw);
+      f.write(reinterpret_cast<const char*>(window_means.data()), static_cast<std::streamsize>(nw * sizeof(double)));
+      f.write(reinterpret_cast<const char*>(&ne), sizeof ne);
+      for (const auto& [t, name] : series.entries()) {
+        const auto len = static_cast<std::uint32_t>(name.size());
+        f.write(reinterpret_cast<const char*>(&t), sizeof t);
+        f.write(reinterpret_cast<const char*>(&len), sizeof len);
+        f.write(name.data(), len);
+      }
+      fields.write(f);
+      collisions.write(f);
+      if (dem::Status s = w.write_state(f); !s.ok()) return s;
+      if (!f) return dem::Status::error(dem::StatusCode::invalid_state, "cannot write '" + tmp + "'");
+    }
+    std::error_code e;
+    fs::rename(tmp, c.out_dir + "/restart.bin", e);  // atomic: a crash never leaves half a restart
+    return e ? dem::Status::error(dem::StatusCode::invalid_state, "cannot rename the restart: " + e.message())
+             : dem::Status::success();
+  };
+  out.steps = st.steps;
+
+  // analysis observers: active in the averaging phase (registered on entering it, or on resume)
+  auto start_observers = [&]() {
+    w.add_observer({1, nullptr, [&](const dem::World& world, std::span<const dem::ContactEvent> ev) {
+                      for (const dem::ContactEvent& e : ev) {
+                        if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < st.average_start) continue;
+                        const dem::Vec3 pk = e.contact.peak_position;
+                        collisions.add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
+                                       static_cast<double>(e.step - e.contact.start_step) * world.time_step(),
+                                       e.contact.impact_speed, e.contact.dissipated_work);
+                      }
+                    }});
+    const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
+    w.add_observer({sample_every,
+                    [&](const dem::World& world) {
+                      const dem::ParticleView p = world.particles();
+                      for (std::size_t i = 0; i < p.size(); ++i) {
+                        const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
+                        const double cx = rr > 0 ? p.pos_x[i] / rr : 1.0, sy = rr > 0 ? p.pos_y[i] / rr : 0.0;
+                        fields.add(rr, p.pos_z[i], cx * p.vel_x[i] + sy * p.vel_y[i], p.vel_z[i],
+                                   cx * p.vel_y[i] - sy * p.vel_x[i]);
+                      }
+                    },
+                    nullptr});
+  };
+  dem::Status vtu_status;
+  auto snap = [&](const dem::World& world) {
+    if (!vtu_status.ok()) return;
+    char name[64];
+    std::snprintf(name, sizeof name, "vtu/particles_%04d.vtu", st.snapshot++);
+    vtu_status = write_vtu(c.out_dir + "/" + name, world.particles());
+    if (vtu_status.ok()) vtu_status = series.add(world.time(), name);
+  };
+  auto start_snapshots = [&]() {
+    if (c.vtu_interval_s > 0.0)
+      w.add_observer({std::max<std::uint64_t>(1, std::llround(c.vtu_interval_s / dt)), snap, nullptr});
+  };
+  if (st.phase == 2) {
+    start_observers();
+    start_snapshots();
+  }
+
+  const std::uint64_t restart_every =
+      c.restart_every_s > 0 ? std::max<std::uint64_t>(1, std::llround(c.restart_every_s / dt)) : 0;
+  const std::uint64_t stop_at =
+      c.stop_after_s > 0 ? w.step() + std::max<std::uint64_t>(1, std::llround(c.stop_after_s / dt)) : ~std::uint64_t{0};
+  auto last_report = Clock::now();
+  const auto t_start = Clock::now();
+  const std::uint64_t step_start = w.step();
+  // advances to `target` (an absolute step) in chunks that end on restart and stop points
+  auto advance_to = [&](std::uint64_t target, const char* phase) -> dem::Status {
+    while (w.step() < target) {
+      std::uint64_t next = target;
+      if (restart_every) next = std::min(next, (w.step() / restart_every + 1) * restart_every);
+      next = std::min({next, stop_at, w.step() + 2000});
+      const dem::StepStatus s = w.advance_steps(next - w.step());
       out.steps += s.steps_done;
       if (!s.ok()) return s.status;
+      if (restart_every && w.step() % restart_every == 0)
+        if (dem::Status r = write_restart(); !r.ok()) return r;
       const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last).count() > 2.0 || done == total) {
-        const double el = std::chrono::duration<double>(now - t0).count();
-        const double rate = static_cast<double>(done) / std::max(el, 1e-9);
+      if (std::chrono::duration<double>(now - last_report).count() > 2.0 || w.step() == target) {
+        const double rate = static_cast<double>(w.step() - step_start) /
+                            std::max(std::chrono::duration<double>(now - t_start).count(), 1e-9);
         progress(std::string("  ") + phase +
-                 fmt(": t = %.3f s, %.0f steps/s, ETA %.0f s", w.time(), rate,
-                     static_cast<double>(total - done) / std::max(rate, 1e-9)));
-        last = now;
+                 fmt(": t = %.3f s, %.0f steps/s, ETA of this phase %.0f s", w.time(), rate,
+                     static_cast<double>(target - w.step()) / std::max(rate, 1e-9)));
+        last_report = now;
       }
+      if (w.step() >= stop_at && w.step() < target) return dem::Status::error(dem::StatusCode::ok, "stopped");
     }
     return dem::Status::success();
   };
-
-  // 1. settle on the static plate
-  if (dem::Status s = advance_with_progress(c.settle_s, "settling"); !s.ok()) return s;
-  // 2. the plate at full speed (no ramp, as the seed implies); steady state when the mean
-  //    toroidal speed plateaus (three 0.05 s windows within 3 %) after spinup_min_s
-  const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
-  if (dem::Status s = w.set_wall_angular_velocity(v.plate, omega); !s.ok()) return s;
-  const double spin_start = w.time();
+  auto steps_of = [&](double seconds) { return static_cast<std::uint64_t>(std::llround(seconds / dt)); };
   auto mean_toroidal = [&]() {
     const dem::ParticleView p = w.particles();
     double s = 0;
@@ -170,79 +300,63 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     }
     return p.size() ? s / static_cast<double>(p.size()) : 0.0;
   };
-  std::vector<double> window_means;
-  while (true) {
-    if (dem::Status s = advance_with_progress(0.05, "spin-up"); !s.ok()) return s;
-    window_means.push_back(mean_toroidal());
-    const double t = w.time() - spin_start;
-    const std::size_t k = window_means.size();
-    bool plateau = false;
-    if (k >= 3) {
-      const double m = window_means[k - 1];
-      plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) &&
-                std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
+  auto stopped = [&](const dem::Status& s) { return s.ok() && s.message == "stopped"; };
+
+  while (st.phase < 3) {
+    dem::Status s;
+    if (st.phase == 0) {  // 1. settle on the static plate
+      s = advance_to(steps_of(c.settle_s), "settling");
+      if (s.ok() && !stopped(s)) {
+        // 2. the plate at full speed (no ramp, as the seed implies)
+        s = w.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0);
+        st.spin_start = w.time();
+        st.phase = 1;
+      }
+    } else if (st.phase == 1) {  // steady when the mean toroidal speed plateaus after spinup_min_s
+      const std::uint64_t spin0 = steps_of(c.settle_s);
+      const std::uint64_t window_end = spin0 + (window_means.size() + 1) * steps_of(0.05);
+      s = advance_to(window_end, "spin-up");
+      if (s.ok() && !stopped(s)) {
+        window_means.push_back(mean_toroidal());
+        const double t = w.time() - st.spin_start;
+        const std::size_t k = window_means.size();
+        bool plateau = false;
+        if (k >= 3) {
+          const double m = window_means[k - 1];
+          plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) &&
+                    std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
+        }
+        if ((t >= c.spinup_min_s && plateau) || t >= c.spinup_max_s) {
+          st.steady = plateau;
+          st.steady_time = t;
+          progress(std::string(plateau ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +
+                   fmt(" after %.2f s of spinning, mean toroidal speed %.3f m/s", t, window_means.back()));
+          st.phase = 2;  // 3. averaging
+          st.average_start = w.step();
+          st.average_t0 = w.time();
+          start_observers();
+          if (c.vtu_interval_s > 0.0) snap(w);
+          start_snapshots();
+        }
+      }
+    } else {
+      s = advance_to(st.average_start + steps_of(c.average_s), "averaging");
+      if (s.ok() && !stopped(s)) st.phase = 3;
     }
-    if ((t >= c.spinup_min_s && plateau) || t >= c.spinup_max_s) {
-      out.steady = plateau;
-      out.steady_state_time_s = t;
-      break;
+    if (!s.ok()) return s;
+    if (!vtu_status.ok()) return vtu_status;
+    if (stopped(s)) {
+      if (dem::Status r = write_restart(); !r.ok()) return r;
+      progress(fmt("  stopped at t = %.3f s (stop_after_s); continue with --restart ", w.time()) + c.out_dir +
+               "/restart.bin");
+      out.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
+      return out;
     }
   }
-  progress(
-      std::string(out.steady ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +
-      fmt(" after %.2f s of spinning, mean toroidal speed %.3f m/s", out.steady_state_time_s, window_means.back()));
-  // 3. averaging
-  const double R = c.vessel_radius;
-  const PoloidalGrid grid(c.cell, R, c.lid_height);
-  PoloidalFields fields(grid);
-  CollisionStatistics collisions(grid, R, c.breakage_force);
-  const std::uint64_t average_start = w.step();
-  w.add_observer({1, nullptr, [&](const dem::World& world, std::span<const dem::ContactEvent> ev) {
-                    for (const dem::ContactEvent& e : ev) {
-                      if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < average_start) continue;
-                      const dem::Vec3 pk = e.contact.peak_position;
-                      collisions.add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
-                                     static_cast<double>(e.step - e.contact.start_step) * world.time_step(),
-                                     e.contact.impact_speed, e.contact.dissipated_work);
-                    }
-                  }});
-  const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
-  w.add_observer({sample_every,
-                  [&](const dem::World& world) {
-                    const dem::ParticleView p = world.particles();
-                    for (std::size_t i = 0; i < p.size(); ++i) {
-                      const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
-                      const double cx = rr > 0 ? p.pos_x[i] / rr : 1.0, sy = rr > 0 ? p.pos_y[i] / rr : 0.0;
-                      fields.add(rr, p.pos_z[i], cx * p.vel_x[i] + sy * p.vel_y[i], p.vel_z[i],
-                                 cx * p.vel_y[i] - sy * p.vel_x[i]);
-                    }
-                  },
-                  nullptr});
-  const double average_t0 = w.time();
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(c.out_dir + "/vtu", ec);
-  if (ec)
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
-  PvdSeries series(c.out_dir + "/particles.pvd");
-  int snapshot = 0;
-  dem::Status vtu_status;
-  if (c.vtu_interval_s > 0.0) {
-    const std::uint64_t every = std::max<std::uint64_t>(1, std::llround(c.vtu_interval_s / dt));
-    auto snap = [&](const dem::World& world) {
-      if (!vtu_status.ok()) return;
-      char name[64];
-      std::snprintf(name, sizeof name, "vtu/particles_%04d.vtu", snapshot++);
-      vtu_status = write_vtu(c.out_dir + "/" + name, world.particles());
-      if (vtu_status.ok()) vtu_status = series.add(world.time(), name);
-    };
-    snap(w);
-    w.add_observer({every, snap, nullptr});
-  }
-  if (dem::Status s = advance_with_progress(c.average_s, "averaging"); !s.ok()) return s;
-  if (!vtu_status.ok()) return vtu_status;
-  out.averaging_time_s = w.time() - average_t0;
+  out.finished = true;
+  out.steady = st.steady;
+  out.steady_state_time_s = st.steady_time;
+  out.averaging_time_s = w.time() - st.average_t0;
   out.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
   // 4. outputs
@@ -334,9 +448,16 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   j << "  \"overlap_distribution\": {\"particle\": " << cls(ov.particle) << ", \"wall\": " << cls(ov.wall)
     << ", \"plate_stud\": " << cls(ov.plate_stud) << ", \"plate_floor\": " << cls(ov.plate_floor) << "},\n";
   j << "  \"wall_time_s\": " << out.wall_time_s << ",\n";
-  std::string info = dem::build_info() + "; kernel path " + w.kernel_path_name();
+  // the build, not the run environment: the kernel path and thread count go to run_info.json
+  std::string info = dem::build_info();
+  info = info.substr(0, info.find("; DEM_ISA"));
   j << "  \"build_info\": \"" << info << "\",\n";
-  std::string cfg = to_toml(c);
+  {
+    std::ofstream ri(c.out_dir + "/run_info.json");
+    ri << "{\"kernel_path\": \"" << w.kernel_path_name() << "\", \"threads\": " << c.threads
+       << ", \"wall_time_s\": " << out.wall_time_s << ", \"continued_from\": \"" << c.restart_from << "\"}\n";
+  }
+  std::string cfg = to_toml(c, false);
   std::string esc;
   for (char ch : cfg) esc += ch == '"' ? std::string("\\\"") : ch == '\n' ? std::string("\\n") : std::string(1, ch);
   j << "  \"configuration\": \"" << esc << "\"\n}\n";

@@ -30,6 +30,7 @@ struct RunResult {
   double averaging_time_s = 0;
   double wall_time_s = 0;
   std::uint64_t steps = 0;
+  bool finished = false;  ///< false if stopped by stop_after_s (continue with --restart)
 };
 
 /// The whole run into c.out_dir; progress lines go to `progress` (stderr in the tool).

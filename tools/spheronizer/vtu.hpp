@@ -17,6 +17,8 @@ class PvdSeries {
   explicit PvdSeries(std::string path) : path_(std::move(path)) {}
   /// Records a snapshot file (relative to the .pvd's folder) at `time` [s] and rewrites the .pvd.
   dem::Status add(double time, const std::string& file);
+  [[nodiscard]] const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
+  void restore(std::vector<std::pair<double, std::string>> e) { entries_ = std::move(e); }
 
  private:
   std::string path_;
