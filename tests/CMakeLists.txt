@@ -64,9 +64,10 @@ target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest
 gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
 # A short spun-up run at 1500 rpm (1,989 pellets, 0.25 s): no particle lost or tunnelled, outputs
-# (summary, fields, VTU series, figures) complete and consistent.
+# (summary, fields, VTU series, figures) complete and consistent; ParaView (pvpython) reads the VTU
+# series with the right particle count.
 add_test(NAME Spheronizer.ShortRunAt1500RpmLosesNoParticle
-         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run && pvpython ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
 set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600)
 # every example case is a valid configuration
 file(GLOB DEM_SPHERONIZER_CASES ${PROJECT_SOURCE_DIR}/examples/spheronizer/cases/*.toml)

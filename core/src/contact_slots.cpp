@@ -27,8 +27,9 @@ void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t
                     &work,         &overlap,  &nx,       &ny,       &nz,
                     &normal_force, &fa_x,     &fa_y,     &fa_z,     &ta_x,
                     &ta_y,         &ta_z,     &tb_x,     &tb_y,     &tb_z,
-                    &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,   &peak_z,   &uw_x,     &uw_y,
-                    &uw_z,         &frozen_x, &frozen_y, &frozen_z})
+                    &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,
+                    &peak_z,       &uw_x,     &uw_y,     &uw_z,     &frozen_x,
+                    &frozen_y,     &frozen_z})
     col->push_back(0.0);
   tunnelled.push_back(0);
   impact_speed.push_back(std::nan(""));  // set by the first law evaluation

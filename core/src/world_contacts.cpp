@@ -125,7 +125,10 @@ void World::Impl::rebuild() {
     }
   }
   PermuteScratch scratch;
-  if (keep.size() != p.size()) p.for_each_column([&](auto& c) { scratch(c, keep); });
+  if (keep.size() != p.size()) {
+    p.for_each_column([&](auto& c) { scratch(c, keep); });
+    for (std::size_t i = 0; i < p.size(); ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);
+  }
 
   // 2. re-sort by (cell, id) for locality
   double r_max = 0.0;

@@ -88,8 +88,8 @@ TEST(Health, ParticleLeavingTheDomainIsCountedAndReported) {
   cfg.domain_max = {0.01, 0.01, 0.01};
   World w = must(World::create(cfg));
   const MaterialId mid = must(w.add_material({}));
-  must(w.add_sphere({{0, 0, 0}, kRadius, {}, {}, mid}));
   const ParticleId runaway = must(w.add_sphere({{0.005, 0, 0}, kRadius, {2.0, 0, 0}, {}, mid}));
+  for (int k = 0; k < 5; ++k) must(w.add_sphere({{-0.008 + 0.004 * k, 0.006, 0}, kRadius, {}, {}, mid}));
   const StepStatus s = w.advance(0.01);
   EXPECT_TRUE(s.ok());
   EXPECT_EQ(s.lost_particles, 1u);
@@ -97,8 +97,13 @@ TEST(Health, ParticleLeavingTheDomainIsCountedAndReported) {
   EXPECT_EQ(w.lost_particles()[0].id, runaway);
   EXPECT_GT(w.lost_particles()[0].position.x, 0.01);
   EXPECT_NEAR(w.lost_particles()[0].velocity.x, 2.0, 1e-12);
-  EXPECT_EQ(w.particles().size(), 1u);
+  EXPECT_EQ(w.particles().size(), 5u);
   EXPECT_EQ(w.index_of(runaway), -1);
+  for (std::uint32_t id = 1; id <= 5; ++id) {  // the others are still found by id
+    const std::int64_t i = w.index_of(ParticleId{id});
+    ASSERT_GE(i, 0);
+    EXPECT_EQ(w.particles().id[static_cast<std::size_t>(i)], id);
+  }
 }
 
 }  // namespace

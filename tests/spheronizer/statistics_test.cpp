@@ -115,3 +115,27 @@ TEST(SpheronizerFilling, RequestedMassWithinOneParticleAndNoOverlaps) {
 
 }  // namespace
 }  // namespace spheronizer
+
+namespace spheronizer {
+namespace {
+
+TEST(SpheronizerGeometry, PelletFallingThroughThePlateGapIsCountedAsLost) {
+  Config c;
+  ASSERT_TRUE(apply_toml(c, ref_toml(), "REF").ok());
+  ASSERT_TRUE(apply_set(c, "geometry.plate_gap=8").ok());  // mm
+  auto v = build_vessel(c);
+  ASSERT_TRUE(v.ok()) << v.status().message;
+  // one pellet over the gap (between the plate's rim at 142 mm and the wall at 150 mm), one on the plate
+  v->world.add_sphere({{0.146, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}});
+  v->world.add_sphere({{0.100, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}});
+  const dem::StepStatus s = v->world.advance(0.2);
+  ASSERT_TRUE(s.ok()) << s.status.message;
+  EXPECT_EQ(s.lost_particles, 1u);
+  ASSERT_EQ(v->world.lost_particles().size(), 1u);
+  EXPECT_EQ(v->world.lost_particles()[0].id, dem::ParticleId{0});
+  EXPECT_LT(v->world.lost_particles()[0].position.z, -0.0015);
+  EXPECT_EQ(v->world.particles().size(), 1u);
+}
+
+}  // namespace
+}  // namespace spheronizer

@@ -93,13 +93,18 @@ CollisionStatistics::CollisionStatistics(const PoloidalGrid& g, double wall_radi
       plate_f_(g.nr, 0.0),
       wall_f_(g.nz, 0.0) {}
 
-void CollisionStatistics::add(CollisionClass c, double r, double z, double f, double, double, double) {
-  ++n_[static_cast<int>(c)];
-  forces_[static_cast<int>(c)].push_back(f);
+void CollisionStatistics::add(CollisionClass c, double r, double z, double f, double duration, double impact,
+                              double dissipated) {
+  const int k = static_cast<int>(c);
+  ++n_[k];
+  forces_[k].push_back(f);
+  duration_[k].push_back(duration);
+  impact_[k].push_back(impact);
+  dissipated_[k].push_back(dissipated);
   switch (c) {
     case CollisionClass::particle: {
-      const int k = g_.index(r, z);
-      if (k >= 0) ++cell_n_[k], cell_f_[k] += f;
+      const int cell = g_.index(r, z);
+      if (cell >= 0) ++cell_n_[cell], cell_f_[cell] += f;
       break;
     }
     case CollisionClass::plate: {
@@ -191,7 +196,8 @@ void CollisionStatistics::write(std::ostream& o) const {
   put_vec(o, cell_f_);
   put_vec(o, plate_f_);
   put_vec(o, wall_f_);
-  for (const auto& f : forces_) put_vec(o, f);
+  for (const auto* list : {&forces_, &duration_, &impact_, &dissipated_})
+    for (const auto& f : *list) put_vec(o, f);
 }
 
 bool CollisionStatistics::read(std::istream& i) {
@@ -200,7 +206,8 @@ bool CollisionStatistics::read(std::istream& i) {
   bool ok = get_vec(i, cell_n_, cell_n_.size()) && get_vec(i, plate_n_, plate_n_.size()) &&
             get_vec(i, wall_n_, wall_n_.size()) && get_vec(i, cell_f_, cell_f_.size()) &&
             get_vec(i, plate_f_, plate_f_.size()) && get_vec(i, wall_f_, wall_f_.size());
-  for (auto& f : forces_) ok = ok && get_vec(i, f);
+  for (auto* list : {&forces_, &duration_, &impact_, &dissipated_})
+    for (auto& f : *list) ok = ok && get_vec(i, f);
   return ok;
 }
 

@@ -78,6 +78,11 @@ class CollisionStatistics {
   [[nodiscard]] double mean_wall_force(int iz) const;
   [[nodiscard]] const std::vector<double>& forces(CollisionClass c) const { return forces_[static_cast<int>(c)]; }
   [[nodiscard]] double fraction_above_breakage(CollisionClass c) const;
+  /// Per class, over the collisions: contact lifetime [s], normal impact speed [m/s], energy the
+  /// contact took out [J].
+  [[nodiscard]] MeanStd duration(CollisionClass c) const { return mean_std(duration_[static_cast<int>(c)]); }
+  [[nodiscard]] MeanStd impact_speed(CollisionClass c) const { return mean_std(impact_[static_cast<int>(c)]); }
+  [[nodiscard]] MeanStd dissipated(CollisionClass c) const { return mean_std(dissipated_[static_cast<int>(c)]); }
   void write(std::ostream& out) const;
   bool read(std::istream& in);
 
@@ -87,7 +92,7 @@ class CollisionStatistics {
   std::uint64_t n_[4] = {0, 0, 0, 0};
   std::vector<std::uint64_t> cell_n_, plate_n_, wall_n_;
   std::vector<double> cell_f_, plate_f_, wall_f_;
-  std::vector<double> forces_[4];
+  std::vector<double> forces_[4], duration_[4], impact_[4], dissipated_[4];
 };
 
 }  // namespace spheronizer

@@ -33,6 +33,7 @@ plate_stl_scale = 1.0    # file units to metres
 stud = 3.0               # [mm]
 groove = 2.0             # [mm]
 groove_depth = 1.5       # [mm]
+plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling through it are counted as lost
 
 [time]
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
@@ -101,6 +102,7 @@ const std::map<std::string, Key>& keys() {
     num("geometry.stud", 1e-3, 1e3, 1e-3, &Config::stud);
     num("geometry.groove", 1e-3, 1e3, 1e-3, &Config::groove);
     num("geometry.groove_depth", 1e-3, 1e3, 1e-3, &Config::groove_depth);
+    num("geometry.plate_gap", 0.0, 1e3, 1e-3, &Config::plate_gap);
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
     num("time.settle_s", 0.0, 100.0, 1.0, &Config::settle_s);
     num("time.spinup_min_s", 0.0, 100.0, 1.0, &Config::spinup_min_s);

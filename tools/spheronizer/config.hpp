@@ -29,6 +29,7 @@ struct Config {
   std::string plate_stl;  ///< for plate = "stl" (metres, or set plate_stl_scale)
   double plate_stl_scale = 1.0;
   double stud = 0.003, groove = 0.002, groove_depth = 0.0015;  ///< [m]
+  double plate_gap = 0.0;  ///< between plate rim and wall [m]; pellets falling through are lost
   // time
   double steps_per_quarter_period = 10.0;
   double settle_s = 0.3;      ///< settling on the static plate [s]

@@ -26,6 +26,7 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 
 dem::Result<Vessel> build_vessel(const Config& c) {
   dem::WorldConfig wc;
   const double R = c.vessel_radius;
+  // pellets that fall through a plate-wall gap leave the domain below the plate: counted as lost
   wc.domain_min = {-R - 0.01, -R - 0.01, -c.groove_depth - 0.01};
   wc.domain_max = {R + 0.01, R + 0.01, c.lid_height + 0.01};
   wc.thread_count = c.threads;
@@ -49,7 +50,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   if (c.plate == PlateKind::hatched) {
     dem::HatchedPlateDef d;
     d.center = {0, 0, -c.groove_depth};  // analysis height z = 0 at the stud tops
-    d.radius = R;
+    d.radius = R - c.plate_gap;
     d.stud_size = c.stud;
     d.groove_width = c.groove;
     d.groove_depth = c.groove_depth;
@@ -57,7 +58,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
     d.material = *mw;
     plate = v.world.add_hatched_plate(d);
   } else if (c.plate == PlateKind::flat) {
-    plate = v.world.add_disk_wall({{0, 0, 0}, {0, 0, 1}, R, 0.0, {}, *mw});
+    plate = v.world.add_disk_wall({{0, 0, 0}, {0, 0, 1}, R - c.plate_gap, 0.0, {}, *mw});
   } else {
     dem::MeshWallDef d;
     d.stl_path = c.plate_stl.c_str();
@@ -423,6 +424,17 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << ", \"plate\": " << ms(mean_std(collisions.forces(CollisionClass::plate)))
     << ", \"wall\": " << ms(mean_std(collisions.forces(CollisionClass::wall)))
     << ", \"lid\": " << ms(mean_std(collisions.forces(CollisionClass::lid))) << ", \"unit\": \"N, per collision\"},\n";
+  auto per_class = [&](auto stat) {
+    std::ostringstream o;
+    o << "{\"particle\": " << ms(stat(CollisionClass::particle)) << ", \"plate\": " << ms(stat(CollisionClass::plate))
+      << ", \"wall\": " << ms(stat(CollisionClass::wall)) << ", \"lid\": " << ms(stat(CollisionClass::lid)) << "}";
+    return o.str();
+  };
+  j << "  \"collision_duration_s\": " << per_class([&](CollisionClass k) { return collisions.duration(k); })
+    << ",\n  \"collision_impact_speed_m_per_s\": "
+    << per_class([&](CollisionClass k) { return collisions.impact_speed(k); })
+    << ",\n  \"collision_dissipated_energy_J\": "
+    << per_class([&](CollisionClass k) { return collisions.dissipated(k); }) << ",\n";
   j << "  \"collisions\": {\"particle\": " << collisions.count(CollisionClass::particle)
     << ", \"plate\": " << collisions.count(CollisionClass::plate)
     << ", \"wall\": " << collisions.count(CollisionClass::wall)
