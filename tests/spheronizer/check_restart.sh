@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A run stopped mid-averaging (AVX-512 or the CPU's best path, 2 threads) and continued from its
+# A run stopped mid-averaging (and a ramped one stopped inside its ramp) (AVX-512 or the CPU's best path, 2 threads) and continued from its
 # restart with SSE2 on 1 thread gives the same summary.json (apart from wall_time_s) and the same
 # fields.csv as the uninterrupted run.
 set -euo pipefail
@@ -22,3 +22,11 @@ diff = [k for k in a if a[k] != b.get(k)]
 assert not diff, f"summaries differ in {diff}"
 print("continued run equals the uninterrupted one:", json.load(open(f"{out}/parts/run_info.json")))
 PY
+# the same with a plate ramp, stopped inside the ramp
+R="$S --set time.ramp_s=0.03"
+"$tool" run $R --out "$out/ramp-whole" 2> "$out/ramp-whole.log"
+"$tool" run $R --set run.stop_after_s=0.07 --out "$out/ramp-parts" 2> "$out/ramp1.log"
+grep -q "stopped at" "$out/ramp1.log"
+DEM_ISA=sse2 "$tool" run $R --set threads=1 --restart "$out/ramp-parts/restart.bin" --out "$out/ramp-parts" 2> "$out/ramp2.log"
+cmp "$out/ramp-whole/fields.csv" "$out/ramp-parts/fields.csv"
+echo "ramped run continued from inside its ramp equals the uninterrupted one"

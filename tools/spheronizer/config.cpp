@@ -38,6 +38,7 @@ plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling thro
 [time]
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
 settle_s = 0.3
+ramp_s = 0.0        # plate speed ramp from rest [s] (0: full speed at once, as the seed implies)
 spinup_min_s = 0.8
 spinup_max_s = 3.0
 average_s = 1.0
@@ -106,6 +107,7 @@ const std::map<std::string, Key>& keys() {
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
     num("time.settle_s", 0.0, 100.0, 1.0, &Config::settle_s);
     num("time.spinup_min_s", 0.0, 100.0, 1.0, &Config::spinup_min_s);
+    num("time.ramp_s", 0.0, 100.0, 1.0, &Config::ramp_s);
     num("time.spinup_max_s", 0.0, 1000.0, 1.0, &Config::spinup_max_s);
     num("time.average_s", 1e-4, 1000.0, 1.0, &Config::average_s);
     num("analysis.cell", 1e-3, 1e3, 1e-3, &Config::cell);

@@ -33,6 +33,7 @@ struct Config {
   // time
   double steps_per_quarter_period = 10.0;
   double settle_s = 0.3;      ///< settling on the static plate [s]
+  double ramp_s = 0.0;        ///< plate speed ramp from rest [s]; 0: full speed at once (the seed)
   double spinup_min_s = 0.8;  ///< the seed: steady after about 0.8 s
   double spinup_max_s = 3.0;
   double average_s = 1.0;  ///< averaging window [s]

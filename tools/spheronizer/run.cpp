@@ -308,15 +308,25 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     if (st.phase == 0) {  // 1. settle on the static plate
       s = advance_to(steps_of(c.settle_s), "settling");
       if (s.ok() && !stopped(s)) {
-        // 2. the plate at full speed (no ramp, as the seed implies)
-        s = w.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0);
+        // 2. the plate at full speed (as the seed implies), or ramped (time.ramp_s)
+        s = w.set_wall_angular_velocity(v.plate, c.ramp_s > 0 ? 0.0 : c.plate_rpm * 2.0 * M_PI / 60.0);
         st.spin_start = w.time();
         st.phase = 1;
       }
     } else if (st.phase == 1) {  // steady when the mean toroidal speed plateaus after spinup_min_s
       const std::uint64_t spin0 = steps_of(c.settle_s);
+      if (c.ramp_s > 0) {  // the ramp: omega steps up every 100 steps (at fixed steps, so restarts agree)
+        const std::uint64_t ramp_end = spin0 + steps_of(c.ramp_s);
+        while (s.ok() && !stopped(s) && w.step() < ramp_end) {
+          const std::uint64_t k = (w.step() - spin0) / 100;
+          const double f = static_cast<double>(100 * k) / static_cast<double>(ramp_end - spin0);
+          s = w.set_wall_angular_velocity(v.plate, f * c.plate_rpm * 2.0 * M_PI / 60.0);
+          if (s.ok()) s = advance_to(std::min(ramp_end, spin0 + 100 * (k + 1)), "ramp");
+        }
+        if (s.ok() && !stopped(s)) s = w.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0);
+      }
       const std::uint64_t window_end = spin0 + (window_means.size() + 1) * steps_of(0.05);
-      s = advance_to(window_end, "spin-up");
+      if (s.ok() && !stopped(s)) s = advance_to(window_end, "spin-up");
       if (s.ok() && !stopped(s)) {
         window_means.push_back(mean_toroidal());
         const double t = w.time() - st.spin_start;
