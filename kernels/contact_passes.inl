@@ -169,6 +169,8 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.impact_speed + r, vselect(P::is_nan(impact), f.approach_speed, impact));
   P::store(c.max_normal_force + r, vmax(P::load(c.max_normal_force + r), f.normal));
   P::store(c.work + r, P::load(c.work + r) - (fx * k.vx + fy * k.vy + fz * k.vz) * dt);
+  P::store(c.force_time + r, P::load(c.force_time + r) + vselect(f.normal > P::broadcast(0.0), dt, P::broadcast(0.0)));
+  P::store(c.impulse + r, P::load(c.impulse + r) + f.normal * dt);
   P::store(c.overlap_max + r, h.overlap_max);
   P::store(c.spring_x + r, h.sx); P::store(c.spring_y + r, h.sy); P::store(c.spring_z + r, h.sz);
   P::store(c.overlap + r, k.overlap);
@@ -276,9 +278,9 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   const std::size_t n = g.end - r;
   // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
   alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
-  alignas(64) double cols[30][W];
-  double* const src[30] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
-                           c.work,        c.overlap,  c.nx,       c.ny,       c.nz,
+  alignas(64) double cols[32][W];
+  double* const src[32] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
+                           c.work,        c.force_time, c.impulse, c.overlap,  c.nx,       c.ny,       c.nz,
                            c.normal_force, c.fa_x,    c.fa_y,     c.fa_z,     c.ta_x,
                            c.ta_y,        c.ta_z,     c.tb_x,     c.tb_y,     c.tb_z,
                            c.vr_x,        c.vr_y,     c.vr_z,     c.peak_x,   c.peak_y,
@@ -286,15 +288,16 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   for (std::size_t l = 0; l < W; ++l) {
     const std::size_t from = r + (l < n ? l : n - 1);
     a[l] = c.a[from]; b[l] = c.b[from]; law[l] = c.law[from];
-    for (std::size_t q = 0; q < 30; ++q) cols[q][l] = src[q][from];
+    for (std::size_t q = 0; q < 32; ++q) cols[q][l] = src[q][from];
   }
   LawArgs t = g;
   t.rows = {a, b, law, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6], cols[7], cols[8], cols[9],
             cols[10], cols[11], cols[12], cols[13], cols[14], cols[15], cols[16], cols[17], cols[18], cols[19],
-            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26], cols[27], cols[28], cols[29]};
+            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26], cols[27], cols[28], cols[29],
+            cols[30], cols[31]};
   batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
   for (std::size_t l = 0; l < n; ++l)
-    for (std::size_t q = 0; q < 27; ++q) src[q][r + l] = cols[q][l];  // outputs; uw_* are inputs
+    for (std::size_t q = 0; q < 29; ++q) src[q][r + l] = cols[q][l];  // outputs; uw_* are inputs
 }
 
 template <class P>

@@ -34,6 +34,7 @@ struct ContactColumns {
   const std::uint32_t *a, *b, *law;
   double *overlap_max, *spring_x, *spring_y, *spring_z;
   double *max_normal_force, *impact_speed, *work;
+  double *force_time, *impulse;  ///< time with F_n > 0 [s], normal impulse [N s]
   double *overlap, *nx, *ny, *nz, *normal_force;
   double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
   double *peak_x, *peak_y, *peak_z;  ///< contact point where the normal force peaked [m]

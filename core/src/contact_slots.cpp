@@ -23,13 +23,13 @@ void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t
   slot.push_back(s);
   contact_id.push_back(0);  // assigned after the step, in key order
   start_step.push_back(step);
-  for (auto* col : {&overlap_max,  &spring_x, &spring_y, &spring_z, &max_normal_force,
-                    &work,         &overlap,  &nx,       &ny,       &nz,
-                    &normal_force, &fa_x,     &fa_y,     &fa_z,     &ta_x,
-                    &ta_y,         &ta_z,     &tb_x,     &tb_y,     &tb_z,
-                    &vr_x,         &vr_y,     &vr_z,     &peak_x,   &peak_y,
-                    &peak_z,       &uw_x,     &uw_y,     &uw_z,     &frozen_x,
-                    &frozen_y,     &frozen_z})
+  for (auto* col : {&overlap_max, &spring_x, &spring_y,     &spring_z, &max_normal_force,
+                    &force_time,  &impulse,  &work,         &overlap,  &nx,
+                    &ny,          &nz,       &normal_force, &fa_x,     &fa_y,
+                    &fa_z,        &ta_x,     &ta_y,         &ta_z,     &tb_x,
+                    &tb_y,        &tb_z,     &vr_x,         &vr_y,     &vr_z,
+                    &peak_x,      &peak_y,   &peak_z,       &uw_x,     &uw_y,
+                    &uw_z,        &frozen_x, &frozen_y,     &frozen_z})
     col->push_back(0.0);
   tunnelled.push_back(0);
   impact_speed.push_back(std::nan(""));  // set by the first law evaluation
@@ -61,6 +61,8 @@ kernels::ContactColumns LiveContacts::columns() {
           max_normal_force.data(),
           impact_speed.data(),
           work.data(),
+          force_time.data(),
+          impulse.data(),
           overlap.data(),
           nx.data(),
           ny.data(),

@@ -34,6 +34,8 @@ struct LiveContacts {
   AlignedVector<double> max_normal_force;              ///< [N]
   AlignedVector<double> impact_speed;  ///< approach speed at first touch [m/s] (NaN until the first law)
   AlignedVector<double> work;          ///< work taken out by the contact force so far [J]
+  AlignedVector<double> force_time;    ///< time with a non-zero normal force so far [s]
+  AlignedVector<double> impulse;       ///< normal impulse so far [N s]
   AlignedVector<double> overlap, nx, ny, nz, normal_force;  ///< last evaluation: [m], a -> b, [N]
   AlignedVector<double> fa_x, fa_y, fa_z;                   ///< total contact force on a [N]
   AlignedVector<double> ta_x, ta_y, ta_z;                   ///< torque on a [N m]
@@ -76,13 +78,13 @@ struct LiveContacts {
     f(contact_id);
     f(start_step);
     f(tunnelled);
-    for (auto* c : {&overlap_max,  &spring_x,     &spring_y, &spring_z, &max_normal_force,
-                    &impact_speed, &work,         &overlap,  &nx,       &ny,
-                    &nz,           &normal_force, &fa_x,     &fa_y,     &fa_z,
-                    &ta_x,         &ta_y,         &ta_z,     &tb_x,     &tb_y,
-                    &tb_z,         &vr_x,         &vr_y,     &vr_z,     &peak_x,
-                    &peak_y,       &peak_z,       &uw_x,     &uw_y,     &uw_z,
-                    &frozen_x,     &frozen_y,     &frozen_z})
+    for (auto* c : {&overlap_max, &spring_x, &spring_y,     &spring_z,     &max_normal_force,
+                    &force_time,  &impulse,  &impact_speed, &work,         &overlap,
+                    &nx,          &ny,       &nz,           &normal_force, &fa_x,
+                    &fa_y,        &fa_z,     &ta_x,         &ta_y,         &ta_z,
+                    &tb_x,        &tb_y,     &tb_z,         &vr_x,         &vr_y,
+                    &vr_z,        &peak_x,   &peak_y,       &peak_z,       &uw_x,
+                    &uw_y,        &uw_z,     &frozen_x,     &frozen_y,     &frozen_z})
       f(*c);
   }
 };

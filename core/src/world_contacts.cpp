@@ -68,6 +68,8 @@ ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, b
   v.peak_position = {c.peak_x[r], c.peak_y[r], c.peak_z[r]};
   v.impact_speed = c.impact_speed[r];
   v.dissipated_work = c.work[r];
+  v.force_time = c.force_time[r];
+  v.impulse = c.impulse[r];
   return v;
 }
 

@@ -59,7 +59,7 @@ TEST(SpheronizerCollisions, ElasticBouncesOnThePlateGiveEq6) {
                       if (e.type == dem::ContactEvent::Type::end && e.contact.wall == plate)
                         stats.add(CollisionClass::plate,
                                   std::hypot(e.contact.peak_position.x, e.contact.peak_position.y),
-                                  e.contact.peak_position.z, e.contact.max_normal_force, 0, 0, 0);
+                                  e.contact.peak_position.z, e.contact.max_normal_force, 0, 0, 0, 0);
                   }});
   // period: free flight 2 sqrt(2 h / g) plus the contact's half-period pi sqrt(m / K1)
   const double mass = 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
@@ -88,16 +88,27 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
   w.add_sphere({{0.0021, 0, 0}, 0.002, {-0.5 * v, 0, 0}, {}, mid});
   const PoloidalGrid grid(0.001, 0.1, 0.05);
   CollisionStatistics stats(grid, 0.1, 0.28);
+  dem::ContactView ended;
   w.add_observer({1, nullptr, [&](const dem::World&, std::span<const dem::ContactEvent> ev) {
                     for (const auto& e : ev)
-                      if (e.type == dem::ContactEvent::Type::end)
-                        stats.add(CollisionClass::particle, 0.0, 0.0, e.contact.max_normal_force, 0, 0, 0);
+                      if (e.type == dem::ContactEvent::Type::end) {
+                        ended = e.contact;
+                        stats.add(CollisionClass::particle, 0.0, 0.0, e.contact.max_normal_force, e.contact.force_time,
+                                  e.contact.impact_speed, e.contact.dissipated_work,
+                                  e.contact.impulse / e.contact.force_time);
+                      }
                   }});
   w.advance(0.01);
   ASSERT_EQ(stats.count(CollisionClass::particle), 1u);
   // loading on K1: F_max = K1 delta_max = v sqrt(m_eff K1)
   const double m_eff = 0.5 * 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
   EXPECT_NEAR(stats.forces(CollisionClass::particle)[0] / (v * std::sqrt(m_eff * 800.0)), 1.0, 2e-3);
+  // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step; impulse = m_eff (1 + e) v
+  const double k2 = 800.0 / (0.25 * 0.25);
+  const double duration = 0.5 * M_PI * (std::sqrt(m_eff / 800.0) + std::sqrt(m_eff / k2));
+  EXPECT_NEAR(ended.force_time, duration, 0.03 * duration);
+  EXPECT_NEAR(ended.impulse / (m_eff * 1.25 * v), 1.0, 2e-3);
+  EXPECT_NEAR(stats.mean_force(CollisionClass::particle).mean, ended.impulse / ended.force_time, 1e-15);
 }
 
 TEST(SpheronizerFilling, RequestedMassWithinOneParticleAndNoOverlaps) {

@@ -94,13 +94,14 @@ CollisionStatistics::CollisionStatistics(const PoloidalGrid& g, double wall_radi
       wall_f_(g.nz, 0.0) {}
 
 void CollisionStatistics::add(CollisionClass c, double r, double z, double f, double duration, double impact,
-                              double dissipated) {
+                              double dissipated, double mean_force) {
   const int k = static_cast<int>(c);
   ++n_[k];
   forces_[k].push_back(f);
   duration_[k].push_back(duration);
   impact_[k].push_back(impact);
   dissipated_[k].push_back(dissipated);
+  mean_force_[k].push_back(mean_force);
   switch (c) {
     case CollisionClass::particle: {
       const int cell = g_.index(r, z);
@@ -196,7 +197,7 @@ void CollisionStatistics::write(std::ostream& o) const {
   put_vec(o, cell_f_);
   put_vec(o, plate_f_);
   put_vec(o, wall_f_);
-  for (const auto* list : {&forces_, &duration_, &impact_, &dissipated_})
+  for (const auto* list : {&forces_, &duration_, &impact_, &dissipated_, &mean_force_})
     for (const auto& f : *list) put_vec(o, f);
 }
 
@@ -206,7 +207,7 @@ bool CollisionStatistics::read(std::istream& i) {
   bool ok = get_vec(i, cell_n_, cell_n_.size()) && get_vec(i, plate_n_, plate_n_.size()) &&
             get_vec(i, wall_n_, wall_n_.size()) && get_vec(i, cell_f_, cell_f_.size()) &&
             get_vec(i, plate_f_, plate_f_.size()) && get_vec(i, wall_f_, wall_f_.size());
-  for (auto* list : {&forces_, &duration_, &impact_, &dissipated_})
+  for (auto* list : {&forces_, &duration_, &impact_, &dissipated_, &mean_force_})
     for (auto& f : *list) ok = ok && get_vec(i, f);
   return ok;
 }

@@ -60,8 +60,9 @@ class PoloidalFields {
 class CollisionStatistics {
  public:
   CollisionStatistics(const PoloidalGrid& g, double wall_radius, double breakage_force);
+  /// duration_s: time with a non-zero normal force; mean_force: impulse / that time [N]
   void add(CollisionClass c, double r, double z, double max_force, double duration_s, double impact_speed,
-           double dissipated);
+           double dissipated, double mean_force);
   /// eq. 5: 2 N / (dz pi (r_i^2 - r_{i-1}^2) dt N_p) per cell [1/(s m^3)]
   [[nodiscard]] double particle_rate(int cell, double window_s, std::uint64_t particles) const;
   /// eq. 6: N / (pi (r_i^2 - r_{i-1}^2) dt N_p) per plate annulus [1/(s m^2)]
@@ -78,11 +79,12 @@ class CollisionStatistics {
   [[nodiscard]] double mean_wall_force(int iz) const;
   [[nodiscard]] const std::vector<double>& forces(CollisionClass c) const { return forces_[static_cast<int>(c)]; }
   [[nodiscard]] double fraction_above_breakage(CollisionClass c) const;
-  /// Per class, over the collisions: contact lifetime [s], normal impact speed [m/s], energy the
-  /// contact took out [J].
+  /// Per class, over the collisions: time with a non-zero normal force [s], normal impact speed
+  /// [m/s], energy the contact took out [J], mean normal force over that time [N].
   [[nodiscard]] MeanStd duration(CollisionClass c) const { return mean_std(duration_[static_cast<int>(c)]); }
   [[nodiscard]] MeanStd impact_speed(CollisionClass c) const { return mean_std(impact_[static_cast<int>(c)]); }
   [[nodiscard]] MeanStd dissipated(CollisionClass c) const { return mean_std(dissipated_[static_cast<int>(c)]); }
+  [[nodiscard]] MeanStd mean_force(CollisionClass c) const { return mean_std(mean_force_[static_cast<int>(c)]); }
   void write(std::ostream& out) const;
   bool read(std::istream& in);
 
@@ -92,7 +94,7 @@ class CollisionStatistics {
   std::uint64_t n_[4] = {0, 0, 0, 0};
   std::vector<std::uint64_t> cell_n_, plate_n_, wall_n_;
   std::vector<double> cell_f_, plate_f_, wall_f_;
-  std::vector<double> forces_[4], duration_[4], impact_[4], dissipated_[4];
+  std::vector<double> forces_[4], duration_[4], impact_[4], dissipated_[4], mean_force_[4];
 };
 
 }  // namespace spheronizer

@@ -225,9 +225,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                       for (const dem::ContactEvent& e : ev) {
                         if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < st.average_start) continue;
                         const dem::Vec3 pk = e.contact.peak_position;
+                        const double ft = e.contact.force_time;
                         collisions.add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
-                                       static_cast<double>(e.step - e.contact.start_step) * world.time_step(),
-                                       e.contact.impact_speed, e.contact.dissipated_work);
+                                       ft, e.contact.impact_speed, e.contact.dissipated_work,
+                                       ft > 0 ? e.contact.impulse / ft : 0.0);
                       }
                     }});
     const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
@@ -444,7 +445,9 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << ",\n  \"collision_impact_speed_m_per_s\": "
     << per_class([&](CollisionClass k) { return collisions.impact_speed(k); })
     << ",\n  \"collision_dissipated_energy_J\": "
-    << per_class([&](CollisionClass k) { return collisions.dissipated(k); }) << ",\n";
+    << per_class([&](CollisionClass k) { return collisions.dissipated(k); })
+    << ",\n  \"collision_mean_force_N\": " << per_class([&](CollisionClass k) { return collisions.mean_force(k); })
+    << ",\n";
   j << "  \"collisions\": {\"particle\": " << collisions.count(CollisionClass::particle)
     << ", \"plate\": " << collisions.count(CollisionClass::plate)
     << ", \"wall\": " << collisions.count(CollisionClass::wall)

@@ -43,6 +43,8 @@ struct ContactView {
   Vec3 peak_position{};         ///< contact point where the normal force peaked [m]
   double impact_speed = 0;      ///< normal approach speed at first touch [m/s]
   double dissipated_work = 0;   ///< work the contact force has taken out so far [J]
+  double force_time = 0;        ///< time with a non-zero normal force so far [s]
+  double impulse = 0;           ///< normal impulse so far [N s]; impulse / force_time = mean force
 };
 
 /// A contact that began or ended in the last step. End events carry the contact's final
