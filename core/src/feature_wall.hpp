@@ -2,6 +2,7 @@
 // particle touches is its own contact with its own history. A feature wall is seen from its own
 // frame: the particle is rotated by -theta about the wall's axis, the wall never moves.
 #pragma once
+#include <cmath>
 #include <cstdint>
 
 namespace dem::detail {
@@ -30,12 +31,26 @@ struct FrozenSide {
 class FeatureWall {
  public:
   virtual ~FeatureWall() = default;
-  [[nodiscard]] virtual WallFrame frame(double time) const = 0;
+  /// The wall's angle: theta = phase + omega t.
+  [[nodiscard]] WallFrame frame(double time) const {
+    const double theta = phase_ + omega_ * time;
+    return {std::cos(theta), std::sin(theta)};
+  }
+  [[nodiscard]] double angular_velocity() const { return omega_; }
   /// Changes the angular velocity at `time`, keeping the angle continuous there.
-  virtual void set_angular_velocity(double omega, double time) = 0;
-  /// The angle's state (theta = phase + omega t), for saving and restoring a run.
-  virtual void angle_state(double& phase, double& omega) const = 0;
-  virtual void set_angle_state(double phase, double omega) = 0;
+  void set_angular_velocity(double omega, double time) {
+    phase_ += (omega_ - omega) * time;
+    omega_ = omega;
+  }
+  /// The angle's state, for saving and restoring a run.
+  void angle_state(double& phase, double& omega) const {
+    phase = phase_;
+    omega = omega_;
+  }
+  void set_angle_state(double phase, double omega) {
+    phase_ = phase;
+    omega_ = omega;
+  }
   /// All features touching the sphere (lab centre x, radius r); at most `capacity`.
   virtual int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
                       int capacity) const = 0;
@@ -44,6 +59,12 @@ class FeatureWall {
   /// The feature's extent along its normal that counts as "deep" (the stud height): overlap
   /// classes report contacts deeper than this; infinity where it has no meaning.
   [[nodiscard]] virtual double feature_height(std::uint32_t feature) const = 0;
+
+ protected:
+  FeatureWall() = default;
+  FeatureWall(double phase, double omega) : phase_(phase), omega_(omega) {}
+  double phase_ = 0.0;  ///< [rad]
+  double omega_ = 0.0;  ///< about the wall's axis [rad/s]
 };
 
 }  // namespace dem::detail

@@ -10,7 +10,7 @@ double dot(const double* a, const double* b) { return a[0] * b[0] + a[1] * b[1] 
 }  // namespace
 
 HatchedPlate HatchedPlate::from(const HatchedPlateDef& d) {
-  HatchedPlate p{};
+  HatchedPlate p;
   const double nn = std::sqrt(d.normal.x * d.normal.x + d.normal.y * d.normal.y + d.normal.z * d.normal.z);
   const double n[3] = {d.normal.x / nn, d.normal.y / nn, d.normal.z / nn};
   // e1: the x axis projected into the plate (the y axis if the normal is close to x)
@@ -34,8 +34,8 @@ HatchedPlate HatchedPlate::from(const HatchedPlateDef& d) {
   p.groove = d.groove_width;
   p.depth = d.groove_depth;
   p.pitch = d.stud_size + d.groove_width;
-  p.orientation = d.orientation;
-  p.angular_velocity = d.angular_velocity;
+  p.phase_ = d.orientation;  // the grid angle at t = 0
+  p.omega_ = d.angular_velocity;
   p.lattice = static_cast<int>(std::floor(d.radius / p.pitch)) + 1;
   p.whole_studs = d.rim == RimTreatment::whole_studs;
   return p;
@@ -53,11 +53,6 @@ std::uint32_t HatchedPlate::stud_count() const {
   for (int i = -lattice; i <= lattice; ++i)
     for (int j = -lattice; j <= lattice; ++j) c += stud_exists(i, j) ? 1u : 0u;
   return c;
-}
-
-WallFrame HatchedPlate::frame(double time) const {
-  const double theta = orientation + angular_velocity * time;
-  return {std::cos(theta), std::sin(theta)};
 }
 
 double HatchedPlate::feature_height(std::uint32_t feature) const { return feature == 0 ? INFINITY : depth; }
@@ -92,7 +87,7 @@ int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const
     // contact point x + lever normal; plate surface velocity there = omega n x (c - centre)
     const double lever = r - 0.5 * overlap;
     const double c[3] = {q[0] + lever * t.normal[0], q[1] + lever * t.normal[1], q[2] + lever * t.normal[2]};
-    const double o[3] = {p.angular_velocity * p.n[0], p.angular_velocity * p.n[1], p.angular_velocity * p.n[2]};
+    const double o[3] = {p.omega_ * p.n[0], p.omega_ * p.n[1], p.omega_ * p.n[2]};
     t.velocity[0] = o[1] * c[2] - o[2] * c[1];
     t.velocity[1] = o[2] * c[0] - o[0] * c[2];
     t.velocity[2] = o[0] * c[1] - o[1] * c[0];

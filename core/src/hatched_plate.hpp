@@ -21,9 +21,8 @@ namespace dem::detail {
 struct HatchedPlate final : FeatureWall {
   double center[3], e1[3], e2[3], n[3];
   double radius, stud, groove, depth, pitch;
-  double orientation, angular_velocity;  ///< grid angle at t = 0 [rad]; about n [rad/s]
-  int lattice;                           ///< N: studs have |i|, |j| <= N
-  bool whole_studs;                      ///< rim treatment: corners (true) or centres inside
+  int lattice;       ///< N: studs have |i|, |j| <= N
+  bool whole_studs;  ///< rim treatment: corners (true) or centres inside
 
   static HatchedPlate from(const HatchedPlateDef& d);
   [[nodiscard]] bool stud_exists(int i, int j) const;
@@ -32,19 +31,6 @@ struct HatchedPlate final : FeatureWall {
   }
   [[nodiscard]] std::uint32_t stud_count() const;
 
-  [[nodiscard]] WallFrame frame(double time) const override;
-  void angle_state(double& phase, double& omega) const override {
-    phase = orientation;
-    omega = angular_velocity;
-  }
-  void set_angle_state(double phase, double omega) override {
-    orientation = phase;
-    angular_velocity = omega;
-  }
-  void set_angular_velocity(double omega, double time) override {
-    orientation += (angular_velocity - omega) * time;
-    angular_velocity = omega;
-  }
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;

@@ -45,7 +45,7 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 }  // namespace
 
 MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity)
-    : mesh_(std::move(mesh)), omega_(angular_velocity) {
+    : FeatureWall(0.0, angular_velocity), mesh_(std::move(mesh)) {
   for (int k = 0; k < 3; ++k) {
     origin_[k] = origin[k];
     axis_[k] = axis[k];
@@ -191,11 +191,6 @@ MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[
           }
     }
   }
-}
-
-WallFrame MeshBody::frame(double time) const {
-  const double theta = phase_ + omega_ * time;
-  return {std::cos(theta), std::sin(theta)};
 }
 
 double MeshBody::feature_height(std::uint32_t feature) const {

@@ -22,19 +22,6 @@ class MeshBody final : public FeatureWall {
   /// `origin`, `axis`: the rotation axis (axis normalised by the caller); omega about it [rad/s].
   MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity);
 
-  [[nodiscard]] WallFrame frame(double time) const override;
-  void angle_state(double& phase, double& omega) const override {
-    phase = phase_;
-    omega = omega_;
-  }
-  void set_angle_state(double phase, double omega) override {
-    phase_ = phase;
-    omega_ = omega;
-  }
-  void set_angular_velocity(double omega, double time) override {
-    phase_ += (omega_ - omega) * time;
-    omega_ = omega;
-  }
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
@@ -52,8 +39,7 @@ class MeshBody final : public FeatureWall {
   std::vector<std::vector<std::uint32_t>> patch_vertices_;
   std::vector<std::array<double, 3>> patch_centroid_;
   std::vector<double> patch_height_;  ///< extent along the patch's mean normal (0 for a flat patch)
-  double origin_[3], axis_[3], omega_;
-  double phase_ = 0.0;  ///< theta = phase + omega t
+  double origin_[3], axis_[3];
   // bins of triangles over the mesh's bounding box (its own frame)
   double lo_[3], cell_;
   int dims_[3];

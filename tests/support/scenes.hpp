@@ -24,6 +24,17 @@ inline void must(const Status& s) {
   if (!s.ok()) throw std::runtime_error(s.message);
 }
 
+/// A closed box of six analytic planes, |x|, |y|, |z| <= h, normals pointing inwards.
+inline void add_box_of_planes(World& w, double h, MaterialId m) {
+  for (int d = 0; d < 3; ++d)
+    for (int sgn : {-1, 1}) {
+      Vec3 pt{}, n{};
+      (d == 0 ? pt.x : d == 1 ? pt.y : pt.z) = sgn * h;
+      (d == 0 ? n.x : d == 1 ? n.y : n.z) = -sgn;
+      must(w.add_plane_wall({pt, n, {}, m}));
+    }
+}
+
 enum class Target { pair, plane, cylinder, lid, rotating_disk };
 inline const char* name_of(Target t) {
   switch (t) {

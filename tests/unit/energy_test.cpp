@@ -33,13 +33,7 @@ TEST(ElasticLimit, ClosedBoxWithThousandCollisionsHasNoEnergyDrift) {
   mat.contact.friction = 0.0;
   const MaterialId mid = must(w.add_material(mat));
   const double h = 0.02;  // box half-width
-  for (int d = 0; d < 3; ++d)
-    for (int sgn : {-1, 1}) {
-      Vec3 pt{}, n{};
-      (d == 0 ? pt.x : d == 1 ? pt.y : pt.z) = sgn * h;
-      (d == 0 ? n.x : d == 1 ? n.y : n.z) = -sgn;
-      must(w.add_plane_wall({pt, n, {}, mid}));
-    }
+  add_box_of_planes(w, h, mid);
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 4; ++i)

@@ -210,13 +210,7 @@ std::vector<double> bounce_in_box(bool mesh) {
   if (mesh) {
     must(w.add_mesh_wall(mesh_def(inward_cube(h), m)).status());
   } else {
-    for (int d = 0; d < 3; ++d)
-      for (int sgn : {-1, 1}) {
-        Vec3 pt{}, n{};
-        (d == 0 ? pt.x : d == 1 ? pt.y : pt.z) = sgn * h;
-        (d == 0 ? n.x : d == 1 ? n.y : n.z) = -sgn;
-        must(w.add_plane_wall({pt, n, {}, m}).status());
-      }
+    add_box_of_planes(w, h, m);
   }
   // aimed at a corner: face, edge and corner contacts at once
   must(w.add_sphere({{0, 0, 0}, kRadius, {1.0, 0.9, 0.8}, {0, 0, 0}, m}).status());
