@@ -141,7 +141,8 @@ Status World::read_state(std::istream& in) noexcept {
     // all read: commit
     w.step = step;
     w.dt = dt;
-    w.skin = skin;
+    // the skin only decides when lists are rebuilt, never a result: a continuation may choose its own
+    w.skin = w.config.skin >= 0.0 ? w.config.skin : skin;
     w.next_particle_id = next_pid;
     w.next_contact_id = next_cid;
     for (std::size_t i = 0; i < kinds.size(); ++i) w.walls[i].at_rest.angular_velocity = kinds[i].second;

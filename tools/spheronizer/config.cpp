@@ -37,6 +37,7 @@ plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling thro
 
 [time]
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
+skin = -1.0                      # neighbour-list skin [mm]; negative: 1.5 PS (fastest on the REF flow)
 settle_s = 0.3
 ramp_s = 0.0        # plate speed ramp from rest [s] (0: full speed at once, as the seed implies)
 spinup_min_s = 0.8
@@ -105,6 +106,7 @@ const std::map<std::string, Key>& keys() {
     num("geometry.groove_depth", 1e-3, 1e3, 1e-3, &Config::groove_depth);
     num("geometry.plate_gap", 0.0, 1e3, 1e-3, &Config::plate_gap);
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
+    num("time.skin", -1.0, 100.0, 1e-3, &Config::skin);
     num("time.settle_s", 0.0, 100.0, 1.0, &Config::settle_s);
     num("time.spinup_min_s", 0.0, 100.0, 1.0, &Config::spinup_min_s);
     num("time.ramp_s", 0.0, 100.0, 1.0, &Config::ramp_s);

@@ -32,6 +32,7 @@ struct Config {
   double plate_gap = 0.0;  ///< between plate rim and wall [m]; pellets falling through are lost
   // time
   double steps_per_quarter_period = 10.0;
+  double skin = -1.0;         ///< neighbour-list skin [m]; negative: 1.5 r_p (fastest on the REF flow)
   double settle_s = 0.3;      ///< settling on the static plate [s]
   double ramp_s = 0.0;        ///< plate speed ramp from rest [s]; 0: full speed at once (the seed)
   double spinup_min_s = 0.8;  ///< the seed: steady after about 0.8 s

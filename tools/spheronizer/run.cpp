@@ -31,6 +31,9 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   wc.domain_max = {R + 0.01, R + 0.01, c.lid_height + 0.01};
   wc.thread_count = c.threads;
   wc.steps_per_quarter_period = c.steps_per_quarter_period;
+  // spun-up REF, 2 threads, ns per particle-step: skin 1 mm 88, 2 mm 80, 3 mm 77, 4 mm 83 (the
+  // fast pellets near the plate use up a small skin in a few steps); the skin never changes a result
+  wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
   auto w = dem::World::create(wc);
   if (!w) return w.status();
   Vessel v{std::move(w).value(), {}, {}, {}, 0, 0};
