@@ -1,5 +1,5 @@
 find_package(tomlplusplus REQUIRED CONFIG)
-add_library(dem_spheronizer STATIC config.cpp analysis.cpp run.cpp vtu.cpp piv.cpp)
+add_library(dem_spheronizer STATIC config.cpp analysis.cpp run.cpp vtu.cpp piv.cpp sweep.cpp)
 target_include_directories(dem_spheronizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_spheronizer PUBLIC dem::dem PRIVATE tomlplusplus::tomlplusplus)
 add_executable(spheronizer main.cpp)

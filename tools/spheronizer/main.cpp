@@ -8,9 +8,11 @@
 
 #include "config.hpp"
 #include "run.hpp"
+#include "sweep.hpp"
 
 namespace {
 const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE]
+       spheronizer sweep [--out DIR] [--only CASE,...] [--config FILE] [--set KEY=VALUE]...
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
 
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
@@ -30,7 +32,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   const std::string command = args[0];
-  if (command != "run" && command != "config") {
+  if (command != "run" && command != "config" && command != "sweep") {
     std::fprintf(stderr, "spheronizer: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   }
@@ -70,6 +72,8 @@ int main(int argc, char** argv) {
       const std::string* f = value("--restart");
       if (!f) return 2;
       c.restart_from = *f;
+    } else if (args[i] == "--only" && command == "sweep") {
+      if (!value("--only")) return 2;
     } else if (args[i] == "--out") {
       const std::string* d = value("--out");
       if (!d) return 2;
@@ -82,6 +86,20 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
       return 1;
     }
+  }
+  if (command == "sweep") {
+    std::vector<std::string> only;
+    for (std::size_t i = 1; i + 1 < args.size(); ++i)
+      if (args[i] == "--only")
+        for (std::stringstream list(args[i + 1]); list.good();) {
+          std::string name;
+          std::getline(list, name, ',');
+          if (!name.empty()) only.push_back(name);
+        }
+    const dem::Status s = spheronizer::sweep(
+        c, c.out_dir, only, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+    if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    return s.ok() ? 0 : 1;
   }
   if (command == "config") {
     std::fputs(spheronizer::to_toml(c).c_str(), stdout);
