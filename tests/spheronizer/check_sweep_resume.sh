@@ -15,5 +15,6 @@ grep -q "REF is finished, kept" "$out.log2"
 grep -q "CoR- is finished, kept" "$out.log2"
 grep -q "running ROT+" "$out.log2"
 for f in table3.csv table4.csv directions.csv; do cmp "$out/$f" "$out.$f"; done
-"$tool" sweep $S --only NOPE --out "$out" 2>&1 | grep -q "'NOPE' is not a case"
+msg=$("$tool" sweep $S --only NOPE --out "$out" 2>&1 || true)
+grep -q "'NOPE' is not a case" <<<"$msg"
 echo "sweep resumed with identical tables"
