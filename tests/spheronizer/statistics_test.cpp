@@ -150,3 +150,30 @@ TEST(SpheronizerGeometry, PelletFallingThroughThePlateGapIsCountedAsLost) {
 
 }  // namespace
 }  // namespace spheronizer
+
+namespace spheronizer {
+namespace {
+
+TEST(SpheronizerTables, TableMeansFollowTheSummaryConventions) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  PoloidalFields f(grid);
+  f.add(0.05, 0.01, 0.3, 0.4, 2.0);  // poloidal speed 0.5
+  f.add(0.06, 0.01, 0.0, 0.0, 1.0);  // poloidal speed 0
+  CollisionStatistics c(grid, 0.1, 0.28);
+  c.add(CollisionClass::particle, 0.0505, 0.0105, 0.2, 0, 0, 0, 0);
+  c.add(CollisionClass::particle, 0.0505, 0.0105, 0.4, 0, 0, 0, 0);
+  c.add(CollisionClass::plate, 0.0405, 0.0, 0.6, 0, 0, 0, 0);
+  const auto m = table_means(f, c, 2.0, 10);
+  EXPECT_DOUBLE_EQ(m.at("v_poloidal"), 0.25);
+  EXPECT_DOUBLE_EQ(m.at("v_toroidal"), 1.5);
+  EXPECT_DOUBLE_EQ(m.at("Fcp"), 0.3);
+  EXPECT_DOUBLE_EQ(m.at("Fcf"), 0.6);
+  EXPECT_DOUBLE_EQ(m.at("Fcw"), 0.0);  // no wall collision
+  // one occupied particle cell (ir = 50): 2 * 2 / (V * 2 s * 10) in 1e-4 /(s mm^3)
+  const int cell = grid.index(0.0505, 0.0105);
+  EXPECT_NEAR(m.at("Ncp"), c.particle_rate(cell, 2.0, 10) * 1e-9 / 1e-4, 1e-12);
+  EXPECT_NEAR(m.at("Ncf"), c.plate_rate(40, 2.0, 10) * 1e-6 / 1e-4, 1e-12);
+}
+
+}  // namespace
+}  // namespace spheronizer

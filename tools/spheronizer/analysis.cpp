@@ -174,6 +174,26 @@ bool get_vec(std::istream& i, std::vector<T>& v, std::uint64_t expected = ~std::
 }
 }  // namespace
 
+std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window,
+                                          std::uint64_t np) {
+  const PoloidalGrid& g = f.grid();
+  std::vector<double> ncp, ncf, ncw;
+  for (int k = 0; k < g.nr * g.nz; ++k)
+    if (c.particle_count(k) > 0) ncp.push_back(c.particle_rate(k, window, np) * 1e-9 / 1e-4);
+  for (int ir = 0; ir < g.nr; ++ir)
+    if (c.plate_count(ir) > 0) ncf.push_back(c.plate_rate(ir, window, np) * 1e-6 / 1e-4);
+  for (int iz = 0; iz < g.nz; ++iz)
+    if (c.wall_count(iz) > 0) ncw.push_back(c.wall_rate_as_printed(iz, window, np) * 1e-6 / 1e-4);
+  return {{"v_poloidal", f.poloidal_speed().mean},
+          {"v_toroidal", f.toroidal_speed().mean},
+          {"Ncp", mean_std(ncp).mean},
+          {"Ncf", mean_std(ncf).mean},
+          {"Ncw", mean_std(ncw).mean},
+          {"Fcp", mean_std(c.forces(CollisionClass::particle)).mean},
+          {"Fcf", mean_std(c.forces(CollisionClass::plate)).mean},
+          {"Fcw", mean_std(c.forces(CollisionClass::wall)).mean}};
+}
+
 void PoloidalFields::write(std::ostream& o) const {
   put_vec(o, count_);
   put_vec(o, sum_vr_);

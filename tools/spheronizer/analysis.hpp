@@ -4,6 +4,8 @@
 #pragma once
 #include <cstdint>
 #include <iosfwd>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace spheronizer {
@@ -96,5 +98,12 @@ class CollisionStatistics {
   std::vector<double> cell_f_, plate_f_, wall_f_;
   std::vector<double> forces_[4], duration_[4], impact_[4], dissipated_[4], mean_force_[4];
 };
+
+/// The Tables 3-4 means of one set of statistics gathered over `window_s` with `particles`
+/// pellets: v_poloidal, v_toroidal [m/s]; Ncp [1e-4 /(s mm^3)], Ncf, Ncw (eq. 7 as printed)
+/// [1e-4 /(s mm^2)], each the mean over the bins with at least one collision; Fcp, Fcf, Fcw [N],
+/// the mean over collisions. The same conventions as summary.json.
+std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window_s,
+                                          std::uint64_t particles);
 
 }  // namespace spheronizer

@@ -49,6 +49,7 @@ cell = 1.0                # poloidal-cut cell [mm]
 sample_interval_s = 0.001
 breakage_force = 0.28     # Table 1 [N]
 vtu_interval_s = 0.1      # VTU particle snapshots during averaging [s] (0: none)
+blocks = 10               # averaging blocks for the standard errors of Tables 3-4
 
 [run]
 threads = 2
@@ -118,6 +119,12 @@ const std::map<std::string, Key>& keys() {
     num("analysis.vtu_interval_s", 0.0, 1e3, 1.0, &Config::vtu_interval_s);
     num("run.restart_every_s", 0.0, 1e6, 1.0, &Config::restart_every_s);
     num("run.stop_after_s", 0.0, 1e6, 1.0, &Config::stop_after_s);
+    m["analysis.blocks"] = {2,
+                            1000,
+                            [](Config& c, double v) { c.blocks = static_cast<int>(v); },
+                            [](const Config& c) { return static_cast<double>(c.blocks); },
+                            nullptr,
+                            nullptr};
     m["run.threads"] = {1,
                         1024,
                         [](Config& c, double v) { c.threads = static_cast<int>(v); },
@@ -179,7 +186,8 @@ dem::Status set_number(Config& c, const std::string& key, const Key& k, double v
     m << "value " << v << " is outside the allowed range [" << k.lo << ", " << k.hi << "]";
     return bad(key, m.str());
   }
-  if ((key == "run.threads" || key == "run.seed") && v != std::floor(v)) return bad(key, "must be an integer");
+  if ((key == "run.threads" || key == "run.seed" || key == "analysis.blocks") && v != std::floor(v))
+    return bad(key, "must be an integer");
   k.set_number(c, v);
   return dem::Status::success();
 }

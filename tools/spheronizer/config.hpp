@@ -43,6 +43,7 @@ struct Config {
   double sample_interval_s = 0.001;  ///< how often particles are sampled for fields [s]
   double breakage_force = 0.28;      ///< Table 1 [N]
   double vtu_interval_s = 0.1;       ///< particle snapshots during averaging [s]; 0: none
+  int blocks = 10;                   ///< averaging blocks for the standard errors
   int threads = 2;
   unsigned seed = 1;
   std::string out_dir = "out/run";

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -149,6 +150,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   PoloidalFields fields(grid);
   CollisionStatistics collisions(grid, R, c.breakage_force);
   PvdSeries series(c.out_dir + "/particles.pvd");
+  // the same statistics per averaging block, for block-averaged standard errors
+  std::vector<PoloidalFields> block_fields(static_cast<std::size_t>(c.blocks), PoloidalFields(grid));
+  std::vector<CollisionStatistics> block_collisions(static_cast<std::size_t>(c.blocks),
+                                                    CollisionStatistics(grid, R, c.breakage_force));
   RunState st;
   std::vector<double> window_means;
   namespace fs = std::filesystem;
@@ -183,7 +188,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       in.read(e.second.data(), static_cast<std::streamsize>(e.second.size()));
     }
     series.restore(std::move(entries));
-    if (!in || !fields.read(in) || !collisions.read(in))
+    bool blocks_ok = true;
+    for (auto& b : block_fields) blocks_ok = blocks_ok && b.read(in);
+    for (auto& b : block_collisions) blocks_ok = blocks_ok && b.read(in);
+    if (!in || !blocks_ok || !fields.read(in) || !collisions.read(in))
       return dem::Status::error(dem::StatusCode::invalid_parameter, "restart '" + c.restart_from + "': truncated");
     if (dem::Status s = w.read_state(in); !s.ok())
       return dem::Status::error(s.code, "restart '" + c.restart_from + "': " + s.message);
@@ -210,6 +218,8 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
         f.write(reinterpret_cast<const char*>(&len), sizeof len);
         f.write(name.data(), len);
       }
+      for (const auto& b : block_fields) b.write(f);
+      for (const auto& b : block_collisions) b.write(f);
       fields.write(f);
       collisions.write(f);
       if (dem::Status s = w.write_state(f); !s.ok()) return s;
@@ -223,26 +233,34 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   out.steps = st.steps;
 
   // analysis observers: active in the averaging phase (registered on entering it, or on resume)
+  auto block_of = [&](std::uint64_t step) {
+    const std::uint64_t total = std::max<std::uint64_t>(1, std::llround(c.average_s / dt));
+    const std::uint64_t k = (step - st.average_start) * static_cast<std::uint64_t>(c.blocks) / total;
+    return static_cast<std::size_t>(std::min<std::uint64_t>(k, static_cast<std::uint64_t>(c.blocks - 1)));
+  };
   auto start_observers = [&]() {
     w.add_observer({1, nullptr, [&](const dem::World& world, std::span<const dem::ContactEvent> ev) {
                       for (const dem::ContactEvent& e : ev) {
                         if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < st.average_start) continue;
                         const dem::Vec3 pk = e.contact.peak_position;
                         const double ft = e.contact.force_time;
-                        collisions.add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
-                                       ft, e.contact.impact_speed, e.contact.dissipated_work,
-                                       ft > 0 ? e.contact.impulse / ft : 0.0);
+                        for (CollisionStatistics* target : {&collisions, &block_collisions[block_of(e.step)]})
+                          target->add(class_of(e.contact, v), std::hypot(pk.x, pk.y), pk.z, e.contact.max_normal_force,
+                                      ft, e.contact.impact_speed, e.contact.dissipated_work,
+                                      ft > 0 ? e.contact.impulse / ft : 0.0);
                       }
                     }});
     const std::uint64_t sample_every = std::max<std::uint64_t>(1, std::llround(c.sample_interval_s / dt));
     w.add_observer({sample_every,
                     [&](const dem::World& world) {
                       const dem::ParticleView p = world.particles();
+                      PoloidalFields& block = block_fields[block_of(world.step())];
                       for (std::size_t i = 0; i < p.size(); ++i) {
                         const double rr = std::hypot(p.pos_x[i], p.pos_y[i]);
                         const double cx = rr > 0 ? p.pos_x[i] / rr : 1.0, sy = rr > 0 ? p.pos_y[i] / rr : 0.0;
-                        fields.add(rr, p.pos_z[i], cx * p.vel_x[i] + sy * p.vel_y[i], p.vel_z[i],
-                                   cx * p.vel_y[i] - sy * p.vel_x[i]);
+                        const double vr = cx * p.vel_x[i] + sy * p.vel_y[i], vt = cx * p.vel_y[i] - sy * p.vel_x[i];
+                        fields.add(rr, p.pos_z[i], vr, p.vel_z[i], vt);
+                        block.add(rr, p.pos_z[i], vr, p.vel_z[i], vt);
                       }
                     },
                     nullptr});
@@ -451,6 +469,16 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << per_class([&](CollisionClass k) { return collisions.dissipated(k); })
     << ",\n  \"collision_mean_force_N\": " << per_class([&](CollisionClass k) { return collisions.mean_force(k); })
     << ",\n";
+  {  // block-averaged standard errors of the Tables 3-4 means
+    std::map<std::string, std::vector<double>> per_block;
+    for (int b = 0; b < c.blocks; ++b)
+      for (const auto& [q, value] : table_means(block_fields[b], block_collisions[b], window / c.blocks, np))
+        per_block[q].push_back(value);
+    j << "  \"standard_error\": {\"blocks\": " << c.blocks;
+    for (const auto& [q, values] : per_block)
+      j << ", \"" << q << "\": " << mean_std(values).std / std::sqrt(static_cast<double>(values.size()));
+    j << ", \"unit\": \"as the means; standard deviation of the block means / sqrt(blocks)\"},\n";
+  }
   j << "  \"collisions\": {\"particle\": " << collisions.count(CollisionClass::particle)
     << ", \"plate\": " << collisions.count(CollisionClass::plate)
     << ", \"wall\": " << collisions.count(CollisionClass::wall)

@@ -94,6 +94,15 @@ bool our_value(const std::string& summary, const std::string& quantity, double& 
   sd = std::stod(summary.substr(ss + 7));
   return true;
 }
+
+/// Our block-averaged standard error of a quantity's mean, or -1 if the summary has none.
+double our_standard_error(const std::string& summary, const std::string& quantity) {
+  const auto a = summary.find("\"standard_error\"");
+  if (a == std::string::npos) return -1.0;
+  const auto k = summary.find("\"" + quantity + "\": ", a);
+  if (k == std::string::npos) return -1.0;
+  return std::stod(summary.substr(k + quantity.size() + 4));
+}
 }  // namespace
 
 dem::Status sweep(const Config& base, const std::string& out_dir, const std::vector<std::string>& only,
@@ -153,8 +162,8 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
   const auto& seed = seed_tables();
   const char* quantities[] = {"v_poloidal", "v_toroidal", "Ncp", "Ncf", "Ncw", "Fcp", "Fcf", "Fcw"};
   std::ofstream t3(out_dir + "/table3.csv"), t4(out_dir + "/table4.csv"), dir(out_dir + "/directions.csv");
-  t3 << "quantity,case,seed_mean,seed_std,our_mean,our_std\n";
-  t4 << "quantity,case,seed_mean,seed_std,our_mean,our_std\n";
+  t3 << "quantity,case,seed_mean,seed_std,our_mean,our_std,our_standard_error\n";
+  t4 << "quantity,case,seed_mean,seed_std,our_mean,our_std,our_standard_error\n";
   dir << "quantity,variation,seed_direction,our_direction,agree\n";
   for (const char* q : quantities) {
     std::ofstream& table = q[0] == 'v' ? t3 : t4;
@@ -168,10 +177,12 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
       if (!ours && !seeds) continue;
       table << q << "," << c.name << "," << (seeds ? std::to_string(s->second.first) : "") << ","
             << (seeds ? std::to_string(s->second.second) : "") << "," << (ours ? std::to_string(mean) : "") << ","
-            << (ours ? std::to_string(sd) : "") << "\n";
+            << (ours ? std::to_string(sd) : "") << ","
+            << (ours ? std::to_string(our_standard_error(summaries[c.name], q)) : "") << "\n";
       if (c.name == "REF" || !seeds || !ours || !have_ref) continue;
       const std::string sd_dir = direction(seed.at(q).at("REF").first, s->second.first);
-      const std::string our_dir = direction(ref_mean, mean);  // standard errors: not yet estimated
+      const std::string our_dir =
+          direction(ref_mean, mean, our_standard_error(summaries["REF"], q), our_standard_error(summaries[c.name], q));
       dir << q << "," << c.name << "," << sd_dir << "," << our_dir << "," << (sd_dir == our_dir ? "yes" : "no") << "\n";
     }
   }
