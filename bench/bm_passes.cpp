@@ -39,10 +39,7 @@ dem::World& hatched_bed() {
   return w;
 }
 
-dem::kernels::ParticleColumns columns(const dem::detail::ParticleStore& p) {
-  return {p.pos_x.data(),   p.pos_y.data(),   p.pos_z.data(),   p.vel_x.data(),  p.vel_y.data(), p.vel_z.data(),
-          p.omega_x.data(), p.omega_y.data(), p.omega_z.data(), p.radius.data(), p.mass.data()};
-}
+dem::kernels::ParticleColumns columns(const dem::detail::ParticleStore& p) { return p.columns(); }
 
 bool usable(benchmark::State& state, Isa isa) {
   if (static_cast<int>(isa) > static_cast<int>(dem::kernels::best_supported_isa())) {

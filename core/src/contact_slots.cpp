@@ -15,12 +15,13 @@ void CandidateSlots::resize(std::size_t n) {
 
 kernels::CandidateColumns CandidateSlots::columns() { return {a.data(), b.data(), row.data()}; }
 
-void LiveContacts::begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t step) {
-  a.push_back(c.a[s]);
-  b.push_back(c.b[s]);
-  law.push_back(c.law[s]);
-  key.push_back(c.key[s]);
-  slot.push_back(s);
+void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_law, std::uint64_t contact_key,
+                         std::uint32_t candidate, std::uint64_t step) {
+  a.push_back(pa);
+  b.push_back(pb);
+  law.push_back(pair_law);
+  key.push_back(contact_key);
+  slot.push_back(candidate);
   contact_id.push_back(0);  // assigned after the step, in key order
   start_step.push_back(step);
   for (auto* col : {&overlap_max, &spring_x, &spring_y,     &spring_z, &max_normal_force,

@@ -49,7 +49,12 @@ struct LiveContacts {
 
   [[nodiscard]] std::size_t size() const { return key.size(); }
   /// Appends a fresh contact for slot s of c, starting at `step`.
-  void begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t step);
+  void begin(const CandidateSlots& c, std::uint32_t s, std::uint64_t step) {
+    begin(c.a[s], c.b[s], c.law[s], c.key[s], s, step);
+  }
+  /// Appends a fresh contact of particle `pa` with `pb` (particle or wall), its law, key and slot.
+  void begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_law, std::uint64_t contact_key,
+             std::uint32_t candidate, std::uint64_t step);
   /// Removes the given rows (ascending, unique): each is overwritten by the current last row,
   /// so the work is proportional to the removed rows. Calls moved(from, to) for every move.
   template <class Moved>

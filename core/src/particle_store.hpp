@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "aligned_vector.hpp"
+#include "pass_args.hpp"
 
 namespace dem::detail {
 
@@ -23,6 +24,11 @@ struct ParticleStore {
   AlignedVector<std::uint32_t> id;  ///< stable id
 
   [[nodiscard]] std::size_t size() const { return id.size(); }
+  /// The read-only columns the passes gather from.
+  [[nodiscard]] kernels::ParticleColumns columns() const {
+    return {pos_x.data(),   pos_y.data(),   pos_z.data(),   vel_x.data(),  vel_y.data(), vel_z.data(),
+            omega_x.data(), omega_y.data(), omega_z.data(), radius.data(), mass.data()};
+  }
 
   /// Applies every column the same member function (resize, reserve, permutation, ...).
   template <class F>

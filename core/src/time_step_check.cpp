@@ -69,6 +69,13 @@ double World::Impl::quarter_period_min() const {
   return std::min(q.unloading, q.tangential);
 }
 
+double World::Impl::time_step_now() const {
+  if (dt > 0.0) return dt;
+  if (config.time_step > 0.0) return config.time_step;
+  if (store.size() == 0 || materials.empty()) return 0.0;
+  return quarter_period_min() / config.steps_per_quarter_period;
+}
+
 Status World::Impl::check_time_step() {
   const QuarterPeriods q = quarter_periods(*this);
   const double steps = std::min(q.unloading, q.tangential) / dt;

@@ -433,13 +433,7 @@ std::int64_t World::index_of(ParticleId id) const noexcept {
 std::uint64_t World::step() const noexcept { return impl_->step; }
 double World::time() const noexcept { return static_cast<double>(impl_->step) * time_step(); }
 
-double World::time_step() const noexcept {
-  const Impl& w = *impl_;
-  if (w.dt > 0.0) return w.dt;
-  if (w.config.time_step > 0.0) return w.config.time_step;
-  if (w.store.size() == 0 || w.materials.empty()) return 0.0;
-  return w.quarter_period_min() / w.config.steps_per_quarter_period;
-}
+double World::time_step() const noexcept { return impl_->time_step_now(); }
 
 double World::steps_per_quarter_period() const noexcept {
   const double dt = time_step();

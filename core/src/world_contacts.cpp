@@ -167,9 +167,7 @@ void World::Impl::rebuild() {
   }
   const std::size_t n = p.size();
   // wall slots are wall-major, particles ascending within a wall
-  const kernels::ParticleColumns columns{p.pos_x.data(),   p.pos_y.data(),  p.pos_z.data(),   p.vel_x.data(),
-                                         p.vel_y.data(),   p.vel_z.data(),  p.omega_x.data(), p.omega_y.data(),
-                                         p.omega_z.data(), p.radius.data(), p.mass.data()};
+  const kernels::ParticleColumns columns = p.columns();
   std::vector<std::uint32_t> wa(n * walls_now.size()), wb;
   wall_slot_start.assign(walls_now.size() + 1, 0);
   std::size_t nws = 0;

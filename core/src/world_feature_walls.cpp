@@ -167,15 +167,8 @@ void World::Impl::update_feature_rows() {
       const std::uint32_t i = cand.particle;
       const std::uint64_t key =
           (std::uint64_t{store.id[i]} << 32) | (std::uint64_t{cand.wall} << 24) | pb.touch.feature;
-      detail::CandidateSlots one;  // a slot of one, to reuse LiveContacts::begin
-      one.resize(1);
-      one.a[0] = i;
-      one.b[0] = cand.wall;
-      one.law[0] = store.material[i] * nmat + walls[cand.wall].material.value;
-      one.key[0] = key;
-      rows.begin(one, 0, step);
+      rows.begin(i, cand.wall, store.material[i] * nmat + walls[cand.wall].material.value, key, pb.candidate, step);
       const std::size_t r = rows.size() - 1;
-      rows.slot[r] = pb.candidate;
       const detail::FeatureTouch& t = pb.touch;
       store_touch(rows, r, t);
       rows.frozen_x[r] = t.frozen[0];

@@ -147,6 +147,9 @@ struct World::Impl {
   // ---- tables and checks ----
   Status rebuild_law_table();
   double quarter_period_min() const;  ///< stiffest quarter-period over pairs and smallest particle
+  /// The time step: the resolved one, else config.time_step, else the automatic one (0 without
+  /// particles or materials).
+  double time_step_now() const;
   Status check_time_step();
 };
 

@@ -53,15 +53,7 @@ class FloatingPointMode {
 Status World::Impl::prepare() {
   if (tables_dirty) {
     if (Status s = rebuild_law_table(); !s.ok()) return s;
-    if (dt > 0.0 || config.time_step > 0.0 || store.size() > 0) {
-      if (dt == 0.0) {
-        if (config.time_step > 0.0) {
-          dt = config.time_step;
-        } else if (store.size() > 0) {
-          dt = quarter_period_min() / config.steps_per_quarter_period;
-        }
-      }
-    }
+    dt = time_step_now();  // fixed from the first resolution on
     if (dt > 0.0)
       if (Status s = check_time_step(); !s.ok()) return s;
   }
@@ -177,9 +169,7 @@ void prepare_blocks(std::vector<World::Impl::BlockLists>& blocks, std::size_t n)
 
 void World::Impl::evaluate_forces() {
   const detail::ParticleStore& p = store;
-  const kernels::ParticleColumns columns{p.pos_x.data(),   p.pos_y.data(),  p.pos_z.data(),   p.vel_x.data(),
-                                         p.vel_y.data(),   p.vel_z.data(),  p.omega_x.data(), p.omega_y.data(),
-                                         p.omega_z.data(), p.radius.data(), p.mass.data()};
+  const kernels::ParticleColumns columns = p.columns();
   // 1. filters: which candidates touch; begins and ends (each block owns its slots and lists)
   auto t0 = Clock::now();
   auto filter = [&](detail::CandidateSlots& slots, std::vector<BlockLists>& blocks, auto pass) {
