@@ -80,6 +80,8 @@ endforeach()
 add_test(NAME Spheronizer.RestartContinuesWithTheSameResults
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_restart.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/restart-run)
 set_tests_properties(Spheronizer.RestartContinuesWithTheSameResults PROPERTIES LABELS "slow" TIMEOUT 600)
+add_test(NAME Spheronizer.PivCameraBothModesAndMeasuredOverlay
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_piv.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/piv-run)
 add_test(NAME Spheronizer.SweepResumesWithTheSameTables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-run)
 set_tests_properties(Spheronizer.SweepResumesWithTheSameTables PROPERTIES LABELS "slow" TIMEOUT 600)

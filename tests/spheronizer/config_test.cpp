@@ -61,6 +61,22 @@ TEST(SpheronizerConfig, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_NE(error("[time]\nspinup_max_s = 0.1\n").find("time.spinup_max_s"), std::string::npos);
   EXPECT_NE(error("[run]\nthreads = 1.5\n").find("run.threads"), std::string::npos);
   EXPECT_NE(error("[process\nROT = 1\n").find("bad.toml:1"), std::string::npos);  // TOML syntax, with line
+  EXPECT_NE(error("[piv]\ndelta_r = 4.0\n").find("list of numbers"), std::string::npos);
+  EXPECT_NE(error("[piv]\ndelta_r = [4.0, 2.0]\n").find("must be increasing"), std::string::npos);
+  EXPECT_NE(error("[piv]\ndelta_r = [0.0]\n").find("piv.delta_r"), std::string::npos);
+  EXPECT_NE(error("[piv]\nmode = \"ptv\"\n").find("particles, piv"), std::string::npos);
+  EXPECT_NE(error("[piv]\nsector_centre_deg = 170.0\n").find("piv.sector_width_deg"), std::string::npos);
+}
+
+TEST(SpheronizerConfig, CameraListsRoundTripInMillimetres) {
+  Config c = ref();
+  ASSERT_TRUE(apply_set(c, "piv.delta_r=1,3,6,12").ok());
+  ASSERT_EQ(c.piv_delta_r.size(), 4u);
+  EXPECT_DOUBLE_EQ(c.piv_delta_r[3], 0.012);
+  Config b;
+  ASSERT_TRUE(apply_toml(b, to_toml(c), "round-trip").ok());
+  EXPECT_EQ(b.piv_delta_r, c.piv_delta_r);
+  EXPECT_NE(to_toml(c).find("delta_r = [1, 3, 6, 12]"), std::string::npos) << to_toml(c);
 }
 
 TEST(SpheronizerConfig, SetTakesTheSeedsShortNames) {

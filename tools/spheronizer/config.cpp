@@ -57,6 +57,19 @@ seed = 1
 out_dir = "out/run"
 restart_every_s = 0.1  # simulated seconds between restart files (0: none)
 stop_after_s = 0.0     # stop this invocation after so much simulated time (0: run to the end)
+
+[piv]                      # the wall camera of `spheronizer piv` (section 3.3)
+sector_centre_deg = 0.0    # centre of the wall sector seen [deg]
+sector_width_deg = 30.0    # its width [deg]
+z_max = 60.0               # top of the field of view [mm]
+z_split = 6.0              # above it only the first layer is seen [mm]
+first_layer_gap = 2.0      # particle surface to wall gap of the first layer [mm]
+delta_r = [2.0, 4.0, 8.0]  # below z_split: surface-to-wall gap seen, one curve each [mm]
+frame_rate = 2000.0        # camera frames per second [1/s]
+mode = "particles"         # particles: each seen particle's velocity; piv: displacement over a frame, windowed
+window = 4.0               # PIV interrogation window edge [mm]
+bin_width = 0.05           # histogram bin [m/s]
+bandwidth = 0.0            # kernel density bandwidth [m/s] (0: Silverman's rule)
 )";
 }
 
@@ -68,6 +81,8 @@ struct Key {
   std::function<double(const Config&)> get_number;
   std::function<dem::Status(Config&, const std::string&)> set_text;  // text keys
   std::function<std::string(const Config&)> get_text;
+  std::function<void(Config&, const std::vector<double>&)> set_list = nullptr;  // lists of numbers
+  std::function<std::vector<double>(const Config&)> get_list = nullptr;
 };
 
 dem::Status bad(const std::string& key, const std::string& why) {
@@ -119,6 +134,41 @@ const std::map<std::string, Key>& keys() {
     num("analysis.vtu_interval_s", 0.0, 1e3, 1.0, &Config::vtu_interval_s);
     num("run.restart_every_s", 0.0, 1e6, 1.0, &Config::restart_every_s);
     num("run.stop_after_s", 0.0, 1e6, 1.0, &Config::stop_after_s);
+    num("piv.sector_centre_deg", -180.0, 180.0, 1.0, &Config::piv_sector_centre_deg);
+    num("piv.sector_width_deg", 1e-3, 360.0, 1.0, &Config::piv_sector_width_deg);
+    num("piv.z_max", 1e-3, 1e5, 1e-3, &Config::piv_z_max);
+    num("piv.z_split", 0.0, 1e5, 1e-3, &Config::piv_z_split);
+    num("piv.first_layer_gap", 1e-3, 1e3, 1e-3, &Config::piv_first_layer_gap);
+    num("piv.frame_rate", 1.0, 1e7, 1.0, &Config::piv_frame_rate);
+    num("piv.window", 1e-2, 1e3, 1e-3, &Config::piv_window);
+    num("piv.bin_width", 1e-5, 10.0, 1.0, &Config::piv_bin_width);
+    num("piv.bandwidth", 0.0, 10.0, 1.0, &Config::piv_bandwidth);
+    m["piv.delta_r"] = {1e-3,
+                        1e3,
+                        nullptr,
+                        nullptr,
+                        nullptr,
+                        nullptr,
+                        [](Config& c, const std::vector<double>& v) {
+                          c.piv_delta_r.clear();
+                          for (double x : v) c.piv_delta_r.push_back(1e-3 * x);
+                        },
+                        [](const Config& c) {
+                          std::vector<double> v;
+                          for (double x : c.piv_delta_r) v.push_back(x / 1e-3);
+                          return v;
+                        }};
+    m["piv.mode"] = {0,
+                     0,
+                     nullptr,
+                     nullptr,
+                     [](Config& c, const std::string& v) -> dem::Status {
+                       if (v != "particles" && v != "piv")
+                         return bad("piv.mode", "'" + v + "' is not one of particles, piv");
+                       c.piv_mode = v;
+                       return dem::Status::success();
+                     },
+                     [](const Config& c) { return c.piv_mode; }};
     m["analysis.blocks"] = {2,
                             1000,
                             [](Config& c, double v) { c.blocks = static_cast<int>(v); },
@@ -192,9 +242,26 @@ dem::Status set_number(Config& c, const std::string& key, const Key& k, double v
   return dem::Status::success();
 }
 
+dem::Status set_list(Config& c, const std::string& key, const Key& k, const std::vector<double>& v) {
+  if (v.empty() || v.size() > 16) return bad(key, "needs 1 to 16 values");
+  for (double x : v)
+    if (!std::isfinite(x) || x < k.lo || x > k.hi) {
+      std::ostringstream m;
+      m << "value " << x << " is outside the allowed range [" << k.lo << ", " << k.hi << "]";
+      return bad(key, m.str());
+    }
+  k.set_list(c, v);
+  return dem::Status::success();
+}
+
 dem::Status check_consistency(const Config& c) {
   if (c.spinup_max_s < c.spinup_min_s) return bad("time.spinup_max_s", "must be at least time.spinup_min_s");
   if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
+  for (std::size_t i = 1; i < c.piv_delta_r.size(); ++i)
+    if (!(c.piv_delta_r[i] > c.piv_delta_r[i - 1])) return bad("piv.delta_r", "must be increasing");
+  if (std::abs(c.piv_sector_centre_deg) + 0.5 * c.piv_sector_width_deg > 180.0)
+    return bad("piv.sector_width_deg", "the sector must lie within [-180, 180] degrees around piv.sector_centre_deg");
+  if (c.piv_z_split > c.piv_z_max) return bad("piv.z_split", "must not be above piv.z_max");
   if (4 * c.pellet_radius >= c.vessel_radius)
     return bad("process.PS", "the pellets must be far smaller than the vessel");
   return dem::Status::success();
@@ -223,7 +290,17 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
       const Key& k = it->second;
       wall_stiffness_given = wall_stiffness_given || key == "process.ST_wall";
       stiffness_given = stiffness_given || key == "process.ST";
-      if (k.set_number) {
+      if (k.set_list) {
+        const toml::array* a = value.as_array();
+        if (!a) return bad(key, "must be a list of numbers, e.g. [2.0, 4.0]");
+        std::vector<double> list;
+        for (const toml::node& x : *a) {
+          const std::optional<double> v = x.value<double>();
+          if (!v) return bad(key, "must be a list of numbers, e.g. [2.0, 4.0]");
+          list.push_back(*v);
+        }
+        if (dem::Status st = set_list(c, key, k, list); !st.ok()) return st;
+      } else if (k.set_number) {
         const std::optional<double> v = value.value<double>();
         if (!v) return bad(key, "must be a number");
         if (dem::Status st = set_number(c, key, k, *v); !st.ok()) return st;
@@ -250,7 +327,17 @@ dem::Status apply_set(Config& c, const std::string& assignment) {
   if (const auto s = short_names.find(key); s != short_names.end()) key = s->second;
   const auto it = keys().find(key);
   if (it == keys().end()) return bad(key, "unknown key");
-  if (it->second.set_number) {
+  if (it->second.set_list) {  // KEY=a,b,c
+    std::vector<double> list;
+    std::stringstream items(value);
+    for (std::string item; std::getline(items, item, ',');) {
+      char* end = nullptr;
+      const double v = std::strtod(item.c_str(), &end);
+      if (item.empty() || *end != '\0') return bad(key, "'" + value + "' is not a comma-separated list of numbers");
+      list.push_back(v);
+    }
+    if (dem::Status st = set_list(c, key, it->second, list); !st.ok()) return st;
+  } else if (it->second.set_number) {
     char* end = nullptr;
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') return bad(key, "'" + value + "' is not a number");
@@ -272,7 +359,12 @@ std::string to_toml(const Config& c, bool with_run_environment) {
         (key == "run.threads" || key == "run.out_dir" || key == "run.restart_every_s" || key == "run.stop_after_s"))
       continue;
     if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
-    if (k.get_number)
+    if (k.get_list) {
+      out << name << " = [";
+      const std::vector<double> v = k.get_list(c);
+      for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+      out << "]\n";
+    } else if (k.get_number)
       out << name << " = " << k.get_number(c) << "\n";
     else
       out << name << " = \"" << k.get_text(c) << "\"\n";

@@ -50,6 +50,18 @@ struct Config {
   double restart_every_s = 0.1;  ///< write out_dir/restart.bin every this much simulated time; 0: never
   double stop_after_s = 0.0;     ///< stop after this much simulated time in this invocation; 0: run to the end
   std::string restart_from;      ///< continue from this restart file (--restart)
+  // the wall camera of the PIV comparison (section 3.3; used by `spheronizer piv`)
+  double piv_sector_centre_deg = 0.0;                       ///< centre of the wall sector seen [deg]
+  double piv_sector_width_deg = 30.0;                       ///< its angular width [deg]
+  double piv_z_max = 0.060;                                 ///< top of the field of view above the stud tops [m]
+  double piv_z_split = 0.006;                               ///< above: first layer only [m]
+  double piv_first_layer_gap = 0.002;                       ///< surface-to-wall gap of the first layer [m]
+  std::vector<double> piv_delta_r = {0.002, 0.004, 0.008};  ///< below z_split, one curve each [m]
+  double piv_frame_rate = 2000.0;                           ///< camera frames per second [1/s]
+  std::string piv_mode = "particles";                       ///< particles (each particle's velocity) | piv (windows)
+  double piv_window = 0.004;                                ///< PIV interrogation window edge [m]
+  double piv_bin_width = 0.05;                              ///< histogram bin [m/s]
+  double piv_bandwidth = 0.0;                               ///< kernel density bandwidth [m/s]; 0: Silverman's rule
 };
 
 /// The REF case of the seed as TOML (the embedded default).

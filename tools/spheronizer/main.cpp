@@ -7,12 +7,14 @@
 #include <vector>
 
 #include "config.hpp"
+#include "piv_run.hpp"
 #include "run.hpp"
 #include "sweep.hpp"
 
 namespace {
 const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE]
        spheronizer sweep [--out DIR] [--only CASE,...] [--config FILE] [--set KEY=VALUE]...
+       spheronizer piv [--config FILE] [--set KEY=VALUE]... [--out DIR] [--measured CSV]
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
 
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
@@ -22,6 +24,16 @@ fields.csv, plate_profile.csv, wall_profile.csv, config.toml, particles.pvd with
 fig_*.png into DIR (default out/run). Every run.restart_every_s of simulated time it writes
 DIR/restart.bin; `--restart DIR/restart.bin` (with the same configuration) continues a stopped or
 crashed run with the same bits, on any kernel path and thread count.
+
+`sweep` runs REF and the twelve variations of the seed's Table 2 into DIR/<case>/ (default out/run),
+cheapest first, keeping finished cases, and writes DIR/table3.csv, table4.csv and directions.csv.
+
+`piv` runs the case of the seed's PIV comparison (Fig. 12: 750 rpm, 900 g; default out/piv) with
+a camera on a sector of the wall (keys piv.*: sector, field of view, first-layer gap, delta_r
+list, frame rate, mode = particles | piv, window, bins) and writes piv_distribution.csv,
+piv_modes.csv, piv_summary.json, piv_curve_<dr>mm.csv and fig_piv.png. --measured CSV (columns
+velocity m/s, density, one header line) overlays a measured distribution and reports its modes
+and distances (total variation, Wasserstein) to each curve.
 )";
 }  // namespace
 
@@ -32,7 +44,7 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   const std::string command = args[0];
-  if (command != "run" && command != "config" && command != "sweep") {
+  if (command != "run" && command != "config" && command != "sweep" && command != "piv") {
     std::fprintf(stderr, "spheronizer: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;
   }
@@ -41,6 +53,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
     return 1;
   }
+  if (command == "piv")
+    if (dem::Status s = spheronizer::apply_toml(c, spheronizer::piv_case_toml(), "PIV case"); !s.ok()) {
+      std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+      return 1;
+    }
+  std::string measured;
   for (std::size_t i = 1; i < args.size(); ++i) {
     auto value = [&](const char* flag) -> const std::string* {
       if (i + 1 >= args.size()) {
@@ -72,6 +90,10 @@ int main(int argc, char** argv) {
       const std::string* f = value("--restart");
       if (!f) return 2;
       c.restart_from = *f;
+    } else if (args[i] == "--measured" && command == "piv") {
+      const std::string* f = value("--measured");
+      if (!f) return 2;
+      measured = *f;
     } else if (args[i] == "--only" && command == "sweep") {
       if (!value("--only")) return 2;
     } else if (args[i] == "--out") {
@@ -98,6 +120,12 @@ int main(int argc, char** argv) {
         }
     const dem::Status s = spheronizer::sweep(
         c, c.out_dir, only, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+    if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    return s.ok() ? 0 : 1;
+  }
+  if (command == "piv") {
+    const dem::Status s =
+        spheronizer::run_piv(c, measured, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
     return s.ok() ? 0 : 1;
   }

@@ -3,7 +3,12 @@
 // above z_split (6 mm) only the first layer (gap below first_layer_gap), below it also particles
 // farther in (gap below the curve's delta_r). The observed speed leaves out the radial component:
 // |v| = sqrt(v_theta^2 + v_z^2). One distribution per delta_r, with a smooth density and its modes.
+// Two ways of measuring the velocity: each seen particle's own (particle tracking with perfect
+// identification), or PIV-like: displacement between two frames, averaged in interrogation
+// windows of the unrolled wall (arc length x height).
 #pragma once
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include <dem/dem.hpp>
@@ -12,7 +17,7 @@ namespace spheronizer {
 
 struct CameraView {
   double wall_radius = 0.150;                           ///< [m]
-  double theta_min = -0.25, theta_max = 0.25;           ///< the wall sector seen [rad]
+  double theta_min = -0.25, theta_max = 0.25;           ///< the wall sector seen [rad], within [-pi, pi]
   double z_min = 0.0, z_max = 0.060;                    ///< [m]
   double z_split = 0.006;                               ///< [m]
   double first_layer_gap = 0.002;                       ///< surface-to-wall gap of the first layer [m]
@@ -30,8 +35,50 @@ struct SpeedDistribution {
 
 /// Adds the particles the camera sees in this frame to one distribution per delta_r.
 void observe(const CameraView& cam, const dem::ParticleView& p, std::vector<SpeedDistribution>& out);
+
+/// PIV-like camera: between consecutive frames, the displacement (arc length r*dtheta, height dz)
+/// of each particle seen in both, divided by the frame interval; the velocities averaged per
+/// interrogation window (edge `window`, at the displacement's midpoint); one speed per occupied
+/// window and frame pair.
+class PivLikeCamera {
+ public:
+  PivLikeCamera(CameraView cam, double window);
+  void frame(double time, const dem::ParticleView& p, std::vector<SpeedDistribution>& out);
+
+ private:
+  struct Seen {
+    std::uint32_t id;
+    double r, theta, z;
+  };
+  CameraView cam_;
+  double window_;
+  double last_time_ = 0;
+  bool have_last_ = false;
+  std::vector<std::vector<Seen>> last_;  ///< per delta_r, sorted by id
+};
+
 /// Fills histogram, smooth density (bandwidth [m/s]; <= 0: Silverman's rule) and modes (peaks
 /// above min_peak of the highest one).
 void finish(SpeedDistribution& d, double bin_width, double bandwidth, double min_peak = 0.1);
+
+/// Local maxima of y(x) above min_peak of the highest (plateaus count once, at their first point).
+std::vector<double> modes_of(const std::vector<double>& x, const std::vector<double>& y, double min_peak = 0.1);
+
+/// A measured velocity distribution: CSV with a header line, columns velocity [m/s], density.
+struct MeasuredDistribution {
+  std::string source;
+  std::vector<double> speed, density;  ///< density normalised to integrate to 1 (trapezoid)
+  std::vector<double> modes;
+};
+/// Reads it; errors name the file and line (not two numbers, negative or non-increasing velocity,
+/// negative density, fewer than 3 points, zero area).
+dem::Result<MeasuredDistribution> read_measured(const std::string& path);
+
+struct DistributionDistance {
+  double total_variation = 0;  ///< 0.5 * integral |p - q| dv, in [0, 1]
+  double wasserstein = 0;      ///< integral |P - Q| dv [m/s] (earth mover's distance)
+};
+/// Between our smooth density and the measured one (linear in between, zero outside its range).
+DistributionDistance compare(const SpeedDistribution& ours, const MeasuredDistribution& measured);
 
 }  // namespace spheronizer

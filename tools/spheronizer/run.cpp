@@ -139,7 +139,8 @@ struct RunState {
 constexpr char kRestartMagic[8] = {'S', 'P', 'H', 'R', 'S', 'T', '0', '1'};
 }  // namespace
 
-dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress) {
+dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress,
+                           const std::vector<FrameObserver>& frames) {
   const auto wall0 = Clock::now();
   auto built = build_vessel(c);
   if (!built) return built.status();
@@ -264,6 +265,8 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                       }
                     },
                     nullptr});
+    for (const FrameObserver& f : frames)
+      w.add_observer({std::max<std::uint64_t>(1, std::llround(f.interval_s / dt)), f.on_frame, nullptr});
   };
   dem::Status vtu_status;
   auto snap = [&](const dem::World& world) {

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <dem/dem.hpp>
 
@@ -33,7 +34,16 @@ struct RunResult {
   bool finished = false;  ///< false if stopped by stop_after_s (continue with --restart)
 };
 
-/// The whole run into c.out_dir; progress lines go to `progress` (stderr in the tool).
-dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress);
+/// Something sampled at a fixed interval of simulated time during the averaging phase (a camera,
+/// a recording); the interval is rounded to whole time steps.
+struct FrameObserver {
+  double interval_s = 0;
+  std::function<void(const dem::World&)> on_frame;
+};
+
+/// The whole run into c.out_dir; progress lines go to `progress` (stderr in the tool). `frames`
+/// observe the averaging phase; their state is theirs, not in the restart file.
+dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress,
+                           const std::vector<FrameObserver>& frames = {});
 
 }  // namespace spheronizer
