@@ -61,7 +61,9 @@ inline ContactForce<V> walton_braun_contact(const LawLanes<V>& p, const ContactK
   const V overlap_0 = h.overlap_max * p.plastic_fraction;
   const V f_load = p.k_load * k.overlap;
   const V f_unload = p.k_unload * (k.overlap - overlap_0);
-  const auto on_loading_line = f_load <= f_unload;
+  // on the loading line exactly when the overlap is at its maximum: comparing f_load with f_unload
+  // there would leave the branch (and so the damping's K) to rounding, as the two are equal
+  const auto on_loading_line = k.overlap >= h.overlap_max;
   const V f_ep = vmax(vmin(f_load, f_unload), zero);
   const V damping = vselect(on_loading_line, p.damping_load, p.damping_unload) * k.sqrt_m_eff;
   const V fn_total = vmax(f_ep + damping * vn, zero);

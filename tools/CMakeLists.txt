@@ -1,1 +1,2 @@
 add_subdirectory(spheronizer spheronizer-build)
+add_subdirectory(calibration calibration-build)

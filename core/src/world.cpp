@@ -317,6 +317,28 @@ Status World::set_wall_angular_velocity(WallId wall, double omega) noexcept {
   return Status::success();
 }
 
+Status World::set_wall_velocity(WallId wall, const Vec3& velocity) noexcept {
+  Impl& w = *impl_;
+  if (wall.value >= w.walls.size())
+    return Status::error(StatusCode::invalid_parameter, "parameter 'wall' = " + std::to_string(wall.value) +
+                                                            " names no wall (allowed [0, " +
+                                                            std::to_string(w.walls.size()) + "))");
+  if (Status s = detail::check_finite_vec("velocity", velocity, 1e4); !s.ok()) return s;
+  if (w.feature_wall_of[wall.value] >= 0)
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter 'wall': a hatched plate or mesh cannot translate (it turns about its axis)");
+  kernels::WallGeometry& g = w.walls[wall.value].at_rest;
+  const double t = static_cast<double>(w.step) * w.dt;
+  const double v[3] = {velocity.x, velocity.y, velocity.z};
+  for (int d = 0; d < 3; ++d) {  // the same point now, moving at the new velocity
+    g.point[d] = g.point[d] + g.velocity[d] * t - v[d] * t;
+    g.velocity[d] = v[d];
+  }
+  w.rebuild_needed = true;
+  w.update_walls_now();
+  return Status::success();
+}
+
 Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
   return guarded([&]() -> Result<ParticleId> {
     Impl& w = *impl_;

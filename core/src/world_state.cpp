@@ -1,5 +1,6 @@
 // Binary state of a world: everything a continuation needs for the same bits. Candidate lists
 // are not stored: a continuation rebuilds them, and results do not depend on when that happens.
+#include <array>
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -63,6 +64,8 @@ Status World::write_state(std::ostream& out) const noexcept {
     for (const auto& wall : w.walls) {
       wr.pod(wall.at_rest.kind);
       wr.pod(wall.at_rest.angular_velocity);
+      for (int d = 0; d < 3; ++d) wr.pod(wall.at_rest.point[d]);  // set_wall_velocity moves both
+      for (int d = 0; d < 3; ++d) wr.pod(wall.at_rest.velocity[d]);
     }
     for (const auto& f : w.feature_walls) {
       double a = 0, b = 0;
@@ -112,9 +115,11 @@ Status World::read_state(std::istream& in) noexcept {
     rd.pod(next_pid);
     rd.pod(next_cid);
     std::vector<std::pair<double, double>> kinds(w.walls.size());
-    for (auto& k : kinds) {
-      rd.pod(k.first);
-      rd.pod(k.second);
+    std::vector<std::array<double, 6>> motion(kinds.size());
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      rd.pod(kinds[i].first);
+      rd.pod(kinds[i].second);
+      for (double& x : motion[i]) rd.pod(x);
     }
     std::vector<std::pair<double, double>> angles(w.feature_walls.size());
     for (auto& a : angles) {
@@ -145,7 +150,11 @@ Status World::read_state(std::istream& in) noexcept {
     w.skin = w.config.skin >= 0.0 ? w.config.skin : skin;
     w.next_particle_id = next_pid;
     w.next_contact_id = next_cid;
-    for (std::size_t i = 0; i < kinds.size(); ++i) w.walls[i].at_rest.angular_velocity = kinds[i].second;
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      w.walls[i].at_rest.angular_velocity = kinds[i].second;
+      for (int d = 0; d < 3; ++d) w.walls[i].at_rest.point[d] = motion[i][d];
+      for (int d = 0; d < 3; ++d) w.walls[i].at_rest.velocity[d] = motion[i][3 + d];
+    }
     for (std::size_t i = 0; i < angles.size(); ++i)
       w.feature_walls[i]->set_angle_state(angles[i].first, angles[i].second);
     w.store = std::move(store);

@@ -81,6 +81,12 @@ TEST(BadInput, WallAndParticleParametersAreNamed) {
   ContactLaw bad;
   bad.k_load = 0;
   expect_rejected(w.set_contact_law(mid, mid, bad), "contact_law.k_load");
+  const WallId plane = must(w.add_plane_wall({{0, 0, 0}, {0, 0, 1}, {}, mid}));
+  const WallId plate = must(w.add_hatched_plate(HatchedPlateDef{}));
+  expect_rejected(w.set_wall_velocity(WallId{42}, {0, 0, 1}), "wall");
+  expect_rejected(w.set_wall_velocity(plane, {0, NAN, 0}), "velocity.y");
+  expect_rejected(w.set_wall_velocity(plate, {0, 0, 1}), "wall");
+  EXPECT_TRUE(w.set_wall_velocity(plane, {0, 0, 1e-3}).ok());
 }
 
 TEST(TimeStep, CoarseStepWarnsNamingBothNumbersAndVeryCoarseStepIsRefused) {

@@ -109,5 +109,59 @@ TEST(NormalImpact, ViscousTermLowersRestitutionAndNeverPulls) {
   }
 }
 
+// The model's own ODE, integrated finely (RK4, 20,000 steps per loading quarter-period): overlap d,
+// approach speed v, m_eff d'' = -F, F = max(0, F_ep + 2 zeta sqrt(m_eff K) v), K = K1 on the
+// loading line (d at its maximum) and K2 off it. Returns the separation / approach speed.
+double damped_restitution_reference(double k1, double e, double zeta, double m_eff, double v0) {
+  const double k2 = k1 / (e * e);
+  double d = 0, v = v0, d_max = 0;
+  const double h = 0.5 * M_PI * std::sqrt(m_eff / k1) / 20000.0;
+  auto accel = [&](double dd, double vv, double dm) {
+    const double dmax = std::max(dm, dd);
+    const bool loading = dd >= dmax;
+    const double fep = std::max(0.0, std::min(k1 * dd, k2 * (dd - dmax * (1 - k1 / k2))));
+    const double c = 2 * zeta * std::sqrt(m_eff * (loading ? k1 : k2));
+    return fep > 0 ? -std::max(0.0, fep + c * vv) / m_eff : 0.0;
+  };
+  for (int i = 0; i < 100000000; ++i) {
+    const double a1 = accel(d, v, d_max);
+    const double a2 = accel(d + 0.5 * h * v, v + 0.5 * h * a1, d_max);
+    const double a3 = accel(d + 0.5 * h * (v + 0.5 * h * a1), v + 0.5 * h * a2, d_max);
+    const double a4 = accel(d + h * (v + 0.5 * h * a2), v + h * a3, d_max);
+    d += h * (v + h * (a1 + a2 + a3) / 6.0);
+    v += h * (a1 + 2 * a2 + 2 * a3 + a4) / 6.0;
+    d_max = std::max(d_max, d);
+    if (v < 0 && accel(d, v, d_max) == 0.0) return -v / v0;  // released: the speed stays
+  }
+  return NAN;
+}
+
+// zeta > 0 against the model's ODE: the engine (10 steps per unloading quarter-period, mean over
+// 8 entry phases) within 1.5 % (the dashpot's velocity is the half-step one: an O(zeta omega dt) error,
+// 1.2 % at zeta 0.3, e 0.9). Before the loading line was told by the overlap being at its
+// maximum (it was told by comparing K1 d with K2 (d - d0), equal there up to rounding), the
+// damping's K flipped between K1 and K2 on the loading line and missed this by up to 20 %.
+TEST(NormalImpact, DampedRestitutionFollowsTheModelOde) {
+  for (Target t : {Target::pair, Target::plane})
+    for (double e : {0.25, 0.5, 0.9})
+      for (double zeta : {0.05, 0.1, 0.3}) {
+        double mean = 0, k1 = 0, m_eff = 0;
+        for (int phase = 0; phase < 8; ++phase) {
+          ImpactSpec s;
+          s.target = t;
+          s.restitution = e;
+          s.normal_damping = zeta;
+          s.phase = (phase + 0.5) / 8;
+          const ImpactResult r = normal_impact(s);
+          mean += r.restitution / 8;
+          k1 = r.k_load, m_eff = r.m_eff;
+        }
+        const double ref = damped_restitution_reference(k1, e, zeta, m_eff, 1.0);
+        std::printf("[damped] %-6s e %.2f zeta %.2f: engine %.5f, ODE %.5f (%+.3f %%)\n", name_of(t), e, zeta, mean,
+                    ref, 100 * (mean / ref - 1));
+        EXPECT_NEAR(mean / ref, 1.0, 0.015) << name_of(t) << " e " << e << " zeta " << zeta;
+      }
+}
+
 }  // namespace
 }  // namespace dem::test

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "calibrate.hpp"
 #include "config.hpp"
 #include "piv_run.hpp"
 #include "run.hpp"
@@ -15,6 +16,8 @@ namespace {
 const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE]
        spheronizer sweep [--out DIR] [--only CASE,...] [--config FILE] [--set KEY=VALUE]...
        spheronizer piv [--config FILE] [--set KEY=VALUE]... [--out DIR] [--measured CSV]
+       spheronizer calibrate compression FILE... [--out DIR] [--damping Z] [--match-restitution K2|damping]
+                         [--density KG_M3] [--sim-speed MM_S] [--no-simulation] [--no-figures]
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
 
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
@@ -34,6 +37,15 @@ list, frame rate, mode = particles | piv, window, bins) and writes piv_distribut
 piv_modes.csv, piv_summary.json, piv_curve_<dr>mm.csv and fig_piv.png. --measured CSV (columns
 velocity m/s, density, one header line) overlays a measured distribution and reports its modes
 and distances (total variation, Wasserstein) to each curve.
+
+`calibrate compression` reads Texture Analyzer compression records (CSV: displacement mm, force N,
+optional time s; or the analyser's text export with units in its column header) and writes, into
+DIR (default out/calibration): table1.csv (the seed's Table 1 layout), pellets.csv (one row per
+record: toe, K1, K2, delta_0, breakage, strength 4 F_b/(pi d^2), e = sqrt(K1/K2) and the energy e),
+contact.toml (ST, ST_wall = 2 ST by the half-contact picture, CoR, PS: `run --config` takes it),
+calibration.json, curves/*.csv and fig_pellet_*.png: each record beside its fit and its simulated
+test (one DEM sphere between platens at the test speed), and the impact restitution with the
+viscous term (--damping); --match-restitution adjusts K2 (CoR) or the damping to meet the e.
 )";
 }  // namespace
 
@@ -44,6 +56,17 @@ int main(int argc, char** argv) {
     return args.empty() ? 2 : 0;
   }
   const std::string command = args[0];
+  if (command == "calibrate") {
+    auto o = calibration::parse_calibrate_arguments({args.begin() + 1, args.end()});
+    if (!o) {
+      std::fprintf(stderr, "spheronizer: %s\n%s", o.status().message.c_str(), kUsage);
+      return 2;
+    }
+    const dem::Status s = calibration::calibrate_compression(
+        *o, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+    if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    return s.ok() ? 0 : 1;
+  }
   if (command != "run" && command != "config" && command != "sweep" && command != "piv") {
     std::fprintf(stderr, "spheronizer: unknown command '%s'\n%s", command.c_str(), kUsage);
     return 2;

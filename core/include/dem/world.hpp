@@ -65,6 +65,9 @@ class World {
   /// Sets a wall's angular velocity about its axis from now on [rad/s] (a plate starting to
   /// turn); the plate's angle stays continuous.
   Status set_wall_angular_velocity(WallId wall, double angular_velocity) noexcept;
+  /// Sets an analytic wall's translation velocity from now on [m/s] (a platen reversing); its
+  /// position stays continuous. Not for plates and meshes (they turn, use the angular velocity).
+  Status set_wall_velocity(WallId wall, const Vec3& velocity) noexcept;
 
   Result<ParticleId> add_sphere(const SphereDef& def) noexcept;
   /// Adds spheres at rest; returns the id of the first (ids are consecutive).

@@ -1,0 +1,61 @@
+// The analysis of one pellet's compression record: cycles, toe, loading stiffness K1, unloading
+// stiffness K2, residual deformation delta_0, breakage, compression strength and the two
+// restitution estimates (eq. 4's sqrt(K1/K2) and the energy ratio). SI inside.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <dem/status.hpp>
+
+#include "compression_curve.hpp"
+
+namespace calibration {
+
+struct FitSettings {
+  double loading_lo = 0.2, loading_hi = 0.8;      ///< linear loading range, fractions of the peak force
+  double unloading_lo = 0.3, unloading_hi = 0.9;  ///< unloading fit range, fractions of the unloading start force
+  double breakage_drop = 0.2;  ///< a fall by this fraction of the running peak while loading is breakage
+  double reversal = 0.02;      ///< a displacement reversal by this fraction of the range starts an unloading
+  double jitter = 0.002;       ///< backward steps below this fraction of the range are noise
+};
+
+struct Cycle {
+  std::size_t load_begin = 0, load_end = 0;      ///< sample range of the loading (load_end: peak displacement reached)
+  std::size_t unload_begin = 0, unload_end = 0;  ///< the unloading (unload_begin: end of a dwell); 0, 0 if none
+};
+
+struct PelletFit {
+  std::string source;
+  double diameter = 0;        ///< [m]; 0 if unknown
+  std::vector<Cycle> cycles;  ///< the cycles found
+  double toe = 0;             ///< displacement where the linear loading meets F = 0 [m]
+  double k_load = 0;          ///< K1 [N/m]
+  double loading_r2 = 0;      ///< coefficient of determination of the linear loading fit
+  double peak_force = 0;      ///< [N] at the first unloading (or the breakage)
+  double overlap_max = 0;     ///< delta_max: displacement at the first unloading, from the toe [m]
+  bool has_unloading = false;
+  double k_unload = 0;                    ///< K2 [N/m]
+  double residual = 0;                    ///< delta_0 where the unloading line meets F = 0, from the toe [m]
+  double residual_model = 0;              ///< delta_max (1 - K1/K2) [m]
+  double dwell_relaxation = 0;            ///< force lost at constant displacement before unloading [N]
+  double unload_end_force = 0;            ///< force where the recorded unloading ends [N] (>0: not returned to zero)
+  double restitution_stiffness = 0;       ///< sqrt(K1/K2), eq. 4
+  double restitution_energy = 0;          ///< sqrt(W_unload / W_load)
+  double work_load = 0, work_unload = 0;  ///< [J]
+  bool broken = false;
+  double breakage_force = 0;         ///< [N]
+  double breakage_displacement = 0;  ///< from the toe [m]
+  double strength = 0;               ///< compression strength 4 F_b / (pi d^2) [Pa]; 0 if unknown
+  double test_speed = 0;             ///< platen speed [m/s] (stated, or the median loading speed)
+};
+
+/// Analyses one record. Errors name the file and line: a loading displacement that goes back and
+/// forth (not monotonic), no unloading branch in an unbroken pellet, no linear loading range.
+dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& s = {});
+
+/// The Walton-Braun curve of a fit at platen displacement d (from the toe) on the loading
+/// (first virgin loading) or unloading branch [N].
+double fitted_force(const PelletFit& f, double d, bool unloading);
+
+}  // namespace calibration
