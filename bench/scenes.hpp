@@ -71,6 +71,7 @@ struct DenseBedSpec {
   bool hatched_plate = false;   ///< the analytic cross-hatched plate instead of a flat disk
   bool mesh_plate = false;      ///< the cross-hatched plate as a triangle mesh
   double skin = -1.0;           ///< WorldConfig::skin (negative: automatic, r_min / 2)
+  bool hooke = false;           ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -86,6 +87,7 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   World w = std::move(created).value();
   MaterialDef pellet;
   pellet.contact.normal_damping_ratio = 0.05;
+  if (s.hooke) pellet.contact = liggghts_hooke_law(3242240.2, 0.3, 3242240.2, 0.3, 0.25, 0.5);
   const MaterialId m = w.add_material(pellet).value();
   if (s.mesh_plate) {
     const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);

@@ -74,12 +74,18 @@ struct WallLanes {
   WallLanes(const WallGeometry* walls, const typename P::I& scaled) {
     const double* w = &walls[0].kind;
     kind = gather<P>(w + 0, scaled);
-    px = gather<P>(w + 1, scaled); py = gather<P>(w + 2, scaled); pz = gather<P>(w + 3, scaled);
-    ax = gather<P>(w + 4, scaled); ay = gather<P>(w + 5, scaled); az = gather<P>(w + 6, scaled);
+    px = gather<P>(w + 1, scaled);
+    py = gather<P>(w + 2, scaled);
+    pz = gather<P>(w + 3, scaled);
+    ax = gather<P>(w + 4, scaled);
+    ay = gather<P>(w + 5, scaled);
+    az = gather<P>(w + 6, scaled);
     radius = gather<P>(w + 7, scaled);
     height = gather<P>(w + 8, scaled);
     angular_velocity = gather<P>(w + 9, scaled);
-    vx = gather<P>(w + 10, scaled); vy = gather<P>(w + 11, scaled); vz = gather<P>(w + 12, scaled);
+    vx = gather<P>(w + 10, scaled);
+    vy = gather<P>(w + 11, scaled);
+    vz = gather<P>(w + 12, scaled);
   }
 };
 
@@ -91,9 +97,9 @@ struct WallTouchLanes {
 /// Overlap (> 0 touching; -1 outside the wall's extent) and unit normal particle -> wall, per
 /// lane's wall kind. `margin` widens finite walls (used to find candidates).
 template <class P>
-inline WallTouchLanes<typename P::V> wall_touch(const WallLanes<P>& w, const typename P::V& x,
-                                                const typename P::V& y, const typename P::V& z,
-                                                const typename P::V& r, const typename P::V& margin) {
+inline WallTouchLanes<typename P::V> wall_touch(const WallLanes<P>& w, const typename P::V& x, const typename P::V& y,
+                                                const typename P::V& z, const typename P::V& r,
+                                                const typename P::V& margin) {
   using V = typename P::V;
   using M = typename P::M;
   const V zero = P::broadcast(0.0), none = P::broadcast(-1.0);
@@ -127,9 +133,9 @@ void wall_filter(FilterArgs& f) {
     const std::size_t n = f.end - i < W ? f.end - i : W;
     const typename P::I ia = lane_indices<P>(f.slots.a + i, n);
     const WallLanes<P> w(f.walls, P::scale_index(lane_indices<P>(f.slots.b + i, n), kWallStride));
-    const WallTouchLanes<typename P::V> t = wall_touch<P>(w, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
-                                                          gather<P>(p.pos_z, ia), gather<P>(p.radius, ia),
-                                                          P::broadcast(0.0));
+    const WallTouchLanes<typename P::V> t =
+        wall_touch<P>(w, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia), gather<P>(p.pos_z, ia),
+                      gather<P>(p.radius, ia), P::broadcast(0.0));
     classify_batch<P>(f, i, n, t.overlap > P::broadcast(0.0));
   }
 }
@@ -142,6 +148,34 @@ inline LawLanes<typename P::V> gather_law(const LawRecord* laws, const typename 
           gather<P>(base + 3, scaled), gather<P>(base + 4, scaled), gather<P>(base + 5, scaled),
           gather<P>(base + 6, scaled), gather<P>(base + 7, scaled), gather<P>(base + 8, scaled)};
 }
+
+template <class P>
+inline HookeLanes<typename P::V> gather_hooke(const LawRecord* laws, const typename P::I& scaled) {
+  const double* base = &laws[0].k_load;
+  return {gather<P>(base + 9, scaled), gather<P>(base + 10, scaled), gather<P>(base + 11, scaled),
+          gather<P>(base + 8, scaled)};
+}
+
+/// The two contact models as lane functions; r_eff and m_eff only where hooke needs them.
+struct WaltonBraunModel {
+  static constexpr bool needs_radius = false;
+  template <class P>
+  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
+                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
+                                           const typename P::V&, const typename P::V&, const typename P::V& dt) {
+    return walton_braun_contact(gather_law<P>(laws, lw), k, h, dt);
+  }
+};
+struct HookeModel {
+  static constexpr bool needs_radius = true;
+  template <class P>
+  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
+                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
+                                           const typename P::V& r_eff, const typename P::V& m_eff,
+                                           const typename P::V& dt) {
+    return hooke_contact(gather_hooke<P>(laws, lw), k, h, r_eff, m_eff, dt);
+  }
+};
 
 template <class P>
 inline ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
@@ -172,17 +206,29 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.force_time + r, P::load(c.force_time + r) + vselect(f.normal > P::broadcast(0.0), dt, P::broadcast(0.0)));
   P::store(c.impulse + r, P::load(c.impulse + r) + f.normal * dt);
   P::store(c.overlap_max + r, h.overlap_max);
-  P::store(c.spring_x + r, h.sx); P::store(c.spring_y + r, h.sy); P::store(c.spring_z + r, h.sz);
+  P::store(c.spring_x + r, h.sx);
+  P::store(c.spring_y + r, h.sy);
+  P::store(c.spring_z + r, h.sz);
   P::store(c.overlap + r, k.overlap);
-  P::store(c.nx + r, k.nx); P::store(c.ny + r, k.ny); P::store(c.nz + r, k.nz);
+  P::store(c.nx + r, k.nx);
+  P::store(c.ny + r, k.ny);
+  P::store(c.nz + r, k.nz);
   P::store(c.normal_force + r, f.normal);
-  P::store(c.fa_x + r, fx); P::store(c.fa_y + r, fy); P::store(c.fa_z + r, fz);
-  P::store(c.ta_x + r, lever_a * cx); P::store(c.ta_y + r, lever_a * cy); P::store(c.ta_z + r, lever_a * cz);
-  P::store(c.tb_x + r, lever_b * cx); P::store(c.tb_y + r, lever_b * cy); P::store(c.tb_z + r, lever_b * cz);
-  P::store(c.vr_x + r, k.vx); P::store(c.vr_y + r, k.vy); P::store(c.vr_z + r, k.vz);
+  P::store(c.fa_x + r, fx);
+  P::store(c.fa_y + r, fy);
+  P::store(c.fa_z + r, fz);
+  P::store(c.ta_x + r, lever_a * cx);
+  P::store(c.ta_y + r, lever_a * cy);
+  P::store(c.ta_z + r, lever_a * cz);
+  P::store(c.tb_x + r, lever_b * cx);
+  P::store(c.tb_y + r, lever_b * cy);
+  P::store(c.tb_z + r, lever_b * cz);
+  P::store(c.vr_x + r, k.vx);
+  P::store(c.vr_y + r, k.vy);
+  P::store(c.vr_z + r, k.vz);
 }
 
-template <class P>
+template <class P, class Model>
 inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
                            const typename P::I& lw) {
   using V = typename P::V;
@@ -192,7 +238,9 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   const V d = vsqrt(geo.d2);
   ContactKinematics<V> k;
   k.overlap = geo.rsum - d;
-  k.nx = geo.dx / d; k.ny = geo.dy / d; k.nz = geo.dz / d;
+  k.nx = geo.dx / d;
+  k.ny = geo.dy / d;
+  k.nz = geo.dz / d;
   const V lever_a = gather<P>(p.radius, ia) - half * k.overlap, lever_b = gather<P>(p.radius, ib) - half * k.overlap;
   // v_a + w_a x (lever_a n) - v_b - w_b x (-lever_b n)
   const V wx = lever_a * gather<P>(p.omega_x, ia) + lever_b * gather<P>(p.omega_x, ib);
@@ -202,16 +250,22 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   k.vy = gather<P>(p.vel_y, ia) - gather<P>(p.vel_y, ib) + (wz * k.nx - wx * k.nz);
   k.vz = gather<P>(p.vel_z, ia) - gather<P>(p.vel_z, ib) + (wx * k.ny - wy * k.nx);
   const V ma = gather<P>(p.mass, ia), mb = gather<P>(p.mass, ib);
-  k.sqrt_m_eff = vsqrt(ma * mb / (ma + mb));
+  const V m_eff = ma * mb / (ma + mb);
+  k.sqrt_m_eff = vsqrt(m_eff);
+  V r_eff = P::broadcast(0.0);
+  if constexpr (Model::needs_radius) {
+    const V ra = gather<P>(p.radius, ia), rb = gather<P>(p.radius, ib);
+    r_eff = ra * rb / (ra + rb);
+  }
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m_eff, dt);
   finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
 
 /// A particle against a surface whose overlap, normal (particle -> wall) and velocity at the
 /// contact point are known: kinematics, the law, the outputs.
-template <class P>
+template <class P, class Model>
 inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& lw,
                             ContactKinematics<typename P::V>& k, const typename P::V& lever, const typename P::V& uwx,
                             const typename P::V& uwy, const typename P::V& uwz) {
@@ -223,14 +277,16 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
   k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
   k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
-  k.sqrt_m_eff = vsqrt(gather<P>(p.mass, ia));
+  const V m = gather<P>(p.mass, ia);
+  k.sqrt_m_eff = vsqrt(m);
+  const V r_eff = Model::needs_radius ? gather<P>(p.radius, ia) : P::broadcast(0.0);  // a wall: R_eff = r
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = walton_braun_contact(gather_law<P>(g.laws, lw), k, h, dt);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m, dt);
   finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
 
-template <class P>
+template <class P, class Model>
 inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
                            const typename P::I& lw) {
   using V = typename P::V;
@@ -242,26 +298,30 @@ inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   const WallTouchLanes<V> t = wall_touch<P>(w, x, y, z, radius, P::broadcast(0.0));
   ContactKinematics<V> k;
   k.overlap = t.overlap;
-  k.nx = t.nx; k.ny = t.ny; k.nz = t.nz;
+  k.nx = t.nx;
+  k.ny = t.ny;
+  k.nz = t.nz;
   const V lever = radius - half * k.overlap;
   // contact point c = x + lever n; wall surface velocity there = v_w + w_w axis x (c - point)
   const V cx = x + lever * k.nx - w.px, cy = y + lever * k.ny - w.py, cz = z + lever * k.nz - w.pz;
   const V ox = w.angular_velocity * w.ax, oy = w.angular_velocity * w.ay, oz = w.angular_velocity * w.az;
   const V uwx = w.vx + (oy * cz - oz * cy), uwy = w.vy + (oz * cx - ox * cz), uwz = w.vz + (ox * cy - oy * cx);
-  surface_contact<P>(g, r, ia, lw, k, lever, uwx, uwy, uwz);
+  surface_contact<P, Model>(g, r, ia, lw, k, lever, uwx, uwy, uwz);
 }
 
 /// Rows whose geometry a geometry pass (the hatched plate's) already stored.
-template <class P>
+template <class P, class Model>
 inline void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I&,
                               const typename P::I& lw) {
   using V = typename P::V;
   const ContactColumns& c = g.rows;
   ContactKinematics<V> k;
   k.overlap = P::load(c.overlap + r);
-  k.nx = P::load(c.nx + r); k.ny = P::load(c.ny + r); k.nz = P::load(c.nz + r);
+  k.nx = P::load(c.nx + r);
+  k.ny = P::load(c.ny + r);
+  k.nz = P::load(c.nz + r);
   const V lever = gather<P>(g.particles.radius, ia) - P::broadcast(0.5) * k.overlap;
-  surface_contact<P>(g, r, ia, lw, k, lever, P::load(c.uw_x + r), P::load(c.uw_y + r), P::load(c.uw_z + r));
+  surface_contact<P, Model>(g, r, ia, lw, k, lever, P::load(c.uw_x + r), P::load(c.uw_y + r), P::load(c.uw_z + r));
 }
 
 /// Runs Batch over rows [begin, end): full batches in place; a short tail through a padded copy
@@ -279,44 +339,48 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
   alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
   alignas(64) double cols[32][W];
-  double* const src[32] = {c.overlap_max, c.spring_x, c.spring_y, c.spring_z, c.max_normal_force, c.impact_speed,
-                           c.work,        c.force_time, c.impulse, c.overlap,  c.nx,       c.ny,       c.nz,
-                           c.normal_force, c.fa_x,    c.fa_y,     c.fa_z,     c.ta_x,
-                           c.ta_y,        c.ta_z,     c.tb_x,     c.tb_y,     c.tb_z,
-                           c.vr_x,        c.vr_y,     c.vr_z,     c.peak_x,   c.peak_y,
-                           c.peak_z,      c.uw_x,     c.uw_y,     c.uw_z};
+  double* const src[32] = {c.overlap_max,  c.spring_x, c.spring_y,   c.spring_z,     c.max_normal_force,
+                           c.impact_speed, c.work,     c.force_time, c.impulse,      c.overlap,
+                           c.nx,           c.ny,       c.nz,         c.normal_force, c.fa_x,
+                           c.fa_y,         c.fa_z,     c.ta_x,       c.ta_y,         c.ta_z,
+                           c.tb_x,         c.tb_y,     c.tb_z,       c.vr_x,         c.vr_y,
+                           c.vr_z,         c.peak_x,   c.peak_y,     c.peak_z,       c.uw_x,
+                           c.uw_y,         c.uw_z};
   for (std::size_t l = 0; l < W; ++l) {
     const std::size_t from = r + (l < n ? l : n - 1);
-    a[l] = c.a[from]; b[l] = c.b[from]; law[l] = c.law[from];
+    a[l] = c.a[from];
+    b[l] = c.b[from];
+    law[l] = c.law[from];
     for (std::size_t q = 0; q < 32; ++q) cols[q][l] = src[q][from];
   }
   LawArgs t = g;
-  t.rows = {a, b, law, cols[0], cols[1], cols[2], cols[3], cols[4], cols[5], cols[6], cols[7], cols[8], cols[9],
-            cols[10], cols[11], cols[12], cols[13], cols[14], cols[15], cols[16], cols[17], cols[18], cols[19],
-            cols[20], cols[21], cols[22], cols[23], cols[24], cols[25], cols[26], cols[27], cols[28], cols[29],
-            cols[30], cols[31]};
+  t.rows = {a,        b,        law,      cols[0],  cols[1],  cols[2],  cols[3],  cols[4],  cols[5],
+            cols[6],  cols[7],  cols[8],  cols[9],  cols[10], cols[11], cols[12], cols[13], cols[14],
+            cols[15], cols[16], cols[17], cols[18], cols[19], cols[20], cols[21], cols[22], cols[23],
+            cols[24], cols[25], cols[26], cols[27], cols[28], cols[29], cols[30], cols[31]};
   batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
   for (std::size_t l = 0; l < n; ++l)
     for (std::size_t q = 0; q < 29; ++q) src[q][r + l] = cols[q][l];  // outputs; uw_* are inputs
 }
 
-template <class P>
-void pair_law(const LawArgs& g) {
-  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,
-                    const typename P::I& lw) { pair_law_batch<P>(a, r, ia, ib, lw); });
-}
-
-template <class P>
-void surface_law(const LawArgs& g) {
-  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& b,
-                    const typename P::I& lw) { surface_law_batch<P>(a, r, ia, b, lw); });
-}
-
-template <class P>
-void wall_law(const LawArgs& g) {
-  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& wi,
-                    const typename P::I& lw) { wall_law_batch<P>(a, r, ia, wi, lw); });
-}
+// The law passes: one instantiation per contact model, chosen once per pass (one model per world).
+#define DEM_LAW_PASS(name, batch)                                                                        \
+  template <class P, class Model>                                                                        \
+  void name##_of(const LawArgs& g) {                                                                     \
+    law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib, \
+                      const typename P::I& lw) { batch<P, Model>(a, r, ia, ib, lw); });                  \
+  }                                                                                                      \
+  template <class P>                                                                                     \
+  void name(const LawArgs& g) {                                                                          \
+    if (g.model == kModelHooke)                                                                          \
+      name##_of<P, HookeModel>(g);                                                                       \
+    else                                                                                                 \
+      name##_of<P, WaltonBraunModel>(g);                                                                 \
+  }
+DEM_LAW_PASS(pair_law, pair_law_batch)
+DEM_LAW_PASS(surface_law, surface_law_batch)
+DEM_LAW_PASS(wall_law, wall_law_batch)
+#undef DEM_LAW_PASS
 
 /// v += dt/2 F/m, w += dt/2 T/I for one batch at i; the mask flags a non-finite velocity.
 template <class L>
@@ -330,9 +394,13 @@ inline typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
     fx = L::load(k.contact_x + i) + m * L::broadcast(k.gravity[0]);
     fy = L::load(k.contact_y + i) + m * L::broadcast(k.gravity[1]);
     fz = L::load(k.contact_z + i) + m * L::broadcast(k.gravity[2]);
-    L::store(k.force_x + i, fx); L::store(k.force_y + i, fy); L::store(k.force_z + i, fz);
+    L::store(k.force_x + i, fx);
+    L::store(k.force_y + i, fy);
+    L::store(k.force_z + i, fz);
   } else {
-    fx = L::load(k.force_x + i); fy = L::load(k.force_y + i); fz = L::load(k.force_z + i);
+    fx = L::load(k.force_x + i);
+    fy = L::load(k.force_y + i);
+    fz = L::load(k.force_z + i);
   }
   const V vx = L::load(k.vel_x + i) + a * fx;
   const V vy = L::load(k.vel_y + i) + a * fy;
@@ -340,8 +408,12 @@ inline typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
   const V wx = L::load(k.omega_x + i) + b * L::load(k.torque_x + i);
   const V wy = L::load(k.omega_y + i) + b * L::load(k.torque_y + i);
   const V wz = L::load(k.omega_z + i) + b * L::load(k.torque_z + i);
-  L::store(k.vel_x + i, vx); L::store(k.vel_y + i, vy); L::store(k.vel_z + i, vz);
-  L::store(k.omega_x + i, wx); L::store(k.omega_y + i, wy); L::store(k.omega_z + i, wz);
+  L::store(k.vel_x + i, vx);
+  L::store(k.vel_y + i, vy);
+  L::store(k.vel_z + i, vz);
+  L::store(k.omega_x + i, wx);
+  L::store(k.omega_y + i, wy);
+  L::store(k.omega_z + i, wz);
   const V sum = vx + vy + vz + wx + wy + wz;
   return !((sum - sum) == L::broadcast(0.0));  // NaN for an Inf or NaN anywhere; == is ordered on every ISA
 }
@@ -364,7 +436,9 @@ inline typename L::V drift_lanes(const DriftArgs& d, std::size_t i) {
   const V x = L::load(d.pos_x + i) + h * L::load(d.vel_x + i);
   const V y = L::load(d.pos_y + i) + h * L::load(d.vel_y + i);
   const V z = L::load(d.pos_z + i) + h * L::load(d.vel_z + i);
-  L::store(d.pos_x + i, x); L::store(d.pos_y + i, y); L::store(d.pos_z + i, z);
+  L::store(d.pos_x + i, x);
+  L::store(d.pos_y + i, y);
+  L::store(d.pos_z + i, z);
   const V dx = x - L::load(d.ref_x + i), dy = y - L::load(d.ref_y + i), dz = z - L::load(d.ref_z + i);
   const V d2 = dx * dx + dy * dy + dz * dz;
   const M inside = (x >= L::broadcast(d.lo[0])) & (x <= L::broadcast(d.hi[0])) & (y >= L::broadcast(d.lo[1])) &
@@ -399,9 +473,9 @@ std::size_t wall_candidates(const WallCandidateArgs& a) {
   for (std::size_t i = a.begin; i < a.end; i += W) {
     const std::size_t n = a.end - i < W ? a.end - i : W;
     const typename P::I ia = lane_indices<P>(kLaneOffsets, n);  // i + lane, via the base pointers below
-    const WallTouchLanes<typename P::V> t = wall_touch<P>(w, gather<P>(p.pos_x + i, ia), gather<P>(p.pos_y + i, ia),
-                                                          gather<P>(p.pos_z + i, ia), gather<P>(p.radius + i, ia),
-                                                          margin);
+    const WallTouchLanes<typename P::V> t =
+        wall_touch<P>(w, gather<P>(p.pos_x + i, ia), gather<P>(p.pos_y + i, ia), gather<P>(p.pos_z + i, ia),
+                      gather<P>(p.radius + i, ia), margin);
     const typename P::M near = t.overlap > P::broadcast(0.0) - margin;
     if (!P::any(near)) continue;
     alignas(64) double m[W];
@@ -414,6 +488,6 @@ std::size_t wall_candidates(const WallCandidateArgs& a) {
 
 template <class P>
 constexpr KernelTable make_table(const char* name) {
-  return {name, &pair_filter<P>, &pair_law<P>, &wall_filter<P>, &wall_law<P>, &kick<P>, &drift<P>,
-          &wall_candidates<P>, &surface_law<P>};
+  return {name,     &pair_filter<P>, &pair_law<P>,        &wall_filter<P>, &wall_law<P>,
+          &kick<P>, &drift<P>,       &wall_candidates<P>, &surface_law<P>};
 }

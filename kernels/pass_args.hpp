@@ -13,8 +13,12 @@ struct LawRecord {
   double damping_load, damping_unload;
   double k_tangential, inv_k_tangential, damping_tangential;
   double friction;
+  // model hooke: kn = hooke_prefactor (R_eff^2 m_eff)^(1/5), the fifth root by Newton from
+  // hooke_root_start; gamma = hooke_damping sqrt(m_eff kn)
+  double hooke_prefactor, hooke_root_start, hooke_damping;
 };
-inline constexpr std::size_t kLawFields = 9;
+inline constexpr std::size_t kLawFields = 12;
+inline constexpr std::uint32_t kModelWaltonBraun = 0, kModelHooke = 1;
 
 struct ParticleColumns {
   const double *pos_x, *pos_y, *pos_z, *vel_x, *vel_y, *vel_z, *omega_x, *omega_y, *omega_z;
@@ -38,7 +42,7 @@ struct ContactColumns {
   double *overlap, *nx, *ny, *nz, *normal_force;
   double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
   double *peak_x, *peak_y, *peak_z;  ///< contact point where the normal force peaked [m]
-  double *uw_x, *uw_y, *uw_z;  ///< surface rows: wall velocity at the contact point (input)
+  double *uw_x, *uw_y, *uw_z;        ///< surface rows: wall velocity at the contact point (input)
 };
 
 /// An analytic wall at the current time, all doubles so that the wide passes gather its fields:
@@ -77,6 +81,7 @@ struct LawArgs {
   const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
   std::size_t begin, end;
+  std::uint32_t model = kModelWaltonBraun;  ///< one contact model per world
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's

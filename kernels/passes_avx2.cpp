@@ -14,6 +14,7 @@ namespace avx2 {
 #include "scalar_ops.inl"
 #include "simd_ops.inl"
 #include "walton_braun_kernel.inl"
+#include "hooke_kernel.inl"
 #include "contact_passes.inl"
 constexpr KernelTable kTable = make_table<BatchPolicy<xsimd::fma3<xsimd::avx2>>>("avx2");
 }  // namespace avx2

@@ -14,6 +14,7 @@ namespace avx512 {
 #include "scalar_ops.inl"
 #include "simd_ops.inl"
 #include "walton_braun_kernel.inl"
+#include "hooke_kernel.inl"
 #include "contact_passes.inl"
 constexpr KernelTable kTable = make_table<BatchPolicy<xsimd::avx512bw>>("avx512");
 }  // namespace avx512

@@ -14,6 +14,7 @@ namespace sse2 {
 #include "scalar_ops.inl"
 #include "simd_ops.inl"
 #include "walton_braun_kernel.inl"
+#include "hooke_kernel.inl"
 #include "contact_passes.inl"
 constexpr KernelTable kTable = make_table<BatchPolicy<xsimd::sse2>>("sse2");
 }  // namespace sse2

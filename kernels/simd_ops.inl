@@ -35,20 +35,29 @@ struct BatchPolicy {
   using I = std::conditional_t<width == 8, __m256i, std::conditional_t<width == 4, __m128i, IndexPair>>;
 
   static I load_index(const std::uint32_t* p) {
-    if constexpr (width == 8) return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
-    else if constexpr (width == 4) return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
-    else return IndexPair{{p[0], p[1]}};
+    if constexpr (width == 8)
+      return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p));
+    else if constexpr (width == 4)
+      return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    else
+      return IndexPair{{p[0], p[1]}};
   }
   /// base[idx[l]] of 32-bit values
   static I gather_index(const std::uint32_t* base, const I& idx) {
-    if constexpr (width == 8) return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), idx, 4);
-    else if constexpr (width == 4) return _mm_i32gather_epi32(reinterpret_cast<const int*>(base), idx, 4);
-    else return IndexPair{{base[idx.v[0]], base[idx.v[1]]}};
+    if constexpr (width == 8)
+      return _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), idx, 4);
+    else if constexpr (width == 4)
+      return _mm_i32gather_epi32(reinterpret_cast<const int*>(base), idx, 4);
+    else
+      return IndexPair{{base[idx.v[0]], base[idx.v[1]]}};
   }
   static I scale_index(const I& idx, std::uint32_t k) {
-    if constexpr (width == 8) return _mm256_mullo_epi32(idx, _mm256_set1_epi32(static_cast<int>(k)));
-    else if constexpr (width == 4) return _mm_mullo_epi32(idx, _mm_set1_epi32(static_cast<int>(k)));
-    else return IndexPair{{idx.v[0] * k, idx.v[1] * k}};
+    if constexpr (width == 8)
+      return _mm256_mullo_epi32(idx, _mm256_set1_epi32(static_cast<int>(k)));
+    else if constexpr (width == 4)
+      return _mm_mullo_epi32(idx, _mm_set1_epi32(static_cast<int>(k)));
+    else
+      return IndexPair{{idx.v[0] * k, idx.v[1] * k}};
   }
   static V gather(const double* base, const I& idx) {
     if constexpr (width == 8) {
@@ -68,8 +77,10 @@ struct BatchPolicy {
       alignas(64) double lanes[width];
       alignas(64) std::uint32_t at[width < 4 ? 4 : width];
       v.store_aligned(lanes);
-      if constexpr (width == 4) _mm_store_si128(reinterpret_cast<__m128i*>(at), idx);
-      else at[0] = idx.v[0], at[1] = idx.v[1];
+      if constexpr (width == 4)
+        _mm_store_si128(reinterpret_cast<__m128i*>(at), idx);
+      else
+        at[0] = idx.v[0], at[1] = idx.v[1];
       for (std::size_t l = 0; l < width; ++l) base[at[l]] = lanes[l];
     }
   }

@@ -22,18 +22,18 @@
 template <class V>
 struct LawLanes {
   V k_load, k_unload, plastic_fraction;  // K1, K2 [N/m], 1 - K1/K2 [-]
-  V damping_load, damping_unload;         // 2 zeta sqrt(K1), 2 zeta sqrt(K2) [sqrt(N/m)]
-  V k_tangential, inv_k_tangential;       // k_t [N/m], 1/k_t
-  V damping_tangential;                   // 2 zeta_t sqrt(k_t)
-  V friction;                             // mu
+  V damping_load, damping_unload;        // 2 zeta sqrt(K1), 2 zeta sqrt(K2) [sqrt(N/m)]
+  V k_tangential, inv_k_tangential;      // k_t [N/m], 1/k_t
+  V damping_tangential;                  // 2 zeta_t sqrt(k_t)
+  V friction;                            // mu
 };
 
 template <class V>
 struct ContactKinematics {
-  V overlap;        // delta > 0 [m]
-  V nx, ny, nz;     // unit normal a -> b
-  V vx, vy, vz;     // v_a - v_b at the contact point [m/s]
-  V sqrt_m_eff;     // sqrt(m_eff) [sqrt(kg)]
+  V overlap;     // delta > 0 [m]
+  V nx, ny, nz;  // unit normal a -> b
+  V vx, vy, vz;  // v_a - v_b at the contact point [m/s]
+  V sqrt_m_eff;  // sqrt(m_eff) [sqrt(kg)]
 };
 
 template <class V>
@@ -49,8 +49,8 @@ struct ContactForce {
 };
 
 template <class V>
-inline ContactForce<V> walton_braun_contact(const LawLanes<V>& p, const ContactKinematics<V>& k,
-                                            ContactHistory<V>& h, const V dt) {
+inline ContactForce<V> walton_braun_contact(const LawLanes<V>& p, const ContactKinematics<V>& k, ContactHistory<V>& h,
+                                            const V dt) {
   const V zero(0.0);
   ContactForce<V> out;
   const V vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
@@ -88,11 +88,17 @@ inline ContactForce<V> walton_braun_contact(const LawLanes<V>& p, const ContactK
   const V limit = p.friction * out.normal;
   const auto slipping = t2 > limit * limit;
   const V ratio = vselect(slipping, limit / vsqrt(vselect(slipping, t2, V(1.0))), V(1.0));
-  tx = tx * ratio; ty = ty * ratio; tz = tz * ratio;
+  tx = tx * ratio;
+  ty = ty * ratio;
+  tz = tz * ratio;
   sx = vselect(slipping, zero - tx * p.inv_k_tangential, sx);
   sy = vselect(slipping, zero - ty * p.inv_k_tangential, sy);
   sz = vselect(slipping, zero - tz * p.inv_k_tangential, sz);
-  h.sx = sx; h.sy = sy; h.sz = sz;
-  out.tx = tx; out.ty = ty; out.tz = tz;
+  h.sx = sx;
+  h.sy = sy;
+  h.sz = sz;
+  out.tx = tx;
+  out.ty = ty;
+  out.tz = tz;
   return out;
 }

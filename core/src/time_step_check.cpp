@@ -9,9 +9,26 @@
 
 namespace dem {
 
+namespace {
+/// LIGGGHTS' hooke stiffness for R_eff, m_eff: 16/15 sqrt(R) Y (15 m v^2 / (16 sqrt(R) Y))^(1/5).
+double hooke_kn(const ContactLaw& l, double r_eff, double m_eff) {
+  const double v = l.characteristic_velocity, y = l.young_modulus;
+  return 16.0 / 15.0 * std::sqrt(r_eff) * y * std::pow(15.0 * m_eff * v * v / (16.0 * std::sqrt(r_eff) * y), 0.2);
+}
+}  // namespace
+
 Status World::Impl::rebuild_law_table() {
   const std::size_t n = materials.size();
   law_table.resize(n * n);
+  // hooke: the fifth root's start from the first particle (between its pair and wall values)
+  const double r0 = store.size() ? store.radius[0] : 1e-3, m0 = store.size() ? store.mass[0] : 1e-6;
+  const double q_start = std::sqrt((0.25 * r0 * r0 * 0.5 * m0) * (r0 * r0 * m0));
+  for (std::size_t i = 0; i < n * n; ++i)
+    if (pair_laws[i].model != pair_laws[0].model)
+      return Status::error(StatusCode::invalid_parameter,
+                           "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) +
+                               "].model: every material pair of a world uses the same contact model");
+  contact_model = n && pair_laws[0].model == ContactModel::hooke ? kernels::kModelHooke : kernels::kModelWaltonBraun;
   for (std::size_t i = 0; i < n * n; ++i) {
     const ContactLaw& l = pair_laws[i];
     if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);
@@ -27,6 +44,15 @@ Status World::Impl::rebuild_law_table() {
     r.inv_k_tangential = 1.0 / r.k_tangential;
     r.damping_tangential = 2.0 * l.tangential_damping_ratio * std::sqrt(r.k_tangential);
     r.friction = l.friction;
+    if (l.model == ContactModel::hooke) {
+      const double v = l.characteristic_velocity, y = l.young_modulus;
+      r.hooke_prefactor = 16.0 / 15.0 * std::pow(y, 0.8) * std::pow(15.0 * v * v / 16.0, 0.2);
+      r.hooke_root_start = std::pow(q_start, 0.2);
+      const double ln_e = std::log(l.restitution);
+      r.hooke_damping = l.restitution >= 1.0 ? 0.0 : 2.0 / std::sqrt(1.0 + (M_PI / ln_e) * (M_PI / ln_e));
+    } else {
+      r.hooke_prefactor = r.hooke_root_start = r.hooke_damping = 0.0;
+    }
   }
   tables_dirty = false;
   return Status::success();
@@ -53,9 +79,14 @@ QuarterPeriods quarter_periods(const World::Impl& w) {
     for (std::size_t b = 0; b < n; ++b) {
       if (!particle_material[b] && !wall_material[b]) continue;
       const ContactLaw& l = w.pair_laws[a * n + b];
-      const double k2 = l.k_load / (l.restitution * l.restitution);
-      const double kt = l.tangential_stiffness_ratio * l.k_load;
-      const double m_eff = 0.5 * m_min;  // the smallest pair; wall contacts (m_eff = m) are slower
+      double k2 = l.k_load / (l.restitution * l.restitution);
+      double kt = l.tangential_stiffness_ratio * l.k_load;
+      const double m_eff = 0.5 * m_min;      // the smallest pair; wall contacts (m_eff = m) are slower
+      if (l.model == ContactModel::hooke) {  // kn of the smallest pair (and of its wall contact), kt = kn
+        double r_min = INFINITY;
+        for (std::size_t i = 0; i < w.store.size(); ++i) r_min = std::min(r_min, w.store.radius[i]);
+        k2 = kt = std::max(hooke_kn(l, 0.5 * r_min, m_eff), hooke_kn(l, r_min, m_min) * 0.5);
+      }
       q.unloading = std::min(q.unloading, 0.5 * M_PI * std::sqrt(m_eff / k2));
       q.tangential = std::min(q.tangential, 0.5 * M_PI / std::sqrt(3.5 * kt / m_eff));
     }

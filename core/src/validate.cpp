@@ -61,6 +61,17 @@ Status validate(const WorldConfig& c) {
 
 Status validate(std::string_view prefix, const ContactLaw& law) {
   const std::string p(prefix);
+  if (law.model != ContactModel::walton_braun && law.model != ContactModel::hooke)
+    return Status::error(StatusCode::invalid_parameter, p + ".model: not walton_braun or hooke");
+  if (law.model == ContactModel::hooke) {
+    Status s = check_range(p + ".young_modulus", law.young_modulus, 0.0, Bound::open, 1e12, Bound::closed);
+    if (s.ok()) s = check_range(p + ".restitution", law.restitution, 0.0, Bound::open, 1.0, Bound::closed);
+    if (s.ok()) s = check_range(p + ".friction", law.friction, 0.0, Bound::closed, 100.0, Bound::closed);
+    if (s.ok())
+      s = check_range(p + ".characteristic_velocity", law.characteristic_velocity, 0.0, Bound::open, 1e3,
+                      Bound::closed);
+    return s;
+  }
   Status s = check_range(p + ".k_load", law.k_load, 0.0, Bound::open, 1e12, Bound::closed);
   if (s.ok()) s = check_range(p + ".restitution", law.restitution, 0.0, Bound::open, 1.0, Bound::closed);
   if (s.ok()) s = check_range(p + ".friction", law.friction, 0.0, Bound::closed, 100.0, Bound::closed);
@@ -75,6 +86,22 @@ Status validate(std::string_view prefix, const ContactLaw& law) {
   return s;
 }
 
+}  // namespace dem::detail
+
+namespace dem {
+ContactLaw liggghts_hooke_law(double young_i, double poisson_i, double young_j, double poisson_j, double restitution,
+                              double friction, double characteristic_velocity) {
+  ContactLaw l;
+  l.model = ContactModel::hooke;
+  l.young_modulus = 1.0 / ((1.0 - poisson_i * poisson_i) / young_i + (1.0 - poisson_j * poisson_j) / young_j);
+  l.restitution = restitution;
+  l.friction = friction;
+  l.characteristic_velocity = characteristic_velocity;
+  return l;
+}
+}  // namespace dem
+
+namespace dem::detail {
 Status validate(const MaterialDef& m) {
   Status s = check_range("material.density", m.density, 0.0, Bound::open, 1e5, Bound::closed);
   if (!s.ok()) return s;

@@ -66,7 +66,10 @@ ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
           mean(a.friction, b.friction),
           mean(a.tangential_stiffness_ratio, b.tangential_stiffness_ratio),
           mean(a.normal_damping_ratio, b.normal_damping_ratio),
-          mean(a.tangential_damping_ratio, b.tangential_damping_ratio)};
+          mean(a.tangential_damping_ratio, b.tangential_damping_ratio),
+          a.model,  // the same model (mixed models are refused at the first advance)
+          mean(a.young_modulus, b.young_modulus),
+          mean(a.characteristic_velocity, b.characteristic_velocity)};
 }
 }  // namespace
 

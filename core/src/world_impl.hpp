@@ -33,8 +33,9 @@ struct World::Impl {
   std::uint64_t step = 0;
 
   std::vector<MaterialDef> materials;
-  std::vector<ContactLaw> pair_laws;          ///< nmat x nmat, symmetric
-  std::vector<kernels::LawRecord> law_table;  ///< same layout, precomputed
+  std::vector<ContactLaw> pair_laws;                         ///< nmat x nmat, symmetric
+  std::vector<kernels::LawRecord> law_table;                 ///< same layout, precomputed
+  std::uint32_t contact_model = kernels::kModelWaltonBraun;  ///< of every law (one model per world)
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time
 

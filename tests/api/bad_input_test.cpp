@@ -87,6 +87,25 @@ TEST(BadInput, WallAndParticleParametersAreNamed) {
   expect_rejected(w.set_wall_velocity(plane, {0, NAN, 0}), "velocity.y");
   expect_rejected(w.set_wall_velocity(plate, {0, 0, 1}), "wall");
   EXPECT_TRUE(w.set_wall_velocity(plane, {0, 0, 1e-3}).ok());
+  ContactLaw hooke = liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0);
+  hooke.young_modulus = 0;
+  expect_rejected(w.set_contact_law(mid, mid, hooke), "contact_law.young_modulus");
+  hooke = liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0);
+  hooke.characteristic_velocity = -1;
+  expect_rejected(w.set_contact_law(mid, mid, hooke), "contact_law.characteristic_velocity");
+}
+
+TEST(BadInput, MixedContactModelsAreRefusedNamingThePair) {
+  World w = must(World::create({}));
+  const MaterialId a = must(w.add_material({}));
+  const MaterialId b = must(w.add_material({}));
+  ASSERT_TRUE(w.set_contact_law(a, b, liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0)).ok());
+  must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
+  const StepStatus s = w.advance_steps(1);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.status.message.find("].model: every material pair of a world uses the same contact model"),
+            std::string::npos)
+      << s.status.message;
 }
 
 TEST(TimeStep, CoarseStepWarnsNamingBothNumbersAndVeryCoarseStepIsRefused) {

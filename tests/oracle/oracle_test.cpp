@@ -18,8 +18,10 @@ struct Outcome {
   std::string path;
 };
 
-Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps, bool hatched = false, bool mesh = false) {
+Outcome run(KernelPath path, std::size_t particles, std::uint64_t steps, bool hatched = false, bool mesh = false,
+            bool hooke = false) {
   bench::DenseBedSpec spec;
+  spec.hooke = hooke;
   spec.particles = particles;
   spec.path = path;
   spec.hatched_plate = hatched;
@@ -73,6 +75,17 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsOnAnStlPlate) {
   const Outcome wide = run(path, oracle_particles() / 2, oracle_steps(), false, true);
   EXPECT_EQ(wide.contacts, ref.contacts);
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference on the mesh plate";
+}
+
+TEST_P(Oracle, WidePathGivesTheReferenceBitsWithTheHookeLaw) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  const Outcome ref = run(KernelPath::reference, oracle_particles() / 2, oracle_steps(), true, false, true);
+  const Outcome wide = run(path, oracle_particles() / 2, oracle_steps(), true, false, true);
+  EXPECT_GT(ref.contacts, oracle_particles() / 40);
+  EXPECT_EQ(wide.contacts, ref.contacts);
+  EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference with the hooke law";
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, Oracle,

@@ -40,8 +40,22 @@ struct WorldConfig {
   std::function<void(LogLevel, std::string_view)> log;
 };
 
+/// The normal-tangential model of a contact law. One model per world.
+enum class ContactModel : std::uint8_t {
+  walton_braun,  ///< the seed's eq. 3-4 with the viscous term, Cundall-Strack tangential spring
+  /// LIGGGHTS 3.8 `model hooke tangential history` with its defaults, for like-for-like comparisons:
+  /// kn = 16/15 sqrt(R_eff) Y_eff (15 m_eff v_c^2 / (16 sqrt(R_eff) Y_eff))^(1/5) per contact,
+  /// kt = kn, gamma_n = gamma_t = sqrt(4 m_eff kn / (1 + (pi / ln e)^2)), F_n = kn delta + gamma_n
+  /// v_approach (not clipped: the dashpot pulls near the end), spring s += v_t dt then projected
+  /// onto the tangent plane (not rescaled), F_t = -kt s; if |F_t| > mu |F_n| it is scaled to
+  /// mu |F_n| and s = -F_t / kt (no damping), else F_t -= gamma_t v_t. R_eff = r for a wall.
+  hooke
+};
+
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
-/// viscous term, a Cundall-Strack tangential spring and Coulomb friction.
+/// viscous term, a Cundall-Strack tangential spring and Coulomb friction (or, with
+/// model = hooke, LIGGGHTS' linear spring-dashpot: k_load, the stiffness ratio and the damping
+/// ratios are then unused; young_modulus, restitution and friction define it).
 struct ContactLaw {
   double k_load = 800.0;      ///< K1, loading stiffness [N/m]; (0, 1e12]
   double restitution = 0.25;  ///< e of eq. 4; K2 = K1/e^2; (0, 1]
@@ -54,7 +68,17 @@ struct ContactLaw {
   double normal_damping_ratio = 0.0;
   /// zeta_t of the tangential dashpot -2 zeta_t sqrt(m_eff kt) v_t [-]; [0, 10]. Default 0.
   double tangential_damping_ratio = 0.0;
+  ContactModel model = ContactModel::walton_braun;
+  /// hooke: Y_eff = 1 / ((1 - nu_i^2)/Y_i + (1 - nu_j^2)/Y_j) [Pa]; (0, 1e12]
+  double young_modulus = 0.0;
+  /// hooke: LIGGGHTS' characteristicVelocity v_c [m/s] (a constant of its stiffness formula); (0, 1e3]
+  double characteristic_velocity = 1.0;
 };
+
+/// LIGGGHTS' hooke law between materials i and j (Young's moduli [Pa], Poisson ratios), with
+/// its coefficientRestitution e and coefficientFriction mu.
+ContactLaw liggghts_hooke_law(double young_i, double poisson_i, double young_j, double poisson_j, double restitution,
+                              double friction, double characteristic_velocity = 1.0);
 
 struct MaterialDef {
   double density = 1500.0;  ///< [kg/m^3]; (0, 1e5]
