@@ -60,7 +60,7 @@ add_test(NAME Tools.PlateStlMatchesThePeerDeck
 set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 
 # The spheronizer tool's configuration, statistics and filling.
-add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/statistics_test.cpp spheronizer/piv_test.cpp
+add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/statistics_test.cpp spheronizer/piv_test.cpp spheronizer/dump_test.cpp
                spheronizer/directions_test.cpp)
 target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest_main)
 gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)

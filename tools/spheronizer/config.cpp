@@ -23,6 +23,11 @@ CoF = 1.0         # coefficient of friction
 [material]
 density = 1500.0  # [kg/m^3] (not stated by the seed)
 damping = 0.0     # zeta of the viscous term (0: eq. 4's restitution exactly)
+model = "walton_braun"        # walton_braun | hooke (LIGGGHTS' linear spring-dashpot, for the peer comparison)
+young_particle = 3242240.2    # hooke: Young's modulus of the pellets [Pa]
+young_wall = 1371746.4        # hooke: of the walls [Pa]
+poisson = 0.3                 # hooke
+characteristic_velocity = 1.0 # hooke: LIGGGHTS' v_c [m/s]
 
 [geometry]
 vessel_diameter = 300.0  # [mm]
@@ -37,6 +42,7 @@ plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling thro
 
 [time]
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
+dt = 0.0                         # time step [s] (0: automatic, from steps_per_quarter_period)
 skin = -1.0                      # neighbour-list skin [mm]; negative: 1.5 PS (fastest on the REF flow)
 settle_s = 0.3
 ramp_s = 0.0        # plate speed ramp from rest [s] (0: full speed at once, as the seed implies)
@@ -57,6 +63,8 @@ seed = 1
 out_dir = "out/run"
 restart_every_s = 0.1  # simulated seconds between restart files (0: none)
 stop_after_s = 0.0     # stop this invocation after so much simulated time (0: run to the end)
+initial_state = ""     # start from this LIGGGHTS dump (id x y z vx vy vz omegax omegay omegaz radius) instead of filling
+initial_state_dz = 0.0 # [mm] added to its z (the peer deck's hatched frame: -1.5)
 
 [piv]                      # the wall camera of `spheronizer piv` (section 3.3)
 sector_centre_deg = 0.0    # centre of the wall sector seen [deg]
@@ -122,6 +130,32 @@ const std::map<std::string, Key>& keys() {
     num("geometry.groove_depth", 1e-3, 1e3, 1e-3, &Config::groove_depth);
     num("geometry.plate_gap", 0.0, 1e3, 1e-3, &Config::plate_gap);
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
+    num("time.dt", 0.0, 1.0, 1.0, &Config::time_step);
+    num("material.young_particle", 1.0, 1e12, 1.0, &Config::young_particle);
+    num("material.young_wall", 1.0, 1e12, 1.0, &Config::young_wall);
+    num("material.poisson", 0.0, 0.4999, 1.0, &Config::poisson);
+    num("material.characteristic_velocity", 1e-6, 1e3, 1.0, &Config::characteristic_velocity);
+    num("run.initial_state_dz", -1e3, 1e3, 1e-3, &Config::initial_state_dz);
+    m["material.model"] = {0,
+                           0,
+                           nullptr,
+                           nullptr,
+                           [](Config& c, const std::string& v) -> dem::Status {
+                             if (v != "walton_braun" && v != "hooke")
+                               return bad("material.model", "'" + v + "' is not one of walton_braun, hooke");
+                             c.contact_model = v;
+                             return dem::Status::success();
+                           },
+                           [](const Config& c) { return c.contact_model; }};
+    m["run.initial_state"] = {0,
+                              0,
+                              nullptr,
+                              nullptr,
+                              [](Config& c, const std::string& v) {
+                                c.initial_state = v;
+                                return dem::Status::success();
+                              },
+                              [](const Config& c) { return c.initial_state; }};
     num("time.skin", -1.0, 100.0, 1e-3, &Config::skin);
     num("time.settle_s", 0.0, 100.0, 1.0, &Config::settle_s);
     num("time.spinup_min_s", 0.0, 100.0, 1.0, &Config::spinup_min_s);

@@ -22,6 +22,13 @@ struct Config {
   double friction = 1.0;          ///< CoF
   double density = 1500.0;        ///< [kg/m^3], not stated by the seed
   double damping_ratio = 0.0;     ///< zeta of the viscous term
+  /// contact model: walton_braun (the seed's) or hooke (LIGGGHTS' linear spring-dashpot, for the
+  /// peer comparison: kn from the Young's moduli below, CoR its dashpot's e, ST unused)
+  std::string contact_model = "walton_braun";
+  double young_particle = 3242240.2;     ///< hooke [Pa] (the peer deck's, K1 = 800 N/m for r = 2 mm)
+  double young_wall = 1371746.4;         ///< hooke [Pa]
+  double poisson = 0.3;                  ///< hooke
+  double characteristic_velocity = 1.0;  ///< hooke, LIGGGHTS' v_c [m/s]
   // geometry
   double vessel_radius = 0.150;  ///< [m]
   double lid_height = 0.240;     ///< above the stud tops [m]
@@ -32,6 +39,7 @@ struct Config {
   double plate_gap = 0.0;  ///< between plate rim and wall [m]; pellets falling through are lost
   // time
   double steps_per_quarter_period = 10.0;
+  double time_step = 0.0;     ///< [s]; 0: automatic (steps_per_quarter_period)
   double skin = -1.0;         ///< neighbour-list skin [m]; negative: 1.5 r_p (fastest on the REF flow)
   double settle_s = 0.3;      ///< settling on the static plate [s]
   double ramp_s = 0.0;        ///< plate speed ramp from rest [s]; 0: full speed at once (the seed)
@@ -50,6 +58,10 @@ struct Config {
   double restart_every_s = 0.1;  ///< write out_dir/restart.bin every this much simulated time; 0: never
   double stop_after_s = 0.0;     ///< stop after this much simulated time in this invocation; 0: run to the end
   std::string restart_from;      ///< continue from this restart file (--restart)
+  /// start from this particle state (a LIGGGHTS dump: id x y z vx vy vz omegax omegay omegaz
+  /// radius) instead of filling; positions shifted by initial_state_dz
+  std::string initial_state;
+  double initial_state_dz = 0.0;  ///< [m] (the peer deck's hatched frame: -1.5 mm)
   // the wall camera of the PIV comparison (section 3.3; used by `spheronizer piv`)
   double piv_sector_centre_deg = 0.0;                       ///< centre of the wall sector seen [deg]
   double piv_sector_width_deg = 30.0;                       ///< its angular width [deg]

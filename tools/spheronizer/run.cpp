@@ -1,5 +1,7 @@
 #include "run.hpp"
 
+#include "liggghts_dump.hpp"
+
 #include "vtu.hpp"
 
 #include <chrono>
@@ -32,6 +34,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   wc.domain_max = {R + 0.01, R + 0.01, c.lid_height + 0.01};
   wc.thread_count = c.threads;
   wc.steps_per_quarter_period = c.steps_per_quarter_period;
+  wc.time_step = c.time_step;
   // spun-up REF, 2 threads, ns per particle-step: skin 1 mm 88, 2 mm 80, 3 mm 77, 4 mm 83 (the
   // fast pellets near the plate use up a small skin in a few steps); the skin never changes a result
   wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
@@ -41,13 +44,19 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   dem::MaterialDef pellet;
   pellet.density = c.density;
   pellet.contact = {c.stiffness, c.restitution, c.friction, 2.0 / 7.0, c.damping_ratio, 0.0};
+  dem::ContactLaw wall_law = pellet.contact;
+  wall_law.k_load = c.stiffness_wall;
+  if (c.contact_model == "hooke") {  // LIGGGHTS' law: Y_eff per pair, as the peer deck
+    pellet.contact = dem::liggghts_hooke_law(c.young_particle, c.poisson, c.young_particle, c.poisson, c.restitution,
+                                             c.friction, c.characteristic_velocity);
+    wall_law = dem::liggghts_hooke_law(c.young_particle, c.poisson, c.young_wall, c.poisson, c.restitution, c.friction,
+                                       c.characteristic_velocity);
+  }
   auto mp = v.world.add_material(pellet);
   if (!mp) return mp.status();
   dem::MaterialDef steel = pellet;  // the walls' own law is set per pair below
   auto mw = v.world.add_material(steel);
   if (!mw) return mw.status();
-  dem::ContactLaw wall_law = pellet.contact;
-  wall_law.k_load = c.stiffness_wall;
   if (dem::Status s = v.world.set_contact_law(*mp, *mw, wall_law); !s.ok()) return s;
   const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
   dem::Result<dem::WallId> plate = dem::Status::error(dem::StatusCode::internal_error, "no plate");
@@ -124,6 +133,20 @@ void json_pair(std::ostream& o, const char* key, const MeanStd& m) {
 }
 }  // namespace
 
+dem::Status load_initial_state(Vessel& v, const Config& c) {
+  auto frames = read_liggghts_dump(c.initial_state);
+  if (!frames) return frames.status();
+  const DumpFrame& f = frames->back();  // the last frame of the file
+  for (const DumpAtom& a : f.atoms) {
+    const dem::Vec3 x{a.position.x, a.position.y, a.position.z + c.initial_state_dz};
+    auto id = v.world.add_sphere({x, a.radius, a.velocity, a.angular_velocity, dem::MaterialId{0}});
+    if (!id)
+      return dem::Status::error(id.status().code, "run.initial_state '" + c.initial_state + "', atom " +
+                                                      std::to_string(a.id) + ": " + id.status().message);
+  }
+  return dem::Status::success();
+}
+
 namespace {
 /// Where a run stands: enough to continue it from a restart file with the same bits.
 struct RunState {
@@ -165,7 +188,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                               "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
 
   if (c.restart_from.empty()) {
-    if (dem::Status s = fill(v, c); !s.ok()) return s;
+    if (dem::Status s = c.initial_state.empty() ? fill(v, c) : load_initial_state(v, c); !s.ok()) return s;
   } else {  // continue: the vessel is built the same way, the state comes from the file
     std::ifstream in(c.restart_from, std::ios::binary);
     char magic[8];

@@ -24,6 +24,8 @@ struct Vessel {
 dem::Result<Vessel> build_vessel(const Config& c);
 /// Inserts round(LOAD / m_p) pellets on a jittered lattice inside the vessel, none overlapping.
 dem::Status fill(Vessel& v, const Config& c);
+/// Inserts the pellets of c.initial_state (the last frame of a LIGGGHTS dump), z + initial_state_dz.
+dem::Status load_initial_state(Vessel& v, const Config& c);
 
 struct RunResult {
   double steady_state_time_s = 0;
