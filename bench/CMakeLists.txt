@@ -12,6 +12,16 @@ add_executable(dem_bench_passes bm_passes.cpp)
 target_include_directories(dem_bench_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(dem_bench_passes PRIVATE dem::dem TBB::tbb benchmark::benchmark)
 
+if(TARGET dem_spheronizer)
+  # our side of the LIGGGHTS comparison (bench/peer_side_by_side.sh) and the end-to-end spheronizer benchmarks
+  add_executable(dem_peer_engine peer_engine.cpp)
+  target_link_libraries(dem_peer_engine PRIVATE dem_spheronizer)
+  add_executable(dem_bench_spheronizer bm_spheronizer.cpp)
+  target_link_libraries(dem_bench_spheronizer PRIVATE dem_spheronizer benchmark::benchmark)
+  target_compile_definitions(dem_bench_spheronizer PRIVATE DEM_BENCH_CACHE="${PROJECT_BINARY_DIR}/bench-cache"
+                                                           DEM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+endif()
+
 if(DEM_BUILD_TESTS)
   # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted).
   add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/isa:0)

@@ -1,0 +1,135 @@
+// End-to-end spheronizer benchmarks: the REF case (Walton-Braun, seed parameters) in its spun-up
+// state at 300, 600, 900 and 1200 g, on the analytic cross-hatched plate, the same plate as an STL
+// mesh and a flat plate, 1 and 2 threads, reference and production (automatic) paths. Particle-
+// steps per second, ns per particle-step per core, contacts per particle.
+//
+// The spun-up states (0.2 s settling on the static plate, then 0.5 s at 1000 rpm: the torus flows,
+// as the peer deck's timing state) are made once and cached in build/bench-cache/; making one
+// costs about 1.5 min per 600 g on 2 cores.
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "bench_main.hpp"
+#include "config.hpp"
+#include "run.hpp"
+
+namespace {
+
+const char* kPlates[] = {"hatched", "stl", "flat"};
+
+spheronizer::Config config_for(int load_g, const std::string& plate, int threads) {
+  spheronizer::Config c;
+  dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
+  if (s.ok()) s = spheronizer::apply_set(c, "LOAD=" + std::to_string(load_g));
+  if (s.ok()) s = spheronizer::apply_set(c, "threads=" + std::to_string(threads));
+  if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + plate);
+  if (s.ok() && plate == "stl") {
+    const std::string stl = std::string(DEM_BENCH_CACHE) + "/plate_hatched.stl";
+    if (!std::filesystem::exists(stl)) {
+      std::filesystem::create_directories(DEM_BENCH_CACHE);
+      const std::string cmd = std::string("python3 ") + DEM_TOOLS_DIR + "/make_plate_stl.py hatched " + stl + " > /dev/null";
+      if (std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot make " + stl);
+    }
+    s = spheronizer::apply_set(c, "geometry.plate_stl=" + stl);
+  }
+  if (!s.ok()) throw std::runtime_error(s.message);
+  return c;
+}
+
+std::string state_path(int load_g, const std::string& plate) {
+  return std::string(DEM_BENCH_CACHE) + "/spheronizer_" + plate + "_" + std::to_string(load_g) + "g.state";
+}
+
+/// The cached spun-up state, made if missing (2 threads).
+void ensure_state(int load_g, const std::string& plate) {
+  const std::string path = state_path(load_g, plate);
+  if (std::filesystem::exists(path)) return;
+  std::filesystem::create_directories(DEM_BENCH_CACHE);
+  spheronizer::Config c = config_for(load_g, plate, 2);
+  auto v = spheronizer::build_vessel(c);
+  if (!v) throw std::runtime_error(v.status().message);
+  if (dem::Status s = spheronizer::fill(*v, c); !s.ok()) throw std::runtime_error(s.message);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto advance = [&](double seconds) {
+    const auto n = static_cast<std::uint64_t>(std::llround(seconds / v->world.time_step()));
+    for (std::uint64_t done = 0; done < n;) {
+      const dem::StepStatus st = v->world.advance_steps(std::min<std::uint64_t>(20000, n - done));
+      if (!st.ok()) throw std::runtime_error(st.status.message);
+      done += st.steps_done;
+      std::fprintf(stderr, "  bench-cache %s %d g: t = %.3f s\n", plate.c_str(), load_g, v->world.time());
+    }
+  };
+  advance(0.2);
+  (void)v->world.set_wall_angular_velocity(v->plate, c.plate_rpm * 2.0 * M_PI / 60.0);
+  advance(0.5);
+  std::ofstream out(path + ".tmp", std::ios::binary);
+  if (dem::Status s = v->world.write_state(out); !s.ok()) throw std::runtime_error(s.message);
+  out.close();
+  std::filesystem::rename(path + ".tmp", path);
+  std::fprintf(stderr, "  bench-cache: %s made in %.0f s\n", path.c_str(),
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+}
+
+// args: load [g], plate (0 hatched, 1 stl, 2 flat), threads, path (0 reference, 1 automatic)
+void BM_Spheronizer(benchmark::State& state) {
+  const int load = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(2));
+  const std::string plate = kPlates[state.range(1)];
+  try {
+    ensure_state(load, plate);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  if (state.range(3) == 0)
+    setenv("DEM_ISA", "reference", 1);
+  else
+    unsetenv("DEM_ISA");
+  spheronizer::Config c = config_for(load, plate, threads);
+  auto v = spheronizer::build_vessel(c);
+  std::ifstream in(state_path(load, plate), std::ios::binary);
+  if (!v || !v->world.read_state(in).ok()) {
+    state.SkipWithError("cannot read the cached state");
+    return;
+  }
+  dem::World& w = v->world;
+  (void)w.advance_steps(20);  // lists, arena
+  const double n = static_cast<double>(w.particles().size());
+  std::uint64_t steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    const dem::StepStatus s = w.advance_steps(50);
+    if (!s.ok()) {
+      state.SkipWithError(s.status.message.c_str());
+      break;
+    }
+    steps += s.steps_done;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double ps = n * static_cast<double>(steps);
+  std::size_t pairs = 0, walls = 0;
+  for (const dem::ContactView& k : w.contacts()) (k.kind == dem::ContactKind::particle_particle ? pairs : walls) += 1;
+  state.counters["particles"] = n;
+  state.counters["particle_steps_per_s"] = ps / wall;
+  state.counters["ns_per_particle_step_per_core"] = 1e9 * wall * threads / ps;
+  state.counters["pair_contacts_per_particle"] = 2.0 * static_cast<double>(pairs) / n;
+  state.counters["wall_contacts_per_particle"] = static_cast<double>(walls) / n;
+  state.counters["sim_s_per_wall_s"] = static_cast<double>(steps) * w.time_step() / wall;
+  state.SetLabel(plate + " " + std::to_string(load) + " g " + w.kernel_path_name());
+  unsetenv("DEM_ISA");
+}
+BENCHMARK(BM_Spheronizer)
+    ->ArgNames({"load_g", "plate", "threads", "prod"})
+    ->ArgsProduct({{300, 600, 900, 1200}, {0, 1, 2}, {1, 2}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1.0);
+
+}  // namespace
+
+DEM_BENCHMARK_MAIN()

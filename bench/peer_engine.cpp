@@ -1,0 +1,99 @@
+// dem_peer_engine: our side of bench/peer_side_by_side.sh, on the peer deck's case and law.
+//   dem_peer_engine spin   --dump SETTLED --plate hatched|flat --threads T --spin-s S --out STATE
+//   dem_peer_engine window --state STATE  --plate hatched|flat --threads T --steps N [--path reference]
+// The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
+// mu 1), its time step 1.8561093e-5 s and skin 2 mm, its lid (0.24 m above the groove floor) and its
+// settled state (a LIGGGHTS dump; the hatched deck's z = 0 is the groove floor, ours the stud tops).
+// `spin` turns the plate on from angle 0 and writes the world state; `window` times N steps of it
+// and prints one JSON line.
+#include <chrono>
+#include <cmath>
+#include <vector>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+
+#include "config.hpp"
+#include "run.hpp"
+
+namespace {
+int fail(const std::string& m) {
+  std::fprintf(stderr, "dem_peer_engine: %s\n", m.c_str());
+  return 1;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return fail("usage: dem_peer_engine spin|window ...");
+  const std::string cmd = argv[1];
+  std::string dump, state, plate = "hatched", path;
+  int threads = 1;
+  double spin_s = 0.5;
+  long steps = 3000;
+  for (int i = 2; i + 1 < argc; i += 2) {
+    const std::string k = argv[i], v = argv[i + 1];
+    if (k == "--dump") dump = v;
+    else if (k == "--state" || k == "--out") state = v;
+    else if (k == "--plate") plate = v;
+    else if (k == "--threads") threads = std::atoi(v.c_str());
+    else if (k == "--spin-s") spin_s = std::atof(v.c_str());
+    else if (k == "--steps") steps = std::atol(v.c_str());
+    else if (k == "--path") path = v;
+    else return fail("unknown option " + k);
+  }
+  if (plate != "hatched" && plate != "flat") return fail("--plate must be hatched or flat");
+  spheronizer::Config c;
+  dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
+  for (const std::string& kv : std::vector<std::string>{"material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5", "time.skin=2.0",
+                               "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
+    if (s.ok()) s = spheronizer::apply_set(c, kv);
+  // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
+  if (s.ok() && plate == "hatched") s = spheronizer::apply_set(c, "geometry.lid_height=238.5");
+  if (!s.ok()) return fail(s.message);
+  if (!path.empty()) setenv("DEM_ISA", path.c_str(), 1);
+  c.initial_state = dump;
+  c.initial_state_dz = plate == "hatched" ? -0.0015 : 0.0;
+  auto built = spheronizer::build_vessel(c);
+  if (!built) return fail(built.status().message);
+  spheronizer::Vessel& v = *built;
+  if (cmd == "spin") {
+    if (dump.empty() || state.empty()) return fail("spin needs --dump and --out");
+    if (dem::Status l = spheronizer::load_initial_state(v, c); !l.ok()) return fail(l.message);
+    if (dem::Status a = v.world.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0); !a.ok())
+      return fail(a.message);
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::uint64_t n = static_cast<std::uint64_t>(std::llround(spin_s / v.world.time_step()));
+    for (std::uint64_t done = 0; done < n;) {
+      const dem::StepStatus st = v.world.advance_steps(std::min<std::uint64_t>(5000, n - done));
+      if (!st.ok()) return fail(st.status.message);
+      done += st.steps_done;
+      std::fprintf(stderr, "  spin-up (ours): t = %.3f s of %.3f\n", v.world.time(), spin_s);
+    }
+    std::ofstream out(state, std::ios::binary);
+    if (dem::Status w = v.world.write_state(out); !w.ok() || !out) return fail("cannot write " + state);
+    std::fprintf(stderr, "dem_peer_engine: %zu particles spun up %.3f s in %.1f s wall, state in %s\n",
+                 v.world.particles().size(), spin_s,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), state.c_str());
+    return 0;
+  }
+  if (cmd != "window") return fail("unknown command " + cmd);
+  std::ifstream in(state, std::ios::binary);
+  if (!in) return fail("cannot read " + state);
+  if (dem::Status r = v.world.read_state(in); !r.ok()) return fail(r.message);
+  const dem::StepStatus warm = v.world.advance_steps(1);  // lists, arena
+  if (!warm.ok()) return fail(warm.status.message);
+  const auto t0 = std::chrono::steady_clock::now();
+  const dem::StepStatus st = v.world.advance_steps(static_cast<std::uint64_t>(steps));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!st.ok()) return fail(st.status.message);
+  std::size_t pairs = 0;
+  for (const dem::ContactView& k : v.world.contacts()) pairs += k.kind == dem::ContactKind::particle_particle;
+  const double np = static_cast<double>(v.world.particles().size());
+  std::printf("{\"engine\": \"ours\", \"plate\": \"%s\", \"threads\": %d, \"path\": \"%s\", \"particles\": %.0f, "
+              "\"steps\": %ld, \"wall_s\": %.6f, \"particle_steps_per_s\": %.6g, \"pair_contacts_per_particle\": %.4f, "
+              "\"sim_s_per_wall_s\": %.6g}\n",
+              plate.c_str(), threads, v.world.kernel_path_name().c_str(), np, steps, wall, np * steps / wall,
+              2.0 * pairs / np, steps * v.world.time_step() / wall);
+  return 0;
+}
