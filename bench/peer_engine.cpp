@@ -1,6 +1,10 @@
 // dem_peer_engine: our side of bench/peer_side_by_side.sh, on the peer deck's case and law.
 //   dem_peer_engine spin   --dump SETTLED --plate hatched|flat --threads T --spin-s S --out STATE
 //   dem_peer_engine window --state STATE  --plate hatched|flat --threads T --steps N [--path reference]
+//   dem_peer_engine flow   --dump SETTLED --plate hatched|flat --threads T --jitter-seed K --spin-s S
+//                          --average-s A --frame-s F --out FRAMES.dump
+// `flow` (the same-flow comparison): the settled state with every coordinate moved by a uniform
+// +-1e-9 m (seed K), S s of spin-up, then A s written as dump frames every F s in the deck's frame.
 // The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
 // mu 1), its time step 1.8561093e-5 s and skin 2 mm, its lid (0.24 m above the groove floor) and its
 // settled state (a LIGGGHTS dump; the hatched deck's z = 0 is the groove floor, ours the stud tops).
@@ -9,12 +13,15 @@
 #include <chrono>
 #include <cmath>
 #include <vector>
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <random>
 #include <string>
 
 #include "config.hpp"
+#include "liggghts_dump.hpp"
 #include "run.hpp"
 
 namespace {
@@ -29,7 +36,8 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   std::string dump, state, plate = "hatched", path;
   int threads = 1;
-  double spin_s = 0.5;
+  double spin_s = 0.5, average_s = 0.5, frame_s = 0.01;
+  unsigned jitter_seed = 0;
   long steps = 3000;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
@@ -40,6 +48,9 @@ int main(int argc, char** argv) {
     else if (k == "--spin-s") spin_s = std::atof(v.c_str());
     else if (k == "--steps") steps = std::atol(v.c_str());
     else if (k == "--path") path = v;
+    else if (k == "--average-s") average_s = std::atof(v.c_str());
+    else if (k == "--frame-s") frame_s = std::atof(v.c_str());
+    else if (k == "--jitter-seed") jitter_seed = static_cast<unsigned>(std::atol(v.c_str()));
     else return fail("unknown option " + k);
   }
   if (plate != "hatched" && plate != "flat") return fail("--plate must be hatched or flat");
@@ -75,6 +86,56 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "dem_peer_engine: %zu particles spun up %.3f s in %.1f s wall, state in %s\n",
                  v.world.particles().size(), spin_s,
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), state.c_str());
+    return 0;
+  }
+  if (cmd == "flow") {
+    if (dump.empty() || state.empty()) return fail("flow needs --dump and --out");
+    if (dem::Status l = spheronizer::load_initial_state(v, c); !l.ok()) return fail(l.message);
+    std::mt19937_64 rng(jitter_seed);
+    std::uniform_real_distribution<double> jitter(-1e-9, 1e-9);
+    // a perturbed copy: rebuild the world with the jittered positions
+    auto again = spheronizer::build_vessel(c);
+    if (!again) return fail(again.status().message);
+    const dem::ParticleView p = v.world.particles();
+    std::vector<std::size_t> order(p.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
+    for (std::size_t i : order) {
+      const dem::Vec3 x{p.pos_x[i] + jitter(rng), p.pos_y[i] + jitter(rng), p.pos_z[i] + jitter(rng)};
+      auto id = again->world.add_sphere({x, p.radius[i], {p.vel_x[i], p.vel_y[i], p.vel_z[i]},
+                                         {p.omega_x[i], p.omega_y[i], p.omega_z[i]}, dem::MaterialId{0}});
+      if (!id) return fail(id.status().message);
+    }
+    dem::World& w = again->world;
+    if (dem::Status a = w.set_wall_angular_velocity(again->plate, c.plate_rpm * 2.0 * M_PI / 60.0); !a.ok())
+      return fail(a.message);
+    const double dt = w.time_step();
+    auto run_for = [&](double seconds) -> bool {
+      const std::uint64_t n = static_cast<std::uint64_t>(std::llround(seconds / dt));
+      for (std::uint64_t done = 0; done < n;) {
+        const dem::StepStatus st = w.advance_steps(std::min<std::uint64_t>(5000, n - done));
+        if (!st.ok()) {
+          fail(st.status.message);
+          return false;
+        }
+        done += st.steps_done;
+      }
+      return true;
+    };
+    if (!run_for(spin_s)) return 1;
+    std::remove(state.c_str());
+    const int frames = static_cast<int>(std::llround(average_s / frame_s));
+    for (int k = 0; k <= frames; ++k) {
+      if (k > 0 && !run_for(frame_s)) return 1;
+      const std::string one = state + ".frame";
+      if (dem::Status d = spheronizer::write_liggghts_dump(one, w.particles(), w.step(), -c.initial_state_dz); !d.ok())
+        return fail(d.message);
+      std::ifstream f(one);
+      std::ofstream all(state, std::ios::app);
+      all << f.rdbuf();
+      std::remove(one.c_str());
+    }
+    std::fprintf(stderr, "dem_peer_engine: flow copy %u: %d frames in %s\n", jitter_seed, frames + 1, state.c_str());
     return 0;
   }
   if (cmd != "window") return fail("unknown command " + cmd);

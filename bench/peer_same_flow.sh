@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# Same flow, not only same size: both engines with LIGGGHTS' hooke law from the same settled
+# state (LIGGGHTS' fill and 0.2 s settle at 600 g), each as COPIES copies perturbed by U(+-1e-9 m)
+# per coordinate, SPIN s of spin-up, then AVERAGE s of frames every 0.01 s reduced by the same code
+# (bench/peer_flow.py): mean toroidal and poloidal speed, mean height, height quantiles at the
+# wall, particles seen in a wall sector, occupancy of the poloidal cut (correlation of the maps).
+#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--copies 3] [--spin 0.8] [--average 0.5]
+# Writes bench/results/peer-flow-<plate>-<date>.json and prints the comparison.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${BUILD_DIR:-$root/build}
+cache=$build/peer-cache
+deck_src=${DEM_PEER_DECK:-$root/../shared/peers/liggghts}
+plate=flat; copies=3; spin=0.8; average=0.5; load=600
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --plate) plate=$2; shift ;;
+    --copies) copies=$2; shift ;;
+    --spin) spin=$2; shift ;;
+    --average) average=$2; shift ;;
+    *) echo "usage: $0 [--plate flat|hatched] [--copies N] [--spin S] [--average S]" >&2; exit 2 ;;
+  esac
+  shift
+done
+if ! command -v liggghts > /dev/null || ! command -v mpirun > /dev/null; then
+  sudo=""; [ "$(id -u)" = 0 ] || sudo=sudo
+  $sudo apt-get update -qq && $sudo apt-get install -y -qq liggghts openmpi-bin
+fi
+[ -f "$deck_src/in.contact" ] || { echo "peer deck not found at $deck_src (set DEM_PEER_DECK)" >&2; exit 1; }
+mkdir -p "$cache/deck"
+cp -rn "$deck_src"/. "$cache/deck/"
+cp "$root"/bench/peer/in.* "$cache/deck/"
+chmod -R u+w "$cache/deck"
+cmake --build "$build" -j2 --target dem_peer_engine > /dev/null
+engine=$build/bench/dem_peer_engine
+cd "$cache/deck"
+mkdir -p restart logs meshes flow
+[ -f meshes/plate_hatched.stl ] || python3 tools/make_plate.py meshes > /dev/null
+law="-var cmodel hooke -var erest 0.25 -var skin 0.002"
+npart=$(python3 -c "print(round($load / 1000 / (1500 * 4 / 3 * 3.141592653589793 * 0.002**3)))")
+tag=${plate}${load}_hooke
+if [ ! -f "restart/${tag}_settled.dump" ]; then
+  echo "LIGGGHTS: filling and settling $tag" >&2
+  liggghts -var plate $plate -var npart $npart -var tag $tag $law -in in.settle_dump -log logs/settle_$tag.log \
+    -echo none > logs/settle_$tag.screen 2>&1
+fi
+extra=""; [ $plate = flat ] && extra="-var surfvel 1 -var rot 0"
+nframe=$(python3 -c "print(round(0.01 / 1.8561093e-5))")
+runs=()
+for k in $(seq 1 "$copies"); do
+  lj=flow/liggghts_${tag}_$k.json; oj=flow/ours_${tag}_$k.json
+  if [ ! -f "$lj" ]; then
+    echo "LIGGGHTS copy $k: ${spin} s spin-up + ${average} s of frames (2 ranks)" >&2
+    /usr/bin/python3 "$root/bench/peer_flow.py" make-data "restart/${tag}_settled.dump" $k flow/copy_$k.data
+    rm -f flow/liggghts_$k.dump
+    mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -var plate $plate -var data flow/copy_$k.data \
+      -var tspin $spin -var tavg $average -var nframe $nframe -var out flow/liggghts_$k.dump $law $extra \
+      -in in.flow -log logs/flow_${tag}_$k.log -echo none > logs/flow_${tag}_$k.screen 2>&1
+    /usr/bin/python3 "$root/bench/peer_flow.py" reduce flow/liggghts_$k.dump $plate "$lj"
+    rm -f flow/liggghts_$k.dump
+  fi
+  if [ ! -f "$oj" ]; then
+    echo "ours copy $k: ${spin} s spin-up + ${average} s of frames (2 threads)" >&2
+    "$engine" flow --dump "restart/${tag}_settled.dump" --plate $plate --threads 2 --jitter-seed $k --spin-s $spin \
+      --average-s $average --frame-s 0.01 --out flow/ours_$k.dump 2> logs/ours_flow_${tag}_$k.log
+    /usr/bin/python3 "$root/bench/peer_flow.py" reduce flow/ours_$k.dump $plate "$oj"
+    rm -f flow/ours_$k.dump
+  fi
+  runs+=("$lj" "$oj")
+done
+mkdir -p "$root/bench/results"
+out=$root/bench/results/peer-flow-$plate-$(date -u +%Y%m%dT%H%M%SZ).json
+/usr/bin/python3 "$root/bench/peer_flow.py" compare "$out" "${runs[@]}"
+echo "written to $out"
