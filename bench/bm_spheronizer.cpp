@@ -33,7 +33,8 @@ spheronizer::Config config_for(int load_g, const std::string& plate, int threads
     const std::string stl = std::string(DEM_BENCH_CACHE) + "/plate_hatched.stl";
     if (!std::filesystem::exists(stl)) {
       std::filesystem::create_directories(DEM_BENCH_CACHE);
-      const std::string cmd = std::string("python3 ") + DEM_TOOLS_DIR + "/make_plate_stl.py hatched " + stl + " > /dev/null";
+      const std::string cmd =
+          std::string("python3 ") + DEM_TOOLS_DIR + "/make_plate_stl.py hatched " + stl + " > /dev/null";
       if (std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot make " + stl);
     }
     s = spheronizer::apply_set(c, "geometry.plate_stl=" + stl);

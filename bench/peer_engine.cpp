@@ -41,23 +41,35 @@ int main(int argc, char** argv) {
   long steps = 3000;
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string k = argv[i], v = argv[i + 1];
-    if (k == "--dump") dump = v;
-    else if (k == "--state" || k == "--out") state = v;
-    else if (k == "--plate") plate = v;
-    else if (k == "--threads") threads = std::atoi(v.c_str());
-    else if (k == "--spin-s") spin_s = std::atof(v.c_str());
-    else if (k == "--steps") steps = std::atol(v.c_str());
-    else if (k == "--path") path = v;
-    else if (k == "--average-s") average_s = std::atof(v.c_str());
-    else if (k == "--frame-s") frame_s = std::atof(v.c_str());
-    else if (k == "--jitter-seed") jitter_seed = static_cast<unsigned>(std::atol(v.c_str()));
-    else return fail("unknown option " + k);
+    if (k == "--dump")
+      dump = v;
+    else if (k == "--state" || k == "--out")
+      state = v;
+    else if (k == "--plate")
+      plate = v;
+    else if (k == "--threads")
+      threads = std::atoi(v.c_str());
+    else if (k == "--spin-s")
+      spin_s = std::atof(v.c_str());
+    else if (k == "--steps")
+      steps = std::atol(v.c_str());
+    else if (k == "--path")
+      path = v;
+    else if (k == "--average-s")
+      average_s = std::atof(v.c_str());
+    else if (k == "--frame-s")
+      frame_s = std::atof(v.c_str());
+    else if (k == "--jitter-seed")
+      jitter_seed = static_cast<unsigned>(std::atol(v.c_str()));
+    else
+      return fail("unknown option " + k);
   }
   if (plate != "hatched" && plate != "flat") return fail("--plate must be hatched or flat");
   spheronizer::Config c;
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
-  for (const std::string& kv : std::vector<std::string>{"material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5", "time.skin=2.0",
-                               "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
+  for (const std::string& kv :
+       std::vector<std::string>{"material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5", "time.skin=2.0",
+                                "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
     if (s.ok()) s = spheronizer::apply_set(c, kv);
   // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
   if (s.ok() && plate == "hatched") s = spheronizer::apply_set(c, "geometry.lid_height=238.5");
@@ -102,8 +114,11 @@ int main(int argc, char** argv) {
     std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
     for (std::size_t i : order) {
       const dem::Vec3 x{p.pos_x[i] + jitter(rng), p.pos_y[i] + jitter(rng), p.pos_z[i] + jitter(rng)};
-      auto id = again->world.add_sphere({x, p.radius[i], {p.vel_x[i], p.vel_y[i], p.vel_z[i]},
-                                         {p.omega_x[i], p.omega_y[i], p.omega_z[i]}, dem::MaterialId{0}});
+      auto id = again->world.add_sphere({x,
+                                         p.radius[i],
+                                         {p.vel_x[i], p.vel_y[i], p.vel_z[i]},
+                                         {p.omega_x[i], p.omega_y[i], p.omega_z[i]},
+                                         dem::MaterialId{0}});
       if (!id) return fail(id.status().message);
     }
     dem::World& w = again->world;
@@ -151,10 +166,11 @@ int main(int argc, char** argv) {
   std::size_t pairs = 0;
   for (const dem::ContactView& k : v.world.contacts()) pairs += k.kind == dem::ContactKind::particle_particle;
   const double np = static_cast<double>(v.world.particles().size());
-  std::printf("{\"engine\": \"ours\", \"plate\": \"%s\", \"threads\": %d, \"path\": \"%s\", \"particles\": %.0f, "
-              "\"steps\": %ld, \"wall_s\": %.6f, \"particle_steps_per_s\": %.6g, \"pair_contacts_per_particle\": %.4f, "
-              "\"sim_s_per_wall_s\": %.6g}\n",
-              plate.c_str(), threads, v.world.kernel_path_name().c_str(), np, steps, wall, np * steps / wall,
-              2.0 * pairs / np, steps * v.world.time_step() / wall);
+  std::printf(
+      "{\"engine\": \"ours\", \"plate\": \"%s\", \"threads\": %d, \"path\": \"%s\", \"particles\": %.0f, "
+      "\"steps\": %ld, \"wall_s\": %.6f, \"particle_steps_per_s\": %.6g, \"pair_contacts_per_particle\": %.4f, "
+      "\"sim_s_per_wall_s\": %.6g}\n",
+      plate.c_str(), threads, v.world.kernel_path_name().c_str(), np, steps, wall, np * steps / wall, 2.0 * pairs / np,
+      steps * v.world.time_step() / wall);
   return 0;
 }

@@ -69,10 +69,10 @@ def reduce(dump, plate, out):
         h, _, _ = np.histogram2d(r, z, bins=(edges_r, edges_z))
         occ += h
     zw = np.concatenate(zw)
+    q = (lambda p: 1e3 * float(np.quantile(zw, p))) if zw.size else (lambda p: float("nan"))
     res = {"frames": len(fr), "v_toroidal": float(np.mean(vt)), "v_poloidal": float(np.mean(vp)),
            "z_mean_mm": 1e3 * float(np.mean(zs)),
-           "z_wall_q10_mm": 1e3 * float(np.quantile(zw, 0.1)), "z_wall_q50_mm": 1e3 * float(np.quantile(zw, 0.5)),
-           "z_wall_q90_mm": 1e3 * float(np.quantile(zw, 0.9)), "seen_in_sector": float(np.mean(seen)),
+           "z_wall_q10_mm": q(0.1), "z_wall_q50_mm": q(0.5), "z_wall_q90_mm": q(0.9), "seen_in_sector": float(np.mean(seen)),
            "occupancy": (occ / occ.sum()).tolist()}
     json.dump(res, open(out, "w"))
 

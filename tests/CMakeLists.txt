@@ -91,3 +91,11 @@ add_test(NAME Spheronizer.PivCameraBothModesAndMeasuredOverlay
 add_test(NAME Spheronizer.SweepResumesWithTheSameTables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-run)
 set_tests_properties(Spheronizer.SweepResumesWithTheSameTables PROPERTIES LABELS "slow" TIMEOUT 600)
+
+if(TARGET dem_peer_engine)
+  add_test(NAME Bench.PeerEngineFromADumpThroughSpinWindowAndFlow
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/host/check_peer_engine.sh $<TARGET_FILE:dem_peer_engine>
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/peer-engine)
+  add_test(NAME Bench.SpheronizerBenchmarksAreRegistered
+           COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 48")
+endif()
