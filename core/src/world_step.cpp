@@ -218,8 +218,11 @@ void World::Impl::sum_contact_forces() {
   detail::ParticleStore& q = store;
   const std::size_t n = q.size();
   const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
-  // 1. every contact end (particle, entry = row << 2 | tag) bucketed by particle block (serial,
-  //    proportional to the contacts); tags: 0 pair as a, 1 pair as b, 2 wall, 3 plate
+  // 1. every contact end (particle, entry = row << 2 | tag) bucketed by particle block; tags: 0
+  //    pair as a, 1 pair as b, 2 wall, 3 plate. In parallel over chunks of rows: each chunk counts
+  //    its ends per particle block, the offsets follow in (block, side, chunk) order, and each
+  //    chunk writes its own ranges: the buckets come out exactly as a serial pass over the sides
+  //    and rows would leave them (the order inside a particle's entries is set by keys anyway).
   struct Side {
     const detail::LiveContacts* rows;
     const std::uint32_t* particle;
@@ -229,23 +232,44 @@ void World::Impl::sum_contact_forces() {
                          {&pair_rows, pair_rows.b.data(), 1u},
                          {&wall_rows, wall_rows.a.data(), 2u},
                          {&feature_rows, feature_rows.a.data(), 3u}};
+  struct Chunk {
+    std::uint32_t side;
+    std::size_t begin, end;
+  };
+  constexpr std::size_t kChunk = 8192;
+  std::vector<Chunk> chunks;
+  for (std::uint32_t s = 0; s < 4; ++s)
+    for (std::size_t r = 0; r < sides[s].rows->size(); r += kChunk)
+      chunks.push_back({s, r, std::min(sides[s].rows->size(), r + kChunk)});
+  std::vector<std::uint32_t> at(chunks.size() * nblocks, 0);  // counts, then write offsets
+  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
+    std::uint32_t* count = at.data() + c * nblocks;
+    const Chunk& k = chunks[c];
+    for (std::size_t r = k.begin; r < k.end; ++r) ++count[sides[k.side].particle[r] / kParticleBlock];
+  });
   touch_start.assign(nblocks + 1, 0);
-  std::uint32_t* bucket = touch_start.data();
-  for (const Side& side : sides)
-    for (std::size_t r = 0; r < side.rows->size(); ++r) ++bucket[side.particle[r] / kParticleBlock + 1];
-  for (std::size_t b = 0; b < nblocks; ++b) bucket[b + 1] += bucket[b];
-  const std::uint32_t total = bucket[nblocks];
+  std::uint32_t running = 0;
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    touch_start[b] = running;
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      const std::uint32_t n_in = at[c * nblocks + b];
+      at[c * nblocks + b] = running;
+      running += n_in;
+    }
+  }
+  touch_start[nblocks] = running;
+  const std::uint32_t total = running;
   touch_particle.resize(total);
   touch_entry.resize(2 * static_cast<std::size_t>(total));  // [0, total): bucketed; [total, 2 total): per particle
-  {
-    std::vector<std::uint32_t> fill(touch_start.begin(), touch_start.end() - 1);
-    for (const Side& side : sides)
-      for (std::size_t r = 0; r < side.rows->size(); ++r) {
-        const std::uint32_t i = side.particle[r], at = fill[i / kParticleBlock]++;
-        touch_particle[at] = i;
-        touch_entry[at] = static_cast<std::uint32_t>(r << 2) | side.tag;
-      }
-  }
+  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
+    std::uint32_t* fill = at.data() + c * nblocks;
+    const Chunk& k = chunks[c];
+    for (std::size_t r = k.begin; r < k.end; ++r) {
+      const std::uint32_t i = sides[k.side].particle[r], to = fill[i / kParticleBlock]++;
+      touch_particle[to] = i;
+      touch_entry[to] = static_cast<std::uint32_t>(r << 2) | sides[k.side].tag;
+    }
+  });
   // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
   //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
   const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
