@@ -19,7 +19,7 @@ def main(out_dir):
     with open(out_dir + "/piv_summary.json") as f:
         summary = json.load(f)
     speed = [r[0] for r in data]
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, (ax, lg) = plt.subplots(2, 1, figsize=(7, 7), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
     colours = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
     for k, curve in enumerate(summary["curves"]):
         name = "dr%gmm" % curve["delta_r_mm"]
@@ -29,14 +29,18 @@ def main(out_dir):
         ax.step(speed, hist, where="mid", color=c, alpha=0.3, lw=0.8)
         ax.plot(speed, smooth, color=c, lw=1.8,
                 label="DEM, Δr = %g mm (%d samples)" % (curve["delta_r_mm"], curve["samples"]))
+        lg.semilogy(speed, [max(x, 1e-6) for x in smooth], color=c, lw=1.4)
         for m in curve["modes_m_s"]:
             ax.axvline(m, color=c, ls=":", lw=0.8)
     if "measured" in header:
         meas = [r[header.index("measured")] for r in data]
         ax.plot(speed, meas, color="black", lw=2, ls="--", label="measured (%s)" % summary["measured"]["file"].split("/")[-1])
+        lg.semilogy(speed, [max(x, 1e-6) for x in meas], color="black", lw=1.6, ls="--")
         for m in summary["measured"]["modes_m_s"]:
             ax.axvline(m, color="black", ls=":", lw=0.8)
-    ax.set_xlabel("observed velocity |(v_θ, v_z)| [m/s]")
+    lg.set_xlabel("observed velocity |(v_θ, v_z)| [m/s]")
+    lg.set_ylabel("density, log [s/m]")
+    lg.set_ylim(1e-4, None)
     ax.set_ylabel("probability density [s/m]")
     ax.set_title("Wall camera, %s mode, sector %s°, z ≤ %g mm (first layer above %g mm)"
                  % (summary["mode"], summary["sector_deg"], summary["z_max_mm"], summary["z_split_mm"]), fontsize=9)
