@@ -6,10 +6,10 @@
 // `flow` (the same-flow comparison): the settled state with every coordinate moved by a uniform
 // +-1e-9 m (seed K), S s of spin-up, then A s written as dump frames every F s in the deck's frame.
 // The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
-// mu 1), its time step 1.8561093e-5 s and skin 2 mm, its lid (0.24 m above the groove floor) and its
-// settled state (a LIGGGHTS dump; the hatched deck's z = 0 is the groove floor, ours the stud tops).
-// `spin` turns the plate on from angle 0 and writes the world state; `window` times N steps of it
-// and prints one JSON line.
+// mu 1), its time step 1.8561093e-5 s (our skin: 3 mm, best at this step; LIGGGHTS keeps its 2 mm), its lid (0.24 m
+// above the groove floor) and its settled state (a LIGGGHTS dump; the hatched deck's z = 0 is the groove floor, ours
+// the stud tops). `spin` turns the plate on from angle 0 and writes the world state; `window` times N steps of it and
+// prints one JSON line.
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -67,9 +67,10 @@ int main(int argc, char** argv) {
   if (plate != "hatched" && plate != "flat") return fail("--plate must be hatched or flat");
   spheronizer::Config c;
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
-  for (const std::string& kv :
-       std::vector<std::string>{"material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5", "time.skin=2.0",
-                                "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
+  for (const std::string& kv : std::vector<std::string>{
+           "material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5",
+           std::string("time.skin=") + (std::getenv("DEM_PEER_SKIN_MM") ? std::getenv("DEM_PEER_SKIN_MM") : "3.0"),
+           "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
     if (s.ok()) s = spheronizer::apply_set(c, kv);
   // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
   if (s.ok() && plate == "hatched") s = spheronizer::apply_set(c, "geometry.lid_height=238.5");

@@ -162,7 +162,7 @@ struct WaltonBraunModel {
   template <class P>
   static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
                                            const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
-                                           const typename P::V&, const typename P::V&, const typename P::V& dt) {
+                                           const typename P::V&, const typename P::V&, const typename P::V& dt, int) {
     return walton_braun_contact(gather_law<P>(laws, lw), k, h, dt);
   }
 };
@@ -172,8 +172,8 @@ struct HookeModel {
   static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
                                            const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
                                            const typename P::V& r_eff, const typename P::V& m_eff,
-                                           const typename P::V& dt) {
-    return hooke_contact(gather_hooke<P>(laws, lw), k, h, r_eff, m_eff, dt);
+                                           const typename P::V& dt, int iterations) {
+    return hooke_contact(gather_hooke<P>(laws, lw), k, h, r_eff, m_eff, dt, iterations);
   }
 };
 
@@ -258,7 +258,7 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
     r_eff = ra * rb / (ra + rb);
   }
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m_eff, dt);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m_eff, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
@@ -281,7 +281,7 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   k.sqrt_m_eff = vsqrt(m);
   const V r_eff = Model::needs_radius ? gather<P>(p.radius, ia) : P::broadcast(0.0);  // a wall: R_eff = r
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m, dt);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }

@@ -5,8 +5,8 @@
 //
 //   kn = 16/15 sqrt(R) Y (15 m v_c^2 / (16 sqrt(R) Y))^(1/5) = A (R^2 m)^(1/5),
 //        A = 16/15 Y^(4/5) (15 v_c^2 / 16)^(1/5) per law; the fifth root by Newton's iteration
-//        y <- (4 y + q / y^4) / 5 from the law's start (exact after a few steps for R^2 m
-//        within a factor 32 of the start's), R = R_eff, m = m_eff (a wall: R = r, m = m)
+//        y <- (4 y + q / y^4) / 5 from the law's start, as many steps as the world's size range
+//        needs (counted on the host), R = R_eff, m = m_eff (a wall: R = r, m = m)
 //   kt = kn, gamma_n = gamma_t = g sqrt(m kn), g = 2 / sqrt(1 + (pi / ln e)^2)
 //   F_n = kn delta + gamma_n v_n       v_n > 0 approaching; not clipped (pulls near the end)
 //   s += v_t dt, s -= (s . n) n       projected, not rotated back to full length
@@ -19,9 +19,9 @@ struct HookeLanes {
 };
 
 template <class V>
-inline V fifth_root(const V q, const V start) {
+inline V fifth_root(const V q, const V start, const int iterations) {
   V y = start;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < iterations; ++i) {
     const V y2 = y * y;
     y = (V(4.0) * y + q / (y2 * y2)) / V(5.0);
   }
@@ -30,12 +30,12 @@ inline V fifth_root(const V q, const V start) {
 
 template <class V>
 inline ContactForce<V> hooke_contact(const HookeLanes<V>& p, const ContactKinematics<V>& k, ContactHistory<V>& h,
-                                     const V r_eff, const V m_eff, const V dt) {
+                                     const V r_eff, const V m_eff, const V dt, const int iterations) {
   const V zero(0.0);
   ContactForce<V> out;
   const V vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
   out.approach_speed = vn;
-  const V kn = p.prefactor * fifth_root(r_eff * r_eff * m_eff, p.root_start);
+  const V kn = p.prefactor * fifth_root(r_eff * r_eff * m_eff, p.root_start, iterations);
   const V gamma = p.damping * vsqrt(m_eff * kn);
   const V fn = kn * k.overlap + gamma * vn;
   out.normal = fn;

@@ -82,6 +82,7 @@ struct LawArgs {
   double dt;
   std::size_t begin, end;
   std::uint32_t model = kModelWaltonBraun;  ///< one contact model per world
+  int hooke_iterations = 10;                ///< Newton steps of the hooke law's fifth root
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's

@@ -20,9 +20,19 @@ double hooke_kn(const ContactLaw& l, double r_eff, double m_eff) {
 Status World::Impl::rebuild_law_table() {
   const std::size_t n = materials.size();
   law_table.resize(n * n);
-  // hooke: the fifth root's start from the first particle (between its pair and wall values)
-  const double r0 = store.size() ? store.radius[0] : 1e-3, m0 = store.size() ? store.mass[0] : 1e-6;
-  const double q_start = std::sqrt((0.25 * r0 * r0 * 0.5 * m0) * (r0 * r0 * m0));
+  // hooke: kn = A (R_eff^2 m_eff)^(1/5), the fifth root by Newton from a per-law start: the
+  // geometric mean of the law's q = R_eff^2 m_eff range over the particles in the world (pairs:
+  // (r/2)^2 m/2 .. ; walls: r^2 m), and as many iterations as the widest range needs (counted on
+  // the host with the iteration's own map), so the root is exact to rounding for any spread.
+  std::vector<double> q_lo(n, INFINITY), q_hi(n, 0.0);  // per material: r^2 m of its particles
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    const double q = store.radius[i] * store.radius[i] * store.mass[i];
+    q_lo[store.material[i]] = std::min(q_lo[store.material[i]], q);
+    q_hi[store.material[i]] = std::max(q_hi[store.material[i]], q);
+  }
+  std::vector<char> wall_material(n, 0);
+  for (const auto& wall : walls) wall_material[wall.material.value] = 1;
+  hooke_iterations = 1;
   for (std::size_t i = 0; i < n * n; ++i)
     if (pair_laws[i].model != pair_laws[0].model)
       return Status::error(StatusCode::invalid_parameter,
@@ -47,7 +57,30 @@ Status World::Impl::rebuild_law_table() {
     if (l.model == ContactModel::hooke) {
       const double v = l.characteristic_velocity, y = l.young_modulus;
       r.hooke_prefactor = 16.0 / 15.0 * std::pow(y, 0.8) * std::pow(15.0 * v * v / 16.0, 0.2);
-      r.hooke_root_start = std::pow(q_start, 0.2);
+      const std::size_t a = i / n, b = i % n;
+      double lo = INFINITY, hi = 0.0;
+      if (q_hi[a] > 0 &&
+          q_hi[b] > 0) {  // pairs: (r_a r_b / (r_a + r_b))^2 m_a m_b / (m_a + m_b), within r^2 m / 8 of the two
+        lo = std::min(lo, 0.125 * std::min(q_lo[a], q_lo[b]) * 0.25);
+        hi = std::max(hi, 0.125 * std::max(q_hi[a], q_hi[b]) * 4.0);
+        if (q_lo[a] == q_hi[a] && q_lo[b] == q_hi[b] && q_lo[a] == q_lo[b]) lo = hi = 0.125 * q_lo[a];  // one size
+      }
+      if (wall_material[b] && q_hi[a] > 0) lo = std::min(lo, q_lo[a]), hi = std::max(hi, q_hi[a]);
+      if (wall_material[a] && q_hi[b] > 0) lo = std::min(lo, q_lo[b]), hi = std::max(hi, q_hi[b]);
+      if (!(hi > 0)) lo = hi = 1e-12;
+      const double start = std::pow(std::sqrt(lo * hi), 0.2);
+      r.hooke_root_start = start;
+      for (const double q : {lo, hi}) {  // iterations until the map settles at the extremes
+        const double root = std::pow(q, 0.2);
+        double y = start;
+        int k = 0;
+        while (std::abs(y / root - 1.0) > 1e-15 && k < 60) {
+          const double y2 = y * y;
+          y = (4.0 * y + q / (y2 * y2)) / 5.0;
+          ++k;
+        }
+        hooke_iterations = std::max(hooke_iterations, k + 1);
+      }
       const double ln_e = std::log(l.restitution);
       r.hooke_damping = l.restitution >= 1.0 ? 0.0 : 2.0 / std::sqrt(1.0 + (M_PI / ln_e) * (M_PI / ln_e));
     } else {

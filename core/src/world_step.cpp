@@ -196,7 +196,7 @@ void World::Impl::evaluate_forces() {
   auto law = [&](detail::LiveContacts& rows, auto pass) {
     const kernels::ContactColumns c = rows.columns();
     for_blocks(rows.size(), kRowBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
-      pass({columns, c, law_table.data(), walls_now.data(), dt, begin, end, contact_model});
+      pass({columns, c, law_table.data(), walls_now.data(), dt, begin, end, contact_model, hooke_iterations});
     });
   };
   law(pair_rows, kernels->pair_law);

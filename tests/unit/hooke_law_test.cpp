@@ -85,5 +85,32 @@ TEST(HookeLaw, StiffnessFormulaGivesThePeersK1) {
   }
 }
 
+// Unequal spheres (1 mm on 3 mm): kn per contact from R_eff and m_eff, the fifth root iterated
+// as far as the size range needs: the contact duration gives the formula's kn.
+TEST(HookeLaw, StiffnessFollowsREffAndMEffForUnequalSpheres) {
+  WorldConfig wc;
+  wc.gravity = {0, 0, 0};
+  wc.time_step = 1e-7;
+  World w = must(World::create(wc));
+  MaterialDef particle;
+  particle.contact = liggghts_hooke_law(kYParticle, kNu, kYParticle, kNu, 1.0, 0.0);
+  const MaterialId m = must(w.add_material(particle));
+  must(w.add_sphere({{0, 0, 0.0045}, 0.001, {0, 0, -1.0}, {}, m}));
+  must(w.add_sphere({{0, 0, 0}, 0.003, {}, {}, m}));
+  int contact_steps = 0;
+  for (int i = 0; i < 1000000 && (contact_steps == 0 || !w.contacts().empty()); ++i) {
+    ASSERT_TRUE(w.advance_steps(1).ok());
+    contact_steps += !w.contacts().empty();
+  }
+  const double ma = 1500 * 4.0 / 3.0 * M_PI * 1e-9, mb = 1500 * 4.0 / 3.0 * M_PI * 27e-9;
+  const double m_eff = ma * mb / (ma + mb), r_eff = 0.75e-3;
+  const double y_eff = 1.0 / (2 * (1 - kNu * kNu) / kYParticle);
+  const double kn_formula =
+      16.0 / 15.0 * std::sqrt(r_eff) * y_eff * std::pow(15.0 * m_eff / (16.0 * std::sqrt(r_eff) * y_eff), 0.2);
+  const double kn = m_eff * std::pow(M_PI / (contact_steps * wc.time_step), 2);
+  std::printf("[hooke] 1 mm on 3 mm: kn %.2f N/m from the duration, %.2f N/m by the formula\n", kn, kn_formula);
+  EXPECT_NEAR(kn / kn_formula, 1.0, 0.002);
+}
+
 }  // namespace
 }  // namespace dem::test
