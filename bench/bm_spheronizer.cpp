@@ -28,8 +28,7 @@ spheronizer::Config config_for(int load_g, const std::string& plate, int threads
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
   if (s.ok()) s = spheronizer::apply_set(c, "LOAD=" + std::to_string(load_g));
   if (s.ok()) s = spheronizer::apply_set(c, "threads=" + std::to_string(threads));
-  if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + plate);
-  if (s.ok() && plate == "stl") {
+  if (s.ok() && plate == "stl") {  // the file first: plate = "stl" needs it
     const std::string stl = std::string(DEM_BENCH_CACHE) + "/plate_hatched.stl";
     if (!std::filesystem::exists(stl)) {
       std::filesystem::create_directories(DEM_BENCH_CACHE);
@@ -39,6 +38,7 @@ spheronizer::Config config_for(int load_g, const std::string& plate, int threads
     }
     s = spheronizer::apply_set(c, "geometry.plate_stl=" + stl);
   }
+  if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + plate);
   if (!s.ok()) throw std::runtime_error(s.message);
   return c;
 }
