@@ -26,27 +26,13 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-if ! command -v liggghts > /dev/null || ! command -v mpirun > /dev/null; then
-  sudo=""; [ "$(id -u)" = 0 ] || sudo=sudo
-  $sudo apt-get update -qq && $sudo apt-get install -y -qq liggghts openmpi-bin
-fi
-[ -f "$deck_src/in.contact" ] || { echo "peer deck not found at $deck_src (set DEM_PEER_DECK)" >&2; exit 1; }
-mkdir -p "$cache/deck"
-cp -rn "$deck_src"/. "$cache/deck/"
-cp "$root"/bench/peer/in.* "$cache/deck/"
-chmod -R u+w "$cache/deck"
-cmake --build "$build" -j2 --target dem_peer_engine > /dev/null
-engine=$build/bench/dem_peer_engine
-cd "$cache/deck"
-mkdir -p restart logs meshes
-[ -f meshes/plate_hatched.stl ] || python3 tools/make_plate.py meshes > /dev/null
+source "$root/bench/peer_common.sh"
 mpi="mpirun --allow-run-as-root --oversubscribe"
 lig() {  # ranks, input, log, vars...
   local np=$1 input=$2 log=$3; shift 3
   if [ "$np" = 1 ]; then liggghts "$@" -in "$input" -log "$log" -echo none > "$log.screen" 2>&1
   else $mpi -np "$np" liggghts "$@" -in "$input" -log "$log" -echo none > "$log.screen" 2>&1; fi
 }
-law="-var cmodel hooke -var erest 0.25 -var skin 0.002"
 results=$cache/windows-$(date -u +%Y%m%dT%H%M%SZ).jsonl
 : > "$results"
 for load in "${loads[@]}"; do
