@@ -103,27 +103,19 @@ int main(int argc, char** argv) {
   }
   if (cmd == "flow") {
     if (dump.empty() || state.empty()) return fail("flow needs --dump and --out");
-    if (dem::Status l = spheronizer::load_initial_state(v, c); !l.ok()) return fail(l.message);
+    // a perturbed copy of the dump's last frame: every coordinate moved by U(-1e-9, 1e-9) m, in id order
+    auto settled = spheronizer::read_liggghts_dump(dump);
+    if (!settled) return fail(settled.status().message);
     std::mt19937_64 rng(jitter_seed);
     std::uniform_real_distribution<double> jitter(-1e-9, 1e-9);
-    // a perturbed copy: rebuild the world with the jittered positions
-    auto again = spheronizer::build_vessel(c);
-    if (!again) return fail(again.status().message);
-    const dem::ParticleView p = v.world.particles();
-    std::vector<std::size_t> order(p.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
-    for (std::size_t i : order) {
-      const dem::Vec3 x{p.pos_x[i] + jitter(rng), p.pos_y[i] + jitter(rng), p.pos_z[i] + jitter(rng)};
-      auto id = again->world.add_sphere({x,
-                                         p.radius[i],
-                                         {p.vel_x[i], p.vel_y[i], p.vel_z[i]},
-                                         {p.omega_x[i], p.omega_y[i], p.omega_z[i]},
-                                         dem::MaterialId{0}});
+    for (const spheronizer::DumpAtom& a : settled->back().atoms) {
+      const double x = a.position.x + jitter(rng), y = a.position.y + jitter(rng);
+      const double z = a.position.z + c.initial_state_dz + jitter(rng);
+      auto id = v.world.add_sphere({{x, y, z}, a.radius, a.velocity, a.angular_velocity, dem::MaterialId{0}});
       if (!id) return fail(id.status().message);
     }
-    dem::World& w = again->world;
-    if (dem::Status a = w.set_wall_angular_velocity(again->plate, c.plate_rpm * 2.0 * M_PI / 60.0); !a.ok())
+    dem::World& w = v.world;
+    if (dem::Status a = w.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0); !a.ok())
       return fail(a.message);
     const double dt = w.time_step();
     auto run_for = [&](double seconds) -> bool {
