@@ -11,6 +11,9 @@ target_link_libraries(dem_bench_step PRIVATE dem::dem benchmark::benchmark)
 add_executable(dem_bench_passes bm_passes.cpp)
 target_include_directories(dem_bench_passes PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
 target_link_libraries(dem_bench_passes PRIVATE dem::dem TBB::tbb benchmark::benchmark)
+# the machine's own 1 -> 2 thread ceiling for compute, bandwidth and latency-bound work
+add_executable(dem_bench_machine bm_machine.cpp)
+target_link_libraries(dem_bench_machine PRIVATE benchmark::benchmark)
 
 if(TARGET dem_spheronizer)
   # our side of the LIGGGHTS comparison (bench/peer_side_by_side.sh) and the end-to-end spheronizer benchmarks
@@ -26,5 +29,7 @@ if(DEM_BUILD_TESTS)
   # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted).
   add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/isa:0)
   add_test(NAME Bench.PassesRunOnce COMMAND dem_bench_passes --benchmark_min_time=0.01)
-  set_tests_properties(Bench.StepRunsOnce Bench.PassesRunOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
+  add_test(NAME Bench.MachineRunsOnce COMMAND dem_bench_machine --benchmark_min_time=0.01
+                                              --benchmark_filter=Compute|PointerChase/1/)
+  set_tests_properties(Bench.StepRunsOnce Bench.PassesRunOnce Bench.MachineRunsOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
 endif()

@@ -1,8 +1,11 @@
 // dem_peer_engine: our side of bench/peer_side_by_side.sh, on the peer deck's case and law.
-//   dem_peer_engine spin   --dump SETTLED --plate hatched|flat --threads T --spin-s S --out STATE
-//   dem_peer_engine window --state STATE  --plate hatched|flat --threads T --steps N [--path reference]
-//   dem_peer_engine flow   --dump SETTLED --plate hatched|flat --threads T --jitter-seed K --spin-s S
+//   dem_peer_engine spin   --dump SETTLED --plate hatched|stl|flat --threads T --spin-s S --out STATE
+//   dem_peer_engine window --state STATE  --plate hatched|stl|flat --threads T --steps N [--path reference]
+//   dem_peer_engine flow   --dump SETTLED --plate hatched|stl|flat --threads T --jitter-seed K --spin-s S
 //                          --average-s A --frame-s F --out FRAMES.dump
+// --plate stl: the cross-hatched plate as the deck's own triangles (--mesh, default meshes/plate_hatched.stl
+// of the deck: its groove floor at z = 0, moved down 1.5 mm so its stud tops are at our z = 0), the rest
+// as for the analytic plate.
 // `flow` (the same-flow comparison): the settled state with every coordinate moved by a uniform
 // +-1e-9 m (seed K), S s of spin-up, then A s written as dump frames every F s in the deck's frame.
 // The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
@@ -34,7 +37,7 @@ int fail(const std::string& m) {
 int main(int argc, char** argv) {
   if (argc < 2) return fail("usage: dem_peer_engine spin|window ...");
   const std::string cmd = argv[1];
-  std::string dump, state, plate = "hatched", path;
+  std::string dump, state, plate = "hatched", path, mesh = "meshes/plate_hatched.stl";
   int threads = 1;
   double spin_s = 0.5, average_s = 0.5, frame_s = 0.01;
   unsigned jitter_seed = 0;
@@ -55,6 +58,8 @@ int main(int argc, char** argv) {
       steps = std::atol(v.c_str());
     else if (k == "--path")
       path = v;
+    else if (k == "--mesh")
+      mesh = v;
     else if (k == "--average-s")
       average_s = std::atof(v.c_str());
     else if (k == "--frame-s")
@@ -64,20 +69,22 @@ int main(int argc, char** argv) {
     else
       return fail("unknown option " + k);
   }
-  if (plate != "hatched" && plate != "flat") return fail("--plate must be hatched or flat");
+  if (plate != "hatched" && plate != "stl" && plate != "flat") return fail("--plate must be hatched, stl or flat");
+  const bool hatched = plate != "flat";
   spheronizer::Config c;
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
+  if (s.ok() && plate == "stl") s = spheronizer::apply_set(c, "geometry.plate_stl=" + mesh);  // before plate = stl
   for (const std::string& kv : std::vector<std::string>{
            "material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5",
            std::string("time.skin=") + (std::getenv("DEM_PEER_SKIN_MM") ? std::getenv("DEM_PEER_SKIN_MM") : "3.0"),
            "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
     if (s.ok()) s = spheronizer::apply_set(c, kv);
   // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
-  if (s.ok() && plate == "hatched") s = spheronizer::apply_set(c, "geometry.lid_height=238.5");
+  if (s.ok() && hatched) s = spheronizer::apply_set(c, "geometry.lid_height=238.5");
   if (!s.ok()) return fail(s.message);
   if (!path.empty()) setenv("DEM_ISA", path.c_str(), 1);
   c.initial_state = dump;
-  c.initial_state_dz = plate == "hatched" ? -0.0015 : 0.0;
+  c.initial_state_dz = hatched ? -0.0015 : 0.0;
   auto built = spheronizer::build_vessel(c);
   if (!built) return fail(built.status().message);
   spheronizer::Vessel& v = *built;
@@ -152,9 +159,11 @@ int main(int argc, char** argv) {
   if (dem::Status r = v.world.read_state(in); !r.ok()) return fail(r.message);
   const dem::StepStatus warm = v.world.advance_steps(1);  // lists, arena
   if (!warm.ok()) return fail(warm.status.message);
+  const dem::PhaseTimes p0 = v.world.phase_times();
   const auto t0 = std::chrono::steady_clock::now();
   const dem::StepStatus st = v.world.advance_steps(static_cast<std::uint64_t>(steps));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const dem::PhaseTimes p1 = v.world.phase_times();
   if (!st.ok()) return fail(st.status.message);
   std::size_t pairs = 0;
   for (const dem::ContactView& k : v.world.contacts()) pairs += k.kind == dem::ContactKind::particle_particle;
@@ -162,8 +171,11 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"engine\": \"ours\", \"plate\": \"%s\", \"threads\": %d, \"path\": \"%s\", \"particles\": %.0f, "
       "\"steps\": %ld, \"wall_s\": %.6f, \"particle_steps_per_s\": %.6g, \"pair_contacts_per_particle\": %.4f, "
-      "\"sim_s_per_wall_s\": %.6g}\n",
+      "\"sim_s_per_wall_s\": %.6g, \"phase_s\": {\"neighbour_upkeep\": %.6g, \"pair_contacts\": %.6g, "
+      "\"wall_contacts\": %.6g, \"integration\": %.6g}, \"rebuilds\": %llu}\n",
       plate.c_str(), threads, v.world.kernel_path_name().c_str(), np, steps, wall, np * steps / wall, 2.0 * pairs / np,
-      steps * v.world.time_step() / wall);
+      steps * v.world.time_step() / wall, p1.neighbour_upkeep - p0.neighbour_upkeep,
+      p1.pair_contacts - p0.pair_contacts, p1.wall_contacts - p0.wall_contacts, p1.integration - p0.integration,
+      static_cast<unsigned long long>(p1.rebuilds - p0.rebuilds));
   return 0;
 }

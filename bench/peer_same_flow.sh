@@ -4,24 +4,37 @@
 # per coordinate, SPIN s of spin-up, then AVERAGE s of frames every 0.01 s reduced by the same code
 # (bench/peer_flow.py): mean toroidal and poloidal speed, mean height, height quantiles at the
 # wall, particles seen in a wall sector, occupancy of the poloidal cut (correlation of the maps).
-#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--copies 3] [--spin 0.8] [--average 0.5]
-# Writes bench/results/peer-flow-<plate>-<date>.json and prints the comparison.
+#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--ours-plate hatched|stl] [--copies 3] [--spin 0.8]
+#                                [--average 0.5]
+# --ours-plate stl: our side on the deck's own cross-hatched mesh (the triangles LIGGGHTS moves)
+# instead of the analytic plate, against the same LIGGGHTS copies: which of the differences the
+# plate's representation makes. Writes bench/results/peer-flow-<plate>[-ours-stl]-<date>.json and
+# prints the comparison.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 cache=$build/peer-cache
 deck_src=${DEM_PEER_DECK:-$root/../shared/peers/liggghts}
-plate=flat; copies=3; spin=0.8; average=0.5; load=600
+plate=flat; ours_plate=""; copies=3; spin=0.8; average=0.5; load=600
 while [ $# -gt 0 ]; do
   case "$1" in
     --plate) plate=$2; shift ;;
+    --ours-plate) ours_plate=$2; shift ;;
     --copies) copies=$2; shift ;;
     --spin) spin=$2; shift ;;
     --average) average=$2; shift ;;
-    *) echo "usage: $0 [--plate flat|hatched] [--copies N] [--spin S] [--average S]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--plate flat|hatched] [--ours-plate hatched|stl] [--copies N] [--spin S] [--average S]" >&2
+       exit 2 ;;
   esac
   shift
 done
+[ -n "$ours_plate" ] || ours_plate=$plate
+case "$plate/$ours_plate" in
+  flat/flat | hatched/hatched | hatched/stl) ;;
+  *) echo "--ours-plate $ours_plate does not go with --plate $plate (allowed: flat/flat, hatched/hatched, hatched/stl)" >&2
+     exit 2 ;;
+esac
+suffix=""; [ "$ours_plate" = "$plate" ] || suffix="-ours-$ours_plate"
 source "$root/bench/peer_common.sh"
 npart=$(python3 -c "print(round($load / 1000 / (1500 * 4 / 3 * 3.141592653589793 * 0.002**3)))")
 tag=${plate}${load}_hooke
@@ -34,7 +47,7 @@ extra=""; [ $plate = flat ] && extra="-var surfvel 1 -var rot 0"
 nframe=$(python3 -c "print(round(0.01 / 1.8561093e-5))")
 runs=()
 for k in $(seq 1 "$copies"); do
-  lj=flow/liggghts_${tag}_$k.json; oj=flow/ours_${tag}_$k.json
+  lj=flow/liggghts_${tag}_$k.json; oj=flow/ours${suffix#-ours}_${tag}_$k.json
   if [ ! -f "$lj" ]; then
     echo "LIGGGHTS copy $k: ${spin} s spin-up + ${average} s of frames (2 ranks)" >&2
     /usr/bin/python3 "$root/bench/peer_flow.py" make-data "restart/${tag}_settled.dump" $k flow/copy_$k.data
@@ -47,14 +60,14 @@ for k in $(seq 1 "$copies"); do
   fi
   if [ ! -f "$oj" ]; then
     echo "ours copy $k: ${spin} s spin-up + ${average} s of frames (2 threads)" >&2
-    "$engine" flow --dump "restart/${tag}_settled.dump" --plate $plate --threads 2 --jitter-seed $k --spin-s $spin \
-      --average-s $average --frame-s 0.01 --out flow/ours_$k.dump 2> logs/ours_flow_${tag}_$k.log
+    "$engine" flow --dump "restart/${tag}_settled.dump" --plate $ours_plate --threads 2 --jitter-seed $k --spin-s $spin \
+      --average-s $average --frame-s 0.01 --out flow/ours_$k.dump 2> logs/ours${suffix#-ours}_flow_${tag}_$k.log
     /usr/bin/python3 "$root/bench/peer_flow.py" reduce flow/ours_$k.dump $plate "$oj"
     rm -f flow/ours_$k.dump
   fi
   runs+=("$lj" "$oj")
 done
 mkdir -p "$root/bench/results"
-out=$root/bench/results/peer-flow-$plate-$(date -u +%Y%m%dT%H%M%SZ).json
+out=$root/bench/results/peer-flow-$plate$suffix-$(date -u +%Y%m%dT%H%M%SZ).json
 /usr/bin/python3 "$root/bench/peer_flow.py" compare "$out" "${runs[@]}"
 echo "written to $out"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Our engine and LIGGGHTS 3.8 side by side on the same machine, case, law, time step, lid and state:
-#   bash bench/peer_side_by_side.sh [--all] [--windows N] [--steps N]
+#   bash bench/peer_side_by_side.sh [--all] [--windows N] [--steps N] [--prepare-only]
 # Default 600 g, cross-hatched and flat plates; --all adds 300, 900 and 1200 g. Both engines use
 # LIGGGHTS' linear spring-dashpot (`model hooke tangential history`, e = 0.25, the peer deck's
 # Young's moduli: K1 = 800 N/m), dt = 1.8561093e-5 s, skin 2 mm, the deck's lid. LIGGGHTS fills and
@@ -10,19 +10,22 @@
 # (mpirun -np 2, 2 threads); medians reported. LIGGGHTS' plates are its best: the moving mesh for
 # the cross-hatched plate, the static mesh with a rotating surface velocity for the flat one; ours
 # the analytic cross-hatched plate and the flat disk. Settled and spun-up states are cached in
-# build/peer-cache/ (a rerun skips them). Writes bench/results/peer-<date>.json and prints a table.
+# build/peer-cache/ (a rerun skips them; --prepare-only makes them and stops, so the slow spin-ups can
+# run while the machine is busy and the timed windows later on a quiet one). Writes
+# bench/results/peer-<date>.json and prints a table.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 cache=$build/peer-cache
 deck_src=${DEM_PEER_DECK:-$root/../shared/peers/liggghts}
-loads=(600); windows=3; steps=3000
+loads=(600); windows=3; steps=3000; prepare_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --all) loads=(300 600 900 1200) ;;
     --windows) windows=$2; shift ;;
     --steps) steps=$2; shift ;;
-    *) echo "usage: $0 [--all] [--windows N] [--steps N]" >&2; exit 2 ;;
+    --prepare-only) prepare_only=1 ;;
+    *) echo "usage: $0 [--all] [--windows N] [--steps N] [--prepare-only]" >&2; exit 2 ;;
   esac
   shift
 done
@@ -52,6 +55,7 @@ for load in "${loads[@]}"; do
       "$engine" spin --dump "restart/${tag}_settled.dump" --plate $plate --threads 2 --spin-s 0.5 \
         --out "$cache/ours_$tag.state" 2> "logs/ours_spin_$tag.log"
     fi
+    [ $prepare_only = 1 ] && continue
     extra=""; [ $plate = flat ] && extra="-var surfvel 1 -var rot 0"
     for threads in 1 2; do
       for w in $(seq 1 "$windows"); do
@@ -81,4 +85,9 @@ for l in sys.stdin: r=json.loads(l); print('  %-8s %-7s %4d g %d core(s): %.3g p
     done
   done
 done
+if [ $prepare_only = 1 ]; then
+  rm -f "$results"
+  echo "prepared: settled and spun-up states of ${loads[*]} g in $cache" >&2
+  exit 0
+fi
 python3 "$root/bench/peer_report.py" "$results" "$root/bench/results"

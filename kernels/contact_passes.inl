@@ -427,8 +427,9 @@ bool kick(const KickArgs& k) {
   return bad;
 }
 
-/// x += dt v for one batch at i; returns |x - x_ref|^2, or +inf where a centre left the domain.
-template <class L>
+/// x += dt v for one batch at i; returns |x - x_ref|^2 (x_ref moved by the skin frame when Turn),
+/// or +inf where a centre left the domain.
+template <class L, bool Turn = false>
 inline typename L::V drift_lanes(const DriftArgs& d, std::size_t i) {
   using V = typename L::V;
   using M = typename L::M;
@@ -439,28 +440,46 @@ inline typename L::V drift_lanes(const DriftArgs& d, std::size_t i) {
   L::store(d.pos_x + i, x);
   L::store(d.pos_y + i, y);
   L::store(d.pos_z + i, z);
-  const V dx = x - L::load(d.ref_x + i), dy = y - L::load(d.ref_y + i), dz = z - L::load(d.ref_z + i);
+  V rx = L::load(d.ref_x + i), ry = L::load(d.ref_y + i), rz = L::load(d.ref_z + i);
+  if constexpr (Turn) {
+    const double* m = d.reference_turn;
+    const V tx = L::broadcast(d.reference_shift[0]) + L::broadcast(m[0]) * rx + L::broadcast(m[1]) * ry +
+                 L::broadcast(m[2]) * rz;
+    const V ty = L::broadcast(d.reference_shift[1]) + L::broadcast(m[3]) * rx + L::broadcast(m[4]) * ry +
+                 L::broadcast(m[5]) * rz;
+    const V tz = L::broadcast(d.reference_shift[2]) + L::broadcast(m[6]) * rx + L::broadcast(m[7]) * ry +
+                 L::broadcast(m[8]) * rz;
+    rx = tx;
+    ry = ty;
+    rz = tz;
+  }
+  const V dx = x - rx, dy = y - ry, dz = z - rz;
   const V d2 = dx * dx + dy * dy + dz * dz;
   const M inside = (x >= L::broadcast(d.lo[0])) & (x <= L::broadcast(d.hi[0])) & (y >= L::broadcast(d.lo[1])) &
                    (y <= L::broadcast(d.hi[1])) & (z >= L::broadcast(d.lo[2])) & (z <= L::broadcast(d.hi[2]));
   return vselect(inside, d2, L::broadcast(__builtin_inf()));
 }
 
-template <class P>
-double drift(const DriftArgs& d) {
+template <class P, bool Turn>
+double drift_range(const DriftArgs& d) {
   using V = typename P::V;
   std::size_t i = d.begin;
   V m = P::broadcast(0.0);
-  for (; i + P::width <= d.end; i += P::width) m = vmax(m, drift_lanes<P>(d, i));
+  for (; i + P::width <= d.end; i += P::width) m = vmax(m, drift_lanes<P, Turn>(d, i));
   alignas(64) double lanes[P::width];
   P::to_lanes(lanes, m);
   double out = 0.0;
   for (std::size_t l = 0; l < P::width; ++l) out = lanes[l] > out ? lanes[l] : out;  // max: order-free
   for (; i < d.end; ++i) {
-    const double v = drift_lanes<ScalarPolicy>(d, i);
+    const double v = drift_lanes<ScalarPolicy, Turn>(d, i);
     out = v > out ? v : out;
   }
   return out;
+}
+
+template <class P>
+double drift(const DriftArgs& d) {
+  return d.turn_reference ? drift_range<P, true>(d) : drift_range<P, false>(d);
 }
 
 template <class P>
@@ -486,8 +505,55 @@ std::size_t wall_candidates(const WallCandidateArgs& a) {
   return count;
 }
 
+/// The candidate test every path shares: |x_j - x_i|^2 < (r_i + extra + r_j)^2, per lane. On the
+/// wide paths a j range shorter than a batch, or its tail, is read as the batch that ends at j_end
+/// (lanes before j masked off), so no scalar remainder loop runs; ranges are a few cells long.
+template <class P>
+std::size_t pair_candidates(const PairCandidateArgs& a) {
+  using V = typename P::V;
+  constexpr std::size_t W = P::width;
+  const double* __restrict px = a.pos_x, * __restrict py = a.pos_y, * __restrict pz = a.pos_z, * __restrict rad = a.radius;
+  const std::uint32_t* __restrict id = a.id;
+  std::uint32_t* __restrict out_a = a.out_a, * __restrict out_b = a.out_b;
+  const double extra = a.extra;
+  const std::uint32_t i_begin = a.i_begin, i_end = a.i_end, row_begin = a.j_begin, row_end = a.j_end;
+  const bool same = a.same_range;
+  std::size_t count = a.count;
+  auto emit = [&](std::uint32_t i, std::uint32_t j) {
+    const bool i_first = id[i] < id[j];
+    out_a[count] = i_first ? i : j;
+    out_b[count] = i_first ? j : i;
+    ++count;
+  };
+  for (std::uint32_t i = i_begin; i < i_end; ++i) {
+    const double xi = px[i], yi = py[i], zi = pz[i], ri = rad[i] + extra;
+    const std::uint32_t j_end = same ? i_end : row_end;
+    std::uint32_t j = same ? i + 1 : row_begin;
+    if constexpr (W > 1) {
+      if (j_end >= W) {  // else too few particles in the world for one batch: the scalar loop below
+        const V x = P::broadcast(xi), y = P::broadcast(yi), z = P::broadcast(zi), r = P::broadcast(ri);
+        while (j < j_end) {
+          const std::uint32_t at = j + W <= j_end ? j : j_end - static_cast<std::uint32_t>(W);
+          const V dx = P::load(px + at) - x, dy = P::load(py + at) - y, dz = P::load(pz + at) - z;
+          const V reach = r + P::load(rad + at);
+          std::uint64_t bits = P::mask_bits(dx * dx + dy * dy + dz * dz < reach * reach);
+          bits &= ~((std::uint64_t{1} << (j - at)) - 1);  // lanes before j were done (or are not ours)
+          for (; bits != 0; bits &= bits - 1) emit(i, at + static_cast<std::uint32_t>(__builtin_ctzll(bits)));
+          j = at + static_cast<std::uint32_t>(W);
+        }
+      }
+    }
+    for (; j < j_end; ++j) {
+      const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
+      const double reach = ri + rad[j];
+      if (dx * dx + dy * dy + dz * dz < reach * reach) emit(i, j);
+    }
+  }
+  return count;
+}
+
 template <class P>
 constexpr KernelTable make_table(const char* name) {
   return {name,     &pair_filter<P>, &pair_law<P>,        &wall_filter<P>, &wall_law<P>,
-          &kick<P>, &drift<P>,       &wall_candidates<P>, &surface_law<P>};
+          &kick<P>, &drift<P>,       &wall_candidates<P>, &surface_law<P>, &pair_candidates<P>};
 }

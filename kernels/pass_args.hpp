@@ -104,6 +104,11 @@ struct DriftArgs {
   double dt;
   double lo[3], hi[3];  ///< domain box
   std::size_t begin, end;
+  /// when `turn_reference`, displacements are measured from the reference positions moved
+  /// rigidly, x_ref -> reference_shift + reference_turn x_ref (row-major 3x3): the skin frame
+  bool turn_reference = false;
+  double reference_turn[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  double reference_shift[3] = {0, 0, 0};
 };
 
 /// Candidate search of one wall over particles [begin, end): indices of those with
@@ -114,6 +119,21 @@ struct WallCandidateArgs {
   double margin;
   std::size_t begin, end;
   std::uint32_t* out;
+};
+
+/// Candidate pairs of the neighbour search between two ranges of particles that are contiguous in
+/// memory (a cell and a row of cells): i in [i_begin, i_end) against j in [j_begin, j_end), or
+/// against j in (i, i_end) when `same_range` (a cell with itself). A pair whose centres are closer
+/// than r_i + r_j + extra is appended at out_a/out_b[count ...], a being the one of lower stable id,
+/// in (i, j) ascending order; returns the new count. The caller leaves room for every pair.
+struct PairCandidateArgs {
+  const double *pos_x, *pos_y, *pos_z, *radius;
+  const std::uint32_t* id;  ///< stable ids
+  double extra;
+  std::uint32_t i_begin, i_end, j_begin, j_end;
+  bool same_range;
+  std::uint32_t *out_a, *out_b;
+  std::size_t count;
 };
 
 /// One implementation of every pass, for one instruction set.
@@ -129,6 +149,7 @@ struct KernelTable {
   std::size_t (*wall_candidates)(const WallCandidateArgs&);
   /// Contact law of surface rows whose geometry (overlap, normal, surface velocity) is given.
   void (*surface_law)(const LawArgs&);
+  std::size_t (*pair_candidates)(const PairCandidateArgs&);
 };
 
 /// Signed overlap of a sphere with a wall (> 0 touching) and the unit normal particle -> wall;

@@ -24,5 +24,6 @@ struct ScalarPolicy {
   static void to_lanes(double* lanes, V v) { lanes[0] = v; }
   static bool any(M m) { return m; }
   static void mask_lanes(M m, double* lanes) { lanes[0] = m ? 1.0 : 0.0; }
+  static std::uint64_t mask_bits(M m) { return m ? 1u : 0u; }
   static M is_nan(V v) { return !(v == v); }
 };

@@ -91,6 +91,15 @@ struct BatchPolicy {
   static void to_lanes(double* lanes, const V& v) { v.store_aligned(lanes); }
   static bool any(const M& m) { return xsimd::any(m); }
   static void mask_lanes(const M& m, double* lanes) { xsimd::select(m, V(1.0), V(0.0)).store_aligned(lanes); }
+  /// bit l set for each true lane l
+  static std::uint64_t mask_bits(const M& m) {
+    if constexpr (width == 8)
+      return static_cast<std::uint64_t>(static_cast<__mmask8>(m));
+    else if constexpr (width == 4)
+      return static_cast<std::uint64_t>(_mm256_movemask_pd(static_cast<__m256d>(m)));
+    else
+      return static_cast<std::uint64_t>(_mm_movemask_pd(static_cast<__m128d>(m)));
+  }
   // not v != v: AVX compares with _CMP_NEQ_OQ (false for NaN), SSE2 cmpneq is unordered (true)
   static M is_nan(const V& v) { return !(v == v); }
 };

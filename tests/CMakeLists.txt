@@ -12,6 +12,7 @@ add_executable(dem_tests
   unit/mesh_test.cpp
   unit/state_test.cpp
   unit/hooke_law_test.cpp
+  unit/skin_frame_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp)
 target_link_libraries(dem_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)

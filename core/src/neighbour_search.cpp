@@ -82,37 +82,37 @@ void index_cells(CellGrid& grid, const ParticleStore& s) {
   grid.cell_start.push_back(static_cast<std::uint32_t>(n));
 }
 
-namespace {
-/// Appends the pairs (i, j), j in [j_begin, j_end), closer than r_i + r_j + extra; a = lower id.
-inline std::size_t emit_pairs(const double* __restrict px, const double* __restrict py, const double* __restrict pz,
-                              const double* __restrict rad, const std::uint32_t* __restrict id, double extra,
-                              std::uint32_t i, std::uint32_t j_begin, std::uint32_t j_end,
-                              std::uint32_t* __restrict out_a, std::uint32_t* __restrict out_b, std::size_t count) {
-  const double xi = px[i], yi = py[i], zi = pz[i], ri = rad[i] + extra;
-  const std::uint32_t idi = id[i];
-  for (std::uint32_t j = j_begin; j < j_end; ++j) {
-    const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
-    const double reach = ri + rad[j];
-    const bool near = dx * dx + dy * dy + dz * dz < reach * reach;
-    const bool i_first = idi < id[j];
-    out_a[count] = i_first ? i : j;  // written always, kept only when near: no branch
-    out_b[count] = i_first ? j : i;
-    count += near ? 1 : 0;
-  }
-  return count;
-}
-}  // namespace
-
 void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, std::size_t cell_begin,
-                     std::size_t cell_end, std::vector<std::uint32_t>& out_a, std::vector<std::uint32_t>& out_b) {
+                     std::size_t cell_end, PairCandidateScan scan, std::vector<std::uint32_t>& out_a,
+                     std::vector<std::uint32_t>& out_b) {
   const std::int64_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
   const std::size_t ncell = g.cell_key.size();
-  const double* px = s.pos_x.data();
-  const double* py = s.pos_y.data();
-  const double* pz = s.pos_z.data();
-  const double* rad = s.radius.data();
-  const std::uint32_t* id = s.id.data();
+  kernels::PairCandidateArgs args{s.pos_x.data(),
+                                  s.pos_y.data(),
+                                  s.pos_z.data(),
+                                  s.radius.data(),
+                                  s.id.data(),
+                                  extra,
+                                  0,
+                                  0,
+                                  0,
+                                  0,
+                                  false,
+                                  nullptr,
+                                  nullptr,
+                                  0};
   std::size_t count = 0;
+  auto emit = [&](std::uint32_t i_begin, std::uint32_t i_end, std::uint32_t j_begin, std::uint32_t j_end, bool same) {
+    args.i_begin = i_begin;
+    args.i_end = i_end;
+    args.j_begin = j_begin;
+    args.j_end = j_end;
+    args.same_range = same;
+    args.out_a = out_a.data();
+    args.out_b = out_b.data();
+    args.count = count;
+    count = scan(args);
+  };
   const std::size_t guess = 8 * static_cast<std::size_t>(g.cell_start[cell_end] - g.cell_start[cell_begin]) + 64;
   if (out_a.size() < guess) {
     out_a.resize(guess);
@@ -136,8 +136,7 @@ void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, st
     const std::int64_t ix = g.cell_x[c], iy = g.cell_y[c], iz = g.cell_z[c];
     const std::uint32_t begin = g.cell_start[c], end = g.cell_start[c + 1];
     room(static_cast<std::size_t>(end - begin) * (end - begin));
-    for (std::uint32_t i = begin; i < end; ++i)  // same cell: j > i
-      count = emit_pairs(px, py, pz, rad, id, extra, i, i + 1, end, out_a.data(), out_b.data(), count);
+    emit(begin, end, begin, end, true);  // same cell: j > i
     for (int r = 0; r < 5; ++r) {
       const std::int64_t y = iy + kRows[r].dy, z = iz + kRows[r].dz;
       if (y < 0 || y >= ny || z >= nz) continue;
@@ -155,8 +154,7 @@ void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, st
       // the cells of a row are consecutive in memory: one range of particles
       const std::uint32_t j_begin = g.cell_start[k], j_end = g.cell_start[q_end];
       room(static_cast<std::size_t>(end - begin) * (j_end - j_begin));
-      for (std::uint32_t i = begin; i < end; ++i)
-        count = emit_pairs(px, py, pz, rad, id, extra, i, j_begin, j_end, out_a.data(), out_b.data(), count);
+      emit(begin, end, j_begin, j_end, false);
     }
   }
   out_a.resize(count);

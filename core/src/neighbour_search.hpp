@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "pass_args.hpp"
 #include "particle_store.hpp"
 
 namespace dem::detail {
@@ -33,8 +34,11 @@ void index_cells(CellGrid& grid, const ParticleStore& store);
 
 /// Candidate pairs with centre distance < r_a + r_b + extra whose first particle lies in the
 /// occupied cells [cell_begin, cell_end); a has the lower stable id. Blocks of cells are
-/// independent, so they may run in parallel and be concatenated in block order.
+/// independent, so they may run in parallel and be concatenated in block order. `scan` is the
+/// kernel path's pass over a cell against a row of cells (every path gives the same list).
+using PairCandidateScan = std::size_t (*)(const kernels::PairCandidateArgs&);
 void candidate_pairs(const CellGrid& grid, const ParticleStore& store, double extra, std::size_t cell_begin,
-                     std::size_t cell_end, std::vector<std::uint32_t>& a, std::vector<std::uint32_t>& b);
+                     std::size_t cell_end, PairCandidateScan scan, std::vector<std::uint32_t>& a,
+                     std::vector<std::uint32_t>& b);
 
 }  // namespace dem::detail

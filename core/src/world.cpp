@@ -49,8 +49,45 @@ Status check_wall_count(const World::Impl& w) {
   return Status::error(StatusCode::invalid_state, "at most 256 walls per world");
 }
 
+/// With a skin frame (WorldConfig::skin_frame_axis) every wall must look the same from the turning
+/// frame: planes and disks normal to the axis, disks, cylinders and turning plates centred on it,
+/// any translation along it. Else the skin criterion would miss contacts with it.
+struct WallNames {
+  const char *kind, *axis, *point;  ///< e.g. "disk", "normal", "center"
+};
+Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallNames& names) {
+  const Vec3 a = w.config.skin_frame_axis;
+  if (a.x == 0.0 && a.y == 0.0 && a.z == 0.0) return Status::success();
+  const Vec3 n = normalised(a), o = w.config.skin_frame_point;
+  const kernels::WallGeometry& g = r.at_rest;
+  const char* kind = names.kind;
+  auto parallel = [&](const double v[3], double length) {  // |v x n| small against |v|
+    const double cx = v[1] * n.z - v[2] * n.y, cy = v[2] * n.x - v[0] * n.z, cz = v[0] * n.y - v[1] * n.x;
+    return std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-9 * length;
+  };
+  auto fail = [&](const std::string& what) {
+    return Status::error(StatusCode::invalid_parameter,
+                         std::string("parameter '") + kind + "." + what +
+                             "' does not fit config.skin_frame_axis: with a skin frame every wall must be symmetric "
+                             "about the axis (planes and disks normal to it, disks, cylinders and plates centred on "
+                             "it, translations along it)");
+  };
+  const double* axis = g.axis;
+  if (!parallel(axis, std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]))) return fail(names.axis);
+  const double speed =
+      std::sqrt(g.velocity[0] * g.velocity[0] + g.velocity[1] * g.velocity[1] + g.velocity[2] * g.velocity[2]);
+  if (speed > 0.0 && !parallel(g.velocity, speed)) return fail("velocity");
+  if (g.kind != kernels::kWallPlane) {
+    const double d[3] = {g.point[0] - o.x, g.point[1] - o.y, g.point[2] - o.z};
+    if (!parallel(d, 1e3)) return fail(names.point);  // within 1 um of the axis
+  }
+  return Status::success();
+}
+
 /// Appends a validated wall; feature walls (plates, meshes) also hand over their geometry.
-WallId push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<detail::FeatureWall> features) {
+Result<WallId> push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<detail::FeatureWall> features,
+                         const WallNames& names) {
+  if (Status s = check_symmetric(w, r, names); !s.ok()) return s;
   w.walls.push_back(r);
   w.feature_wall_of.push_back(features ? static_cast<std::int32_t>(w.feature_walls.size()) : -1);
   if (features) w.feature_walls.push_back(std::move(features));
@@ -169,7 +206,7 @@ Result<WallId> World::add_plane_wall(const PlaneWallDef& d) noexcept {
                   0.0,
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
-    return push_wall(w, r, nullptr);
+    return push_wall(w, r, nullptr, {"plane", "normal", "point"});
   });
 }
 
@@ -194,7 +231,7 @@ Result<WallId> World::add_cylinder_wall(const CylinderWallDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    return push_wall(w, r, nullptr);
+    return push_wall(w, r, nullptr, {"cylinder", "axis", "base"});
   });
 }
 
@@ -218,7 +255,7 @@ Result<WallId> World::add_disk_wall(const DiskWallDef& d) noexcept {
                   d.angular_velocity,
                   {d.velocity.x, d.velocity.y, d.velocity.z}},
                  d.material};
-    return push_wall(w, r, nullptr);
+    return push_wall(w, r, nullptr, {"disk", "normal", "center"});
   });
 }
 
@@ -252,7 +289,7 @@ Result<WallId> World::add_hatched_plate(const HatchedPlateDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    return push_wall(w, r, std::make_unique<detail::HatchedPlate>(plate));
+    return push_wall(w, r, std::make_unique<detail::HatchedPlate>(plate), {"hatched_plate", "normal", "center"});
   });
 }
 
@@ -261,6 +298,7 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
     Impl& w = *impl_;
     Status s = check_wall_count(w);
     if (s.ok()) s = detail::check_finite_vec("mesh.origin", d.origin, 1e6);
+    if (s.ok()) s = detail::check_finite_vec("mesh.offset", d.offset, 1e6);
     if (s.ok()) s = detail::check_direction("mesh.axis", d.axis);
     if (s.ok()) s = check_range("mesh.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
     if (s.ok()) s = check_material(w, "mesh.material", d.material);
@@ -290,6 +328,11 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
         mesh.triangles.push_back(tri);
       }
     }
+    for (auto& p : mesh.vertices) {
+      p[0] += d.offset.x;
+      p[1] += d.offset.y;
+      p[2] += d.offset.z;
+    }
     const Vec3 n = normalised(d.axis);
     const double origin[3] = {d.origin.x, d.origin.y, d.origin.z}, axis[3] = {n.x, n.y, n.z};
     WallRecord r{{kernels::kWallFeatures,
@@ -300,7 +343,8 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    return push_wall(w, r, std::make_unique<detail::MeshBody>(std::move(mesh), origin, axis, d.angular_velocity));
+    return push_wall(w, r, std::make_unique<detail::MeshBody>(std::move(mesh), origin, axis, d.angular_velocity),
+                     {"mesh", "axis", "origin"});
   });
 }
 

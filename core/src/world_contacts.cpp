@@ -150,7 +150,8 @@ void World::Impl::rebuild() {
   const std::size_t ncell = grid.cell_key.size(), ncb = (ncell + kCellBlock - 1) / kCellBlock;
   if (cell_block_pairs.size() < ncb) cell_block_pairs.resize(ncb);
   for_blocks(ncell, kCellBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    detail::candidate_pairs(grid, p, extra, begin, end, cell_block_pairs[blk].first, cell_block_pairs[blk].second);
+    detail::candidate_pairs(grid, p, extra, begin, end, kernels->pair_candidates, cell_block_pairs[blk].first,
+                            cell_block_pairs[blk].second);
   });
   std::vector<std::uint32_t> ca, cb;
   for (std::size_t blk = 0; blk < ncb; ++blk) {
@@ -253,12 +254,70 @@ void World::Impl::rebuild() {
 
   rebuild_feature_candidates(extra);
 
+  choose_skin_frame_omega();
   p.ref_x = p.pos_x;
   p.ref_y = p.pos_y;
   p.ref_z = p.pos_z;
   rebuild_step = step;
   rebuild_needed = false;
   ++phase.rebuilds;
+}
+
+void World::Impl::choose_skin_frame_omega() {
+  skin_frame_omega = 0.0;
+  const Vec3 a = config.skin_frame_axis;
+  if (a.x == 0.0 && a.y == 0.0 && a.z == 0.0) return;
+  // The turn rate that minimises the largest speed seen from the turning frame, max_i |v_i - W n x
+  // (x_i - o)|, over every 8th particle in memory order (a data-fixed sample): each term is convex
+  // in W, so their max is, and a golden-section search within the sample's own rates finds it.
+  // Any rate is a valid frame (the criterion stays exact); a good one makes rebuilds rarer.
+  const detail::ParticleStore& p = store;
+  const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+  const double n[3] = {a.x / len, a.y / len, a.z / len};
+  const double o[3] = {config.skin_frame_point.x, config.skin_frame_point.y, config.skin_frame_point.z};
+  struct Sample {
+    double rho, v_turn, v_rest2;  // distance from the axis, speed round it, the rest of v squared
+  };
+  std::vector<Sample> sample;
+  double lo = INFINITY, hi = -INFINITY;
+  for (std::size_t i = 0; i < p.size(); i += 8) {
+    const double r[3] = {p.pos_x[i] - o[0], p.pos_y[i] - o[1], p.pos_z[i] - o[2]};
+    const double along = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+    const double q[3] = {r[0] - along * n[0], r[1] - along * n[1], r[2] - along * n[2]};  // radial
+    const double rho = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    const double v[3] = {p.vel_x[i], p.vel_y[i], p.vel_z[i]};
+    const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (!(rho > 1e-9) || !std::isfinite(v2)) continue;
+    // tangential direction t = n x q / rho
+    const double t[3] = {(n[1] * q[2] - n[2] * q[1]) / rho, (n[2] * q[0] - n[0] * q[2]) / rho,
+                         (n[0] * q[1] - n[1] * q[0]) / rho};
+    const double vt = v[0] * t[0] + v[1] * t[1] + v[2] * t[2];
+    sample.push_back({rho, vt, std::max(0.0, v2 - vt * vt)});
+    lo = std::min(lo, vt / rho);
+    hi = std::max(hi, vt / rho);
+  }
+  if (sample.empty() || !(hi >= lo)) return;
+  auto worst = [&](double w) {
+    double m = 0.0;
+    for (const Sample& s : sample) {
+      const double d = s.v_turn - w * s.rho;
+      m = std::max(m, s.v_rest2 + d * d);
+    }
+    return m;
+  };
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = worst(x1), f2 = worst(x2);
+  for (int k = 0; k < 40 && hi - lo > 1e-6 * (1.0 + std::abs(hi)); ++k) {
+    if (f1 <= f2) {
+      hi = x2, x2 = x1, f2 = f1;
+      x1 = hi - g * (hi - lo), f1 = worst(x1);
+    } else {
+      lo = x1, x1 = x2, f1 = f2;
+      x2 = lo + g * (hi - lo), f2 = worst(x2);
+    }
+  }
+  const double best = 0.5 * (lo + hi);
+  skin_frame_omega = worst(best) < worst(0.0) ? best : 0.0;  // never worse than not turning
 }
 
 void World::Impl::finish_events() {

@@ -30,6 +30,10 @@ struct World::Impl {
   WorldConfig config;
   double dt = 0.0;    ///< resolved time step [s], 0 until resolved
   double skin = 0.0;  ///< resolved skin [m]
+  /// turn rate of the skin frame since the last rebuild [rad/s] (WorldConfig::skin_frame_axis)
+  double skin_frame_omega = 0.0;
+  /// the rate that best fits the particles' motion round the skin frame's axis (at a rebuild)
+  void choose_skin_frame_omega();
   std::uint64_t step = 0;
 
   std::vector<MaterialDef> materials;

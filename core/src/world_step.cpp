@@ -132,21 +132,40 @@ double World::Impl::drift_and_max_displacement2() {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
   std::vector<double> block_max(nblocks, 0.0);
+  // the skin frame's turn since the rebuild (any turn is a valid frame; this one follows the flow)
+  kernels::DriftArgs frame{};
+  if (const Vec3 a = config.skin_frame_axis; a.x != 0.0 || a.y != 0.0 || a.z != 0.0) {
+    const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
+    const double n[3] = {a.x / len, a.y / len, a.z / len};
+    const double theta = skin_frame_omega * static_cast<double>(step + 1 - rebuild_step) * dt;
+    const double c = std::cos(theta), s = std::sin(theta), t = 1.0 - c;
+    double* m = frame.reference_turn;  // Rodrigues: R = c I + s [n]x + t n n^T
+    m[0] = c + t * n[0] * n[0], m[1] = t * n[0] * n[1] - s * n[2], m[2] = t * n[0] * n[2] + s * n[1];
+    m[3] = t * n[1] * n[0] + s * n[2], m[4] = c + t * n[1] * n[1], m[5] = t * n[1] * n[2] - s * n[0];
+    m[6] = t * n[2] * n[0] - s * n[1], m[7] = t * n[2] * n[1] + s * n[0], m[8] = c + t * n[2] * n[2];
+    const double o[3] = {config.skin_frame_point.x, config.skin_frame_point.y, config.skin_frame_point.z};
+    for (int r = 0; r < 3; ++r)
+      frame.reference_shift[r] = o[r] - (m[3 * r] * o[0] + m[3 * r + 1] * o[1] + m[3 * r + 2] * o[2]);
+    frame.turn_reference = true;
+  }
   for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    const kernels::DriftArgs d{p.pos_x.data(),
-                               p.pos_y.data(),
-                               p.pos_z.data(),
-                               p.vel_x.data(),
-                               p.vel_y.data(),
-                               p.vel_z.data(),
-                               p.ref_x.data(),
-                               p.ref_y.data(),
-                               p.ref_z.data(),
-                               dt,
-                               {config.domain_min.x, config.domain_min.y, config.domain_min.z},
-                               {config.domain_max.x, config.domain_max.y, config.domain_max.z},
-                               begin,
-                               end};
+    kernels::DriftArgs d{p.pos_x.data(),
+                         p.pos_y.data(),
+                         p.pos_z.data(),
+                         p.vel_x.data(),
+                         p.vel_y.data(),
+                         p.vel_z.data(),
+                         p.ref_x.data(),
+                         p.ref_y.data(),
+                         p.ref_z.data(),
+                         dt,
+                         {config.domain_min.x, config.domain_min.y, config.domain_min.z},
+                         {config.domain_max.x, config.domain_max.y, config.domain_max.z},
+                         begin,
+                         end};
+    d.turn_reference = frame.turn_reference;
+    for (int k = 0; k < 9; ++k) d.reference_turn[k] = frame.reference_turn[k];
+    for (int k = 0; k < 3; ++k) d.reference_shift[k] = frame.reference_shift[k];
     block_max[blk] = kernels->drift(d);
   });
   double m = 0.0;
@@ -380,7 +399,8 @@ Status World::Impl::step_once() {
     wall_speed = std::max(wall_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
   }
   const double wall_travel = wall_speed * static_cast<double>(step - rebuild_step) * dt;
-  const double half_skin = 0.5 * skin;
+  // with a skin frame, a hair below half the skin: its turn is exact to rounding, not bit-exact
+  const double half_skin = 0.5 * skin * (skin_frame_omega != 0.0 ? 1.0 - 1e-9 : 1.0);
   if (rebuild_needed || skin == 0.0 || max_d2 > half_skin * half_skin || wall_travel > half_skin) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 

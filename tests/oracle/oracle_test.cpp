@@ -2,6 +2,7 @@
 // steps of a dense random packing of 5,000 pellets with walls (a rotating plate, the cylinder,
 // a lid), and the same contacts.
 #include <cstdlib>
+#include <vector>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -86,6 +87,62 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithTheHookeLaw) {
   EXPECT_GT(ref.contacts, oracle_particles() / 40);
   EXPECT_EQ(wide.contacts, ref.contacts);
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference with the hooke law";
+}
+
+TEST_P(Oracle, PairCandidatesAreTheReferenceListAndTheBruteForceSet) {
+  // the neighbour search's pass: 600 spheres (r 1-3 mm) in a 30 mm box, every range shape the
+  // search uses (a range with itself, two ranges, ranges shorter than a batch), against the
+  // reference pass entry by entry and against an O(n^2) check of r_i + r_j + extra
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  const std::size_t n = 600;
+  std::vector<double> x(n), y(n), z(n), r(n);
+  std::vector<std::uint32_t> id(n);
+  std::uint64_t seed = 12345;
+  auto uniform = [&] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(seed >> 11) / 9007199254740992.0;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 0.03 * uniform(), y[i] = 0.03 * uniform(), z[i] = 0.03 * uniform(), r[i] = 0.001 + 0.002 * uniform();
+    id[i] = static_cast<std::uint32_t>((i * 7919) % n);  // ids not in memory order
+  }
+  const double extra = 0.003;
+  auto scan = [&](const kernels::KernelTable* t, std::uint32_t ib, std::uint32_t ie, std::uint32_t jb, std::uint32_t je,
+                  bool same) {
+    std::vector<std::uint32_t> a(n * n), b(n * n);
+    kernels::PairCandidateArgs args{x.data(), y.data(), z.data(), r.data(), id.data(), extra,    ib,
+                                    ie,       jb,       je,       same,     a.data(),  b.data(), 0};
+    const std::size_t count = t->pair_candidates(args);
+    a.resize(count);
+    b.resize(count);
+    return std::pair{a, b};
+  };
+  const kernels::KernelTable* ref = kernels::table_for(kernels::Isa::reference);
+  const kernels::KernelTable* wide = kernels::table_for(isa);
+  struct Shape {
+    std::uint32_t ib, ie, jb, je;
+    bool same;
+  };
+  const Shape shapes[] = {{0, 600, 0, 600, true},  {0, 300, 300, 600, false},  {5, 11, 40, 43, false},
+                          {597, 600, 0, 5, false}, {590, 600, 590, 600, true}, {0, 3, 0, 3, true}};
+  for (const Shape& sh : shapes) {
+    const auto got = scan(wide, sh.ib, sh.ie, sh.jb, sh.je, sh.same),
+               want = scan(ref, sh.ib, sh.ie, sh.jb, sh.je, sh.same);
+    EXPECT_EQ(got.first, want.first) << "range " << sh.ib << ".." << sh.ie;
+    EXPECT_EQ(got.second, want.second);
+    std::size_t brute = 0;
+    for (std::uint32_t i = sh.ib; i < sh.ie; ++i)
+      for (std::uint32_t j = sh.same ? i + 1 : sh.jb; j < (sh.same ? sh.ie : sh.je); ++j) {
+        const double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i], reach = r[i] + extra + r[j];
+        brute += dx * dx + dy * dy + dz * dz < reach * reach;
+      }
+    EXPECT_EQ(want.first.size(), brute);
+    for (std::size_t k = 0; k < got.first.size(); ++k) EXPECT_LT(id[got.first[k]], id[got.second[k]]);
+  }
+  const auto all = scan(ref, 0, 600, 0, 600, true);
+  EXPECT_GT(all.first.size(), 1000u);  // a dense set: the test sees real candidates
 }
 
 INSTANTIATE_TEST_SUITE_P(EveryIsa, Oracle,

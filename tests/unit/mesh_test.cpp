@@ -168,6 +168,42 @@ TEST(Mesh, SphereRollingAcrossSharedEdgesFollowsTheAnalyticPlane) {
   EXPECT_LT(worst, 1e-9);
 }
 
+TEST(Mesh, OffsetMovesTheMeshLikeAPlaneAtThatHeight) {
+  // a sphere dropped on the flat square moved down 10 mm bounces and comes to rest exactly as on a
+  // plane at z = -10 mm, and rests there (centre one radius above it, less the small gravity overlap)
+  auto drop = [](bool on_mesh) {
+    WorldConfig cfg;
+    cfg.domain_min = {-0.2, -0.2, -0.05};
+    cfg.domain_max = {0.2, 0.2, 0.1};
+    World w = must(World::create(cfg));
+    MaterialDef mat;
+    mat.contact.restitution = 0.5;
+    const MaterialId m = must(w.add_material(mat));
+    const bench::PlateMesh square = flat_square(0.1, 4);
+    if (on_mesh) {
+      MeshWallDef d = mesh_def(square, m);
+      d.offset = {0.0, 0.0, -0.01};
+      must(w.add_mesh_wall(d).status());
+    } else {
+      must(w.add_plane_wall({{0, 0, -0.01}, {0, 0, 1}, {}, m}).status());
+    }
+    must(w.add_sphere({{0.013, -0.021, 0.02}, kRadius, {}, {}, m}).status());
+    must(w.advance(0.5).status);
+    return w.particles().pos_z[0];
+  };
+  const double on_mesh = drop(true), on_plane = drop(false);
+  EXPECT_NEAR(on_mesh, on_plane, 1e-12);
+  EXPECT_NEAR(on_mesh, -0.01 + kRadius, 0.01 * kRadius);
+  World w = must(World::create({}));
+  const MaterialId m = must(w.add_material({}));
+  const bench::PlateMesh square = flat_square(0.1, 2);
+  MeshWallDef d = mesh_def(square, m);
+  d.offset = {0.0, std::nan(""), 0.0};
+  const Status s = w.add_mesh_wall(d).status();
+  EXPECT_EQ(s.code, StatusCode::invalid_parameter);
+  EXPECT_NE(s.message.find("mesh.offset"), std::string::npos);
+}
+
 TEST(Mesh, FlatTriangulatedSquareIsOnePatch) {
   const bench::PlateMesh square = flat_square(0.1, 20);
   detail::TriangleMesh m;

@@ -35,6 +35,7 @@ lid_height = 240.0       # above the stud tops [mm]
 plate = "hatched"        # hatched | flat | stl
 plate_stl = ""           # STL file for plate = "stl"
 plate_stl_scale = 1.0    # file units to metres
+plate_stl_dz = -1.5      # z shift of the file's plate [mm]; -1.5: a floor at z = 0 with 1.5 mm studs has its tops at 0
 stud = 3.0               # [mm]
 groove = 2.0             # [mm]
 groove_depth = 1.5       # [mm]
@@ -44,6 +45,7 @@ plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling thro
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
 dt = 0.0                         # time step [s] (0: automatic, from steps_per_quarter_period)
 skin = -1.0                      # neighbour-list skin [mm]; negative: 1.5 PS (fastest on the REF flow)
+skin_frame = 1                   # 1: skin criterion in a frame turning with the torus (fewer rebuilds, same bits); 0: off
 settle_s = 0.3
 ramp_s = 0.0        # plate speed ramp from rest [s] (0: full speed at once, as the seed implies)
 spinup_min_s = 0.8
@@ -125,12 +127,19 @@ const std::map<std::string, Key>& keys() {
                                      nullptr};
     num("geometry.lid_height", 1.0, 1e5, 1e-3, &Config::lid_height);
     num("geometry.plate_stl_scale", 1e-12, 1e12, 1.0, &Config::plate_stl_scale);
+    num("geometry.plate_stl_dz", -1e3, 1e3, 1e-3, &Config::plate_stl_dz);
     num("geometry.stud", 1e-3, 1e3, 1e-3, &Config::stud);
     num("geometry.groove", 1e-3, 1e3, 1e-3, &Config::groove);
     num("geometry.groove_depth", 1e-3, 1e3, 1e-3, &Config::groove_depth);
     num("geometry.plate_gap", 0.0, 1e3, 1e-3, &Config::plate_gap);
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
     num("time.dt", 0.0, 1.0, 1.0, &Config::time_step);
+    m["time.skin_frame"] = {0.0,
+                            1.0,
+                            [](Config& c, double v) { c.skin_frame = v >= 0.5; },
+                            [](const Config& c) { return c.skin_frame ? 1.0 : 0.0; },
+                            nullptr,
+                            nullptr};
     num("material.young_particle", 1.0, 1e12, 1.0, &Config::young_particle);
     num("material.young_wall", 1.0, 1e12, 1.0, &Config::young_wall);
     num("material.poisson", 0.0, 0.4999, 1.0, &Config::poisson);

@@ -35,12 +35,18 @@ struct Config {
   PlateKind plate = PlateKind::hatched;
   std::string plate_stl;  ///< for plate = "stl" (metres, or set plate_stl_scale)
   double plate_stl_scale = 1.0;
+  /// z shift of the file's plate [m]: the default puts the stud tops of a file with its groove floor
+  /// at z = 0 and 1.5 mm studs (tools/make_plate_stl.py, the peer deck) at z = 0, as the analytic plate's
+  double plate_stl_dz = -0.0015;
   double stud = 0.003, groove = 0.002, groove_depth = 0.0015;  ///< [m]
   double plate_gap = 0.0;  ///< between plate rim and wall [m]; pellets falling through are lost
   // time
   double steps_per_quarter_period = 10.0;
-  double time_step = 0.0;     ///< [s]; 0: automatic (steps_per_quarter_period)
-  double skin = -1.0;         ///< neighbour-list skin [m]; negative: 1.5 r_p (fastest on the REF flow)
+  double time_step = 0.0;  ///< [s]; 0: automatic (steps_per_quarter_period)
+  double skin = -1.0;      ///< neighbour-list skin [m]; negative: 1.5 r_p (fastest on the REF flow)
+  /// the skin criterion in a frame turning with the torus about the vessel axis (fewer rebuilds,
+  /// the same results to the bit; WorldConfig::skin_frame_axis); false: displacements as they are
+  bool skin_frame = true;
   double settle_s = 0.3;      ///< settling on the static plate [s]
   double ramp_s = 0.0;        ///< plate speed ramp from rest [s]; 0: full speed at once (the seed)
   double spinup_min_s = 0.8;  ///< the seed: steady after about 0.8 s

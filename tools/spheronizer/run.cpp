@@ -38,6 +38,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   // spun-up REF, 2 threads, ns per particle-step: skin 1 mm 88, 2 mm 80, 3 mm 77, 4 mm 83 (the
   // fast pellets near the plate use up a small skin in a few steps); the skin never changes a result
   wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
+  if (c.skin_frame) wc.skin_frame_axis = {0.0, 0.0, 1.0};  // the vessel's axis: every wall is symmetric about it
   auto w = dem::World::create(wc);
   if (!w) return w.status();
   Vessel v{std::move(w).value(), {}, {}, {}, 0, 0};
@@ -76,6 +77,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
     dem::MeshWallDef d;
     d.stl_path = c.plate_stl.c_str();
     d.stl_scale = c.plate_stl_scale;
+    d.offset = {0.0, 0.0, c.plate_stl_dz};
     d.material = *mw;
     plate = v.world.add_mesh_wall(d);
   }

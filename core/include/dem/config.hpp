@@ -32,6 +32,16 @@ struct WorldConfig {
   /// rebuilt when a particle has moved more than skin/2. 0 means rebuild every step (a per-step
   /// sorted-cell sweep). Negative = automatic (0.5 * smallest radius).
   double skin = -1.0;
+  /// Skin frame: the symmetry axis of the walls, if they have one (a spheronizer's vessel), as a
+  /// point [m] and a direction. A non-zero direction measures each particle's displacement for
+  /// the skin criterion in a frame turning about this axis at the rate that best fits the
+  /// particles' motion (chosen at every rebuild), so a flow round the axis (a torus) needs fewer
+  /// rebuilds. Results do not change by a bit (only when the lists are rebuilt). Every wall must
+  /// then be symmetric about the axis: planes and disks normal to it, disks, cylinders and plates
+  /// centred on it, translations along it (a wall that is not is refused, naming the parameter).
+  /// Zero (default): displacements as they are.
+  Vec3 skin_frame_point{0.0, 0.0, 0.0};
+  Vec3 skin_frame_axis{0.0, 0.0, 0.0};
   /// Extra search range beyond touching [m] for laws that act at a distance (liquid bridges).
   double interaction_range = 0.0;
   int thread_count = 1;  ///< worker threads; clamped to the machine's parallelism; >= 1

@@ -74,6 +74,7 @@ struct MeshWallDef {
   std::size_t vertex_count = 0;
   const std::uint32_t* triangles = nullptr;  ///< 3 vertex indices per triangle
   std::size_t triangle_count = 0;
+  Vec3 offset{0, 0, 0};         ///< added to every vertex (after stl_scale) [m]
   Vec3 origin{0, 0, 0};         ///< a point on the rotation axis [m]
   Vec3 axis{0, 0, 1};           ///< [-], non-zero
   double angular_velocity = 0;  ///< about `axis` [rad/s]
