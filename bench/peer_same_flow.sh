@@ -9,17 +9,20 @@
 # --ours-plate stl: our side on the deck's own cross-hatched mesh (the triangles LIGGGHTS moves)
 # instead of the analytic plate, against the same LIGGGHTS copies: which of the differences the
 # plate's representation makes. Writes bench/results/peer-flow-<plate>[-ours-stl]-<date>.json and
-# prints the comparison.
+# prints the comparison. --liggghts-flat moving: LIGGGHTS' flat plate as a turning mesh (fix
+# move/mesh, as its cross-hatched plate) instead of a static mesh with a surface velocity: which of
+# the differences LIGGGHTS' moving-mesh contacts make (result peer-flow-flat-liggghts-moving-<date>).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-$root/build}
 cache=$build/peer-cache
 deck_src=${DEM_PEER_DECK:-$root/../shared/peers/liggghts}
-plate=flat; ours_plate=""; copies=3; spin=0.8; average=0.5; load=600
+plate=flat; ours_plate=""; lig_flat=surface; copies=3; spin=0.8; average=0.5; load=600
 while [ $# -gt 0 ]; do
   case "$1" in
     --plate) plate=$2; shift ;;
     --ours-plate) ours_plate=$2; shift ;;
+    --liggghts-flat) lig_flat=$2; shift ;;
     --copies) copies=$2; shift ;;
     --spin) spin=$2; shift ;;
     --average) average=$2; shift ;;
@@ -35,6 +38,8 @@ case "$plate/$ours_plate" in
      exit 2 ;;
 esac
 suffix=""; [ "$ours_plate" = "$plate" ] || suffix="-ours-$ours_plate"
+case "$lig_flat" in surface | moving) ;; *) echo "--liggghts-flat must be surface or moving" >&2; exit 2 ;; esac
+lig_suffix=""; [ "$plate" = flat ] && [ "$lig_flat" = moving ] && lig_suffix="-moving"
 source "$root/bench/peer_common.sh"
 npart=$(python3 -c "print(round($load / 1000 / (1500 * 4 / 3 * 3.141592653589793 * 0.002**3)))")
 tag=${plate}${load}_hooke
@@ -43,18 +48,18 @@ if [ ! -f "restart/${tag}_settled.dump" ]; then
   liggghts -var plate $plate -var npart $npart -var tag $tag $law -in in.settle_dump -log logs/settle_$tag.log \
     -echo none > logs/settle_$tag.screen 2>&1
 fi
-extra=""; [ $plate = flat ] && extra="-var surfvel 1 -var rot 0"
+extra=""; [ $plate = flat ] && [ -z "$lig_suffix" ] && extra="-var surfvel 1 -var rot 0"
 nframe=$(python3 -c "print(round(0.01 / 1.8561093e-5))")
 runs=()
 for k in $(seq 1 "$copies"); do
-  lj=flow/liggghts_${tag}_$k.json; oj=flow/ours${suffix#-ours}_${tag}_$k.json
+  lj=flow/liggghts${lig_suffix}_${tag}_$k.json; oj=flow/ours${suffix#-ours}_${tag}_$k.json
   if [ ! -f "$lj" ]; then
     echo "LIGGGHTS copy $k: ${spin} s spin-up + ${average} s of frames (2 ranks)" >&2
     /usr/bin/python3 "$root/bench/peer_flow.py" make-data "restart/${tag}_settled.dump" $k flow/copy_$k.data
     rm -f flow/liggghts_$k.dump
     mpirun --allow-run-as-root --oversubscribe -np 2 liggghts -var plate $plate -var data flow/copy_$k.data \
       -var tspin $spin -var tavg $average -var nframe $nframe -var out flow/liggghts_$k.dump $law $extra \
-      -in in.flow -log logs/flow_${tag}_$k.log -echo none > logs/flow_${tag}_$k.screen 2>&1
+      -in in.flow -log logs/flow${lig_suffix}_${tag}_$k.log -echo none > logs/flow${lig_suffix}_${tag}_$k.screen 2>&1
     /usr/bin/python3 "$root/bench/peer_flow.py" reduce flow/liggghts_$k.dump $plate "$lj"
     rm -f flow/liggghts_$k.dump
   fi
@@ -68,6 +73,6 @@ for k in $(seq 1 "$copies"); do
   runs+=("$lj" "$oj")
 done
 mkdir -p "$root/bench/results"
-out=$root/bench/results/peer-flow-$plate$suffix-$(date -u +%Y%m%dT%H%M%SZ).json
+out=$root/bench/results/peer-flow-$plate$suffix${lig_suffix:+-liggghts$lig_suffix}-$(date -u +%Y%m%dT%H%M%SZ).json
 /usr/bin/python3 "$root/bench/peer_flow.py" compare "$out" "${runs[@]}"
 echo "written to $out"

@@ -153,28 +153,47 @@ void World::Impl::rebuild() {
     detail::candidate_pairs(grid, p, extra, begin, end, kernels->pair_candidates, cell_block_pairs[blk].first,
                             cell_block_pairs[blk].second);
   });
-  std::vector<std::uint32_t> ca, cb;
-  for (std::size_t blk = 0; blk < ncb; ++blk) {
-    ca.insert(ca.end(), cell_block_pairs[blk].first.begin(), cell_block_pairs[blk].first.end());
-    cb.insert(cb.end(), cell_block_pairs[blk].second.begin(), cell_block_pairs[blk].second.end());
-  }
+  // the blocks' pairs go to the slots at their block's offset, in parallel (the order is the blocks')
+  std::vector<std::size_t> block_at(ncb + 1, 0);
+  for (std::size_t blk = 0; blk < ncb; ++blk) block_at[blk + 1] = block_at[blk] + cell_block_pairs[blk].first.size();
   const auto nmat = static_cast<std::uint32_t>(materials.size());
-  pair_slots.resize(ca.size());
-  for (std::size_t s = 0; s < ca.size(); ++s) {
-    pair_slots.a[s] = ca[s];
-    pair_slots.b[s] = cb[s];
-    pair_slots.law[s] = p.material[ca[s]] * nmat + p.material[cb[s]];
-    pair_slots.key[s] = pair_key(p.id[ca[s]], p.id[cb[s]]);
-  }
+  pair_slots.resize(block_at[ncb]);
+  for_blocks(ncb, 1, [&](std::size_t blk, std::size_t, std::size_t) {
+    const std::vector<std::uint32_t>& ba = cell_block_pairs[blk].first;
+    const std::vector<std::uint32_t>& bb = cell_block_pairs[blk].second;
+    for (std::size_t k = 0, s = block_at[blk]; k < ba.size(); ++k, ++s) {
+      pair_slots.a[s] = ba[k];
+      pair_slots.b[s] = bb[k];
+      pair_slots.law[s] = p.material[ba[k]] * nmat + p.material[bb[k]];
+      pair_slots.key[s] = pair_key(p.id[ba[k]], p.id[bb[k]]);
+    }
+  });
+  const std::uint32_t* ca = pair_slots.a.data();
+  const std::uint32_t* cb = pair_slots.b.data();
+  const std::size_t n_pair_slots = pair_slots.size();
   const std::size_t n = p.size();
   // wall slots are wall-major, particles ascending within a wall
   const kernels::ParticleColumns columns = p.columns();
   std::vector<std::uint32_t> wa(n * walls_now.size()), wb;
   wall_slot_start.assign(walls_now.size() + 1, 0);
   std::size_t nws = 0;
+  constexpr std::size_t kWallBlock = 4096;
+  const std::size_t nwb = (n + kWallBlock - 1) / kWallBlock;
+  std::vector<std::size_t> found(nwb);
   for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
-    if (walls_now[wi].kind < kernels::kWallFeatures)  // plates have their own candidates
-      nws += kernels->wall_candidates({columns, &walls_now[wi], extra, 0, n, wa.data() + nws});
+    if (walls_now[wi].kind < kernels::kWallFeatures) {  // plates have their own candidates
+      // blocks of particles in parallel, each into its own stretch, then packed in block order
+      std::uint32_t* out = wa.data() + nws;
+      for_blocks(n, kWallBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+        found[blk] = kernels->wall_candidates({columns, &walls_now[wi], extra, first, last, out + first});
+      });
+      std::size_t at = 0;
+      for (std::size_t blk = 0; blk < nwb; ++blk) {
+        if (at != blk * kWallBlock) std::copy(out + blk * kWallBlock, out + blk * kWallBlock + found[blk], out + at);
+        at += found[blk];
+      }
+      nws += at;
+    }
     wall_slot_start[wi + 1] = static_cast<std::uint32_t>(nws);
   }
   wa.resize(nws);
@@ -190,7 +209,7 @@ void World::Impl::rebuild() {
   // 4. pair adjacency by partner id (to find a contact's new slot from its key)
   auto& pa = pair_adjacency;
   pa.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < ca.size(); ++s) {
+  for (std::size_t s = 0; s < n_pair_slots; ++s) {
     ++pa.start[ca[s] + 1];
     ++pa.start[cb[s] + 1];
   }
@@ -198,7 +217,7 @@ void World::Impl::rebuild() {
   pa.entry.assign(pa.start[n], 0);
   {
     std::vector<std::uint32_t> fill(pa.start.begin(), pa.start.end() - 1);
-    for (std::size_t s = 0; s < ca.size(); ++s) {
+    for (std::size_t s = 0; s < n_pair_slots; ++s) {
       pa.entry[fill[ca[s]]++] = static_cast<std::uint32_t>(s << 1);
       pa.entry[fill[cb[s]]++] = static_cast<std::uint32_t>((s << 1) | 1u);
     }
@@ -206,23 +225,25 @@ void World::Impl::rebuild() {
 
   // 5. re-link live contacts to their new slots by key; one without a slot has separated
   scratch_flags.assign(pair_rows.size(), 0);
-  for (std::size_t r = 0; r < pair_rows.size(); ++r) {
-    const std::uint64_t k = pair_rows.key[r];
-    const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
-    bool found = false;
-    if (ia >= 0 && ib >= 0)
-      for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1] && !found; ++e) {
-        const std::uint32_t s = pa.entry[e] >> 1;
-        if (!(pa.entry[e] & 1u) && pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
-          pair_rows.a[r] = static_cast<std::uint32_t>(ia);
-          pair_rows.b[r] = static_cast<std::uint32_t>(ib);
-          pair_rows.slot[r] = s;
-          found = true;
+  for_blocks(pair_rows.size(), 4096, [&](std::size_t, std::size_t first, std::size_t last) {  // rows apart
+    for (std::size_t r = first; r < last; ++r) {
+      const std::uint64_t k = pair_rows.key[r];
+      const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
+      bool found = false;
+      if (ia >= 0 && ib >= 0)
+        for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1] && !found; ++e) {
+          const std::uint32_t s = pa.entry[e] >> 1;
+          if (!(pa.entry[e] & 1u) && pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
+            pair_rows.a[r] = static_cast<std::uint32_t>(ia);
+            pair_rows.b[r] = static_cast<std::uint32_t>(ib);
+            pair_rows.slot[r] = s;
+            found = true;
+          }
         }
-      }
-    scratch_flags[r] = found ? 0 : 1;
-    if (!found) pair_rows.slot[r] = ~std::uint32_t{0};
-  }
+      scratch_flags[r] = found ? 0 : 1;
+      if (!found) pair_rows.slot[r] = ~std::uint32_t{0};
+    }
+  });
   end_rows(pair_rows, pair_slots, false);
   pair_rows.sort_by_particles();
   for (std::size_t r = 0; r < pair_rows.size(); ++r) pair_slots.row[pair_rows.slot[r]] = static_cast<std::int32_t>(r);
