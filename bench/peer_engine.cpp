@@ -5,7 +5,8 @@
 //                          --average-s A --frame-s F --out FRAMES.dump
 // --plate stl: the cross-hatched plate as the deck's own triangles (--mesh, default meshes/plate_hatched.stl
 // of the deck: its groove floor at z = 0, moved down 1.5 mm so its stud tops are at our z = 0), the rest
-// as for the analytic plate.
+// as for the analytic plate. --plate flat-stl: the flat plate as the deck's triangles (meshes/plate_flat.stl,
+// turning), so the flat case runs through the same feature-wall contact path as the cross-hatched one.
 // `flow` (the same-flow comparison): the settled state with every coordinate moved by a uniform
 // +-1e-9 m (seed K), S s of spin-up, then A s written as dump frames every F s in the deck's frame.
 // The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
@@ -69,15 +70,20 @@ int main(int argc, char** argv) {
     else
       return fail("unknown option " + k);
   }
-  if (plate != "hatched" && plate != "stl" && plate != "flat") return fail("--plate must be hatched, stl or flat");
-  const bool hatched = plate != "flat";
+  if (plate != "hatched" && plate != "stl" && plate != "flat" && plate != "flat-stl")
+    return fail("--plate must be hatched, stl, flat or flat-stl");
+  const bool hatched = plate == "hatched" || plate == "stl";
+  const bool mesh_plate = plate == "stl" || plate == "flat-stl";
+  if (plate == "flat-stl" && mesh == "meshes/plate_hatched.stl") mesh = "meshes/plate_flat.stl";
   spheronizer::Config c;
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
-  if (s.ok() && plate == "stl") s = spheronizer::apply_set(c, "geometry.plate_stl=" + mesh);  // before plate = stl
+  if (s.ok() && mesh_plate) s = spheronizer::apply_set(c, "geometry.plate_stl=" + mesh);  // before plate = stl
+  if (s.ok() && plate == "flat-stl") s = spheronizer::apply_set(c, "geometry.plate_stl_dz=0");
   for (const std::string& kv : std::vector<std::string>{
            "material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5",
            std::string("time.skin=") + (std::getenv("DEM_PEER_SKIN_MM") ? std::getenv("DEM_PEER_SKIN_MM") : "3.0"),
-           "geometry.plate=" + plate, std::string("threads=") + std::to_string(threads)})
+           "geometry.plate=" + std::string(mesh_plate ? "stl" : plate),
+           std::string("threads=") + std::to_string(threads)})
     if (s.ok()) s = spheronizer::apply_set(c, kv);
   // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
   if (s.ok() && hatched) s = spheronizer::apply_set(c, "geometry.lid_height=238.5");

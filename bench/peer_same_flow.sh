@@ -4,10 +4,11 @@
 # per coordinate, SPIN s of spin-up, then AVERAGE s of frames every 0.01 s reduced by the same code
 # (bench/peer_flow.py): mean toroidal and poloidal speed, mean height, height quantiles at the
 # wall, particles seen in a wall sector, occupancy of the poloidal cut (correlation of the maps).
-#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--ours-plate hatched|stl] [--copies 3] [--spin 0.8]
+#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--ours-plate hatched|stl|flat-stl] [--copies 3] [--spin 0.8]
 #                                [--average 0.5]
 # --ours-plate stl: our side on the deck's own cross-hatched mesh (the triangles LIGGGHTS moves)
-# instead of the analytic plate, against the same LIGGGHTS copies: which of the differences the
+# instead of the analytic plate (flat-stl: the flat plate's triangles, through the same feature-wall
+# path as the cross-hatched plate), against the same LIGGGHTS copies: which of the differences the
 # plate's representation makes. Writes bench/results/peer-flow-<plate>[-ours-stl]-<date>.json and
 # prints the comparison. --liggghts-flat moving: LIGGGHTS' flat plate as a turning mesh (fix
 # move/mesh, as its cross-hatched plate) instead of a static mesh with a surface velocity: which of
@@ -33,8 +34,8 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$ours_plate" ] || ours_plate=$plate
 case "$plate/$ours_plate" in
-  flat/flat | hatched/hatched | hatched/stl) ;;
-  *) echo "--ours-plate $ours_plate does not go with --plate $plate (allowed: flat/flat, hatched/hatched, hatched/stl)" >&2
+  flat/flat | flat/flat-stl | hatched/hatched | hatched/stl) ;;
+  *) echo "--ours-plate $ours_plate does not go with --plate $plate (allowed: flat/flat, flat/flat-stl, hatched/hatched, hatched/stl)" >&2
      exit 2 ;;
 esac
 suffix=""; [ "$ours_plate" = "$plate" ] || suffix="-ours-$ours_plate"
