@@ -31,11 +31,13 @@ def main(results, out_dir):
     table = []
     for plate, load, threads in keys:
         def pick(engine, field):
-            v = [r[field] for r in rows if (r["engine"], r["plate"], r["load_g"], r["threads"]) == (engine, plate, load, threads)]
+            # our rows on the plate's triangles (stl) stand against LIGGGHTS' cross-hatched windows
+            p = "hatched" if engine == "liggghts" and plate == "stl" else plate
+            v = [r[field] for r in rows if (r["engine"], r["plate"], r["load_g"], r["threads"]) == (engine, p, load, threads)]
             return statistics.median(v) if v else None, len(v)
         ours, n_ours = pick("ours", "particle_steps_per_s")
         lig, n_lig = pick("liggghts", "particle_steps_per_s")
-        name = {"hatched": "hatched-analytic", "flat": "flat"}[plate]
+        name = {"hatched": "hatched-analytic", "stl": "hatched-stl", "flat": "flat"}[plate]
         table.append({
             "plate": name, "load_g": load, "threads": threads,
             "ours_particle_steps_per_s": ours, "liggghts_particle_steps_per_s": lig,

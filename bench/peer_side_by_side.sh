@@ -9,7 +9,8 @@
 # engines interleaved, W of each (default 3), at 1 core (LIGGGHTS 1 rank, ours 1 thread) and at 2
 # (mpirun -np 2, 2 threads); medians reported. LIGGGHTS' plates are its best: the moving mesh for
 # the cross-hatched plate, the static mesh with a rotating surface velocity for the flat one; ours
-# the analytic cross-hatched plate and the flat disk. Settled and spun-up states are cached in
+# the analytic cross-hatched plate and the flat disk, and (rows hatched-stl) the cross-hatched plate
+# as LIGGGHTS' own triangles against the same LIGGGHTS windows. Settled and spun-up states are cached in
 # build/peer-cache/ (a rerun skips them; --prepare-only makes them and stops, so the slow spin-ups can
 # run while the machine is busy and the timed windows later on a quiet one). Writes
 # bench/results/peer-<date>.json and prints a table.
@@ -55,6 +56,12 @@ for load in "${loads[@]}"; do
       "$engine" spin --dump "restart/${tag}_settled.dump" --plate $plate --threads 2 --spin-s 0.5 \
         --out "$cache/ours_$tag.state" 2> "logs/ours_spin_$tag.log"
     fi
+    # the cross-hatched plate also as LIGGGHTS' own triangles on our side (rows hatched-stl)
+    if [ $plate = hatched ] && [ ! -f "$cache/ours_stl_$tag.state" ]; then
+      echo "ours: spinning up $tag on the plate's triangles (0.5 s, 2 threads)" >&2
+      "$engine" spin --dump "restart/${tag}_settled.dump" --plate stl --threads 2 --spin-s 0.5 \
+        --out "$cache/ours_stl_$tag.state" 2> "logs/ours_stl_spin_$tag.log"
+    fi
     [ $prepare_only = 1 ] && continue
     extra=""; [ $plate = flat ] && extra="-var surfvel 1 -var rot 0"
     for threads in 1 2; do
@@ -78,7 +85,13 @@ print(json.dumps({"engine": "liggghts", "plate": plate, "load_g": load, "threads
 PY
         "$engine" window --state "$cache/ours_$tag.state" --plate $plate --threads $threads --steps "$steps" \
           | python3 -c "import json,sys; r=json.loads(sys.stdin.read()); r['load_g']=$load; print(json.dumps(r))" >> "$results"
-        tail -2 "$results" | python3 -c "
+        shown=2
+        if [ $plate = hatched ]; then
+          "$engine" window --state "$cache/ours_stl_$tag.state" --plate stl --threads $threads --steps "$steps" \
+            | python3 -c "import json,sys; r=json.loads(sys.stdin.read()); r['load_g']=$load; print(json.dumps(r))" >> "$results"
+          shown=3
+        fi
+        tail -$shown "$results" | python3 -c "
 import json,sys
 for l in sys.stdin: r=json.loads(l); print('  %-8s %-7s %4d g %d core(s): %.3g particle-steps/s' % (r['engine'], r['plate'], r['load_g'], r['threads'], r['particle_steps_per_s']), file=sys.stderr)"
       done
