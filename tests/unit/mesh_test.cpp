@@ -133,11 +133,16 @@ struct Trajectory {
   std::vector<double> samples;
 };
 
-Trajectory roll(bool on_mesh) {
+/// A world over the squares below: |x|, |y| < 0.2 m, -0.05 < z < 0.1 m.
+World world_over_the_square() {
   WorldConfig cfg;
   cfg.domain_min = {-0.2, -0.2, -0.05};
   cfg.domain_max = {0.2, 0.2, 0.1};
-  World w = must(World::create(cfg));
+  return must(World::create(cfg));
+}
+
+Trajectory roll(bool on_mesh) {
+  World w = world_over_the_square();
   MaterialDef mat;
   mat.contact.restitution = 0.5;
   mat.contact.normal_damping_ratio = 0.3;
@@ -172,10 +177,7 @@ TEST(Mesh, OffsetMovesTheMeshLikeAPlaneAtThatHeight) {
   // a sphere dropped on the flat square moved down 10 mm bounces and comes to rest exactly as on a
   // plane at z = -10 mm, and rests there (centre one radius above it, less the small gravity overlap)
   auto drop = [](bool on_mesh) {
-    WorldConfig cfg;
-    cfg.domain_min = {-0.2, -0.2, -0.05};
-    cfg.domain_max = {0.2, 0.2, 0.1};
-    World w = must(World::create(cfg));
+    World w = world_over_the_square();
     MaterialDef mat;
     mat.contact.restitution = 0.5;
     const MaterialId m = must(w.add_material(mat));
