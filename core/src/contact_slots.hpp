@@ -94,8 +94,8 @@ struct LiveContacts {
   }
 };
 
-/// Per-particle adjacency (CSR) of pair slots, sorted by partner id; entries are slot << 1 | role
-/// (role 1 = the particle is `b`). Built at each rebuild; used to re-link rows by key.
+/// Per-particle CSR of the pair slots in which the particle is `a` (the lower stable id), in slot
+/// order. Built at each rebuild; used to re-link rows by key.
 struct Adjacency {
   std::vector<std::uint32_t> start;  ///< size n + 1
   std::vector<std::uint32_t> entry;

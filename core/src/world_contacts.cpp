@@ -206,21 +206,16 @@ void World::Impl::rebuild() {
       wall_slots.key[s] = wall_key(p.id[wa[s]], static_cast<std::uint32_t>(wi), 0);
     }
 
-  // 4. pair adjacency by partner id (to find a contact's new slot from its key)
+  // 4. each particle's pair slots in which it is `a` (the lower id: a contact key's first half),
+  //    to find a contact's new slot from its key
   auto& pa = pair_adjacency;
   pa.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < n_pair_slots; ++s) {
-    ++pa.start[ca[s] + 1];
-    ++pa.start[cb[s] + 1];
-  }
+  for (std::size_t s = 0; s < n_pair_slots; ++s) ++pa.start[ca[s] + 1];
   for (std::size_t i = 0; i < n; ++i) pa.start[i + 1] += pa.start[i];
   pa.entry.assign(pa.start[n], 0);
   {
     std::vector<std::uint32_t> fill(pa.start.begin(), pa.start.end() - 1);
-    for (std::size_t s = 0; s < n_pair_slots; ++s) {
-      pa.entry[fill[ca[s]]++] = static_cast<std::uint32_t>(s << 1);
-      pa.entry[fill[cb[s]]++] = static_cast<std::uint32_t>((s << 1) | 1u);
-    }
+    for (std::size_t s = 0; s < n_pair_slots; ++s) pa.entry[fill[ca[s]]++] = static_cast<std::uint32_t>(s);
   }
 
   // 5. re-link live contacts to their new slots by key; one without a slot has separated
@@ -232,8 +227,8 @@ void World::Impl::rebuild() {
       bool found = false;
       if (ia >= 0 && ib >= 0)
         for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1] && !found; ++e) {
-          const std::uint32_t s = pa.entry[e] >> 1;
-          if (!(pa.entry[e] & 1u) && pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
+          const std::uint32_t s = pa.entry[e];
+          if (pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
             pair_rows.a[r] = static_cast<std::uint32_t>(ia);
             pair_rows.b[r] = static_cast<std::uint32_t>(ib);
             pair_rows.slot[r] = s;
