@@ -132,8 +132,21 @@ double World::Impl::drift_and_max_displacement2() {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
   std::vector<double> block_max(nblocks, 0.0);
+  kernels::DriftArgs frame{p.pos_x.data(),
+                           p.pos_y.data(),
+                           p.pos_z.data(),
+                           p.vel_x.data(),
+                           p.vel_y.data(),
+                           p.vel_z.data(),
+                           p.ref_x.data(),
+                           p.ref_y.data(),
+                           p.ref_z.data(),
+                           dt,
+                           {config.domain_min.x, config.domain_min.y, config.domain_min.z},
+                           {config.domain_max.x, config.domain_max.y, config.domain_max.z},
+                           0,
+                           0};
   // the skin frame's turn since the rebuild (any turn is a valid frame; this one follows the flow)
-  kernels::DriftArgs frame{};
   if (const Vec3 a = config.skin_frame_axis; a.x != 0.0 || a.y != 0.0 || a.z != 0.0) {
     const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
     const double n[3] = {a.x / len, a.y / len, a.z / len};
@@ -149,23 +162,9 @@ double World::Impl::drift_and_max_displacement2() {
     frame.turn_reference = true;
   }
   for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    kernels::DriftArgs d{p.pos_x.data(),
-                         p.pos_y.data(),
-                         p.pos_z.data(),
-                         p.vel_x.data(),
-                         p.vel_y.data(),
-                         p.vel_z.data(),
-                         p.ref_x.data(),
-                         p.ref_y.data(),
-                         p.ref_z.data(),
-                         dt,
-                         {config.domain_min.x, config.domain_min.y, config.domain_min.z},
-                         {config.domain_max.x, config.domain_max.y, config.domain_max.z},
-                         begin,
-                         end};
-    d.turn_reference = frame.turn_reference;
-    for (int k = 0; k < 9; ++k) d.reference_turn[k] = frame.reference_turn[k];
-    for (int k = 0; k < 3; ++k) d.reference_shift[k] = frame.reference_shift[k];
+    kernels::DriftArgs d = frame;
+    d.begin = begin;
+    d.end = end;
     block_max[blk] = kernels->drift(d);
   });
   double m = 0.0;
