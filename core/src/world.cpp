@@ -56,9 +56,8 @@ struct WallNames {
   const char *kind, *axis, *point;  ///< e.g. "disk", "normal", "center"
 };
 Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallNames& names) {
-  const Vec3 a = w.config.skin_frame_axis;
-  if (a.x == 0.0 && a.y == 0.0 && a.z == 0.0) return Status::success();
-  const Vec3 n = normalised(a), o = w.config.skin_frame_point;
+  if (!w.skin_frame_on) return Status::success();
+  const Vec3 n{w.skin_frame_n[0], w.skin_frame_n[1], w.skin_frame_n[2]}, o = w.config.skin_frame_point;
   const kernels::WallGeometry& g = r.at_rest;
   const char* kind = names.kind;
   auto parallel = [&](const double v[3], double length) {  // |v x n| small against |v|
@@ -120,6 +119,11 @@ Result<World> World::create(const WorldConfig& config) noexcept {
     if (Status s = detail::validate(config); !s.ok()) return s;
     auto impl = std::make_unique<Impl>();
     impl->config = config;
+    if (const Vec3 a = config.skin_frame_axis; a.x != 0.0 || a.y != 0.0 || a.z != 0.0) {
+      const Vec3 n = normalised(a);
+      impl->skin_frame_on = true;
+      impl->skin_frame_n[0] = n.x, impl->skin_frame_n[1] = n.y, impl->skin_frame_n[2] = n.z;
+    }
     // kernel path: an explicit choice, else DEM_ISA, else the CPU's best; clamped to the CPU
     const kernels::Isa best = kernels::best_supported_isa();
     kernels::Isa want = best;

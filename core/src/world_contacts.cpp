@@ -281,15 +281,13 @@ void World::Impl::rebuild() {
 
 void World::Impl::choose_skin_frame_omega() {
   skin_frame_omega = 0.0;
-  const Vec3 a = config.skin_frame_axis;
-  if (a.x == 0.0 && a.y == 0.0 && a.z == 0.0) return;
+  if (!skin_frame_on) return;
   // The turn rate that minimises the largest speed seen from the turning frame, max_i |v_i - W n x
   // (x_i - o)|, over every 8th particle in memory order (a data-fixed sample): each term is convex
   // in W, so their max is, and a golden-section search within the sample's own rates finds it.
   // Any rate is a valid frame (the criterion stays exact); a good one makes rebuilds rarer.
   const detail::ParticleStore& p = store;
-  const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-  const double n[3] = {a.x / len, a.y / len, a.z / len};
+  const double* n = skin_frame_n;
   const double o[3] = {config.skin_frame_point.x, config.skin_frame_point.y, config.skin_frame_point.z};
   struct Sample {
     double rho, v_turn, v_rest2;  // distance from the axis, speed round it, the rest of v squared

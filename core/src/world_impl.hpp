@@ -30,7 +30,10 @@ struct World::Impl {
   WorldConfig config;
   double dt = 0.0;    ///< resolved time step [s], 0 until resolved
   double skin = 0.0;  ///< resolved skin [m]
-  /// turn rate of the skin frame since the last rebuild [rad/s] (WorldConfig::skin_frame_axis)
+  /// the skin frame (WorldConfig::skin_frame_axis): on when the axis is non-zero, its unit axis
+  bool skin_frame_on = false;
+  double skin_frame_n[3] = {0.0, 0.0, 0.0};
+  /// turn rate of the skin frame since the last rebuild [rad/s]
   double skin_frame_omega = 0.0;
   /// the rate that best fits the particles' motion round the skin frame's axis (at a rebuild)
   void choose_skin_frame_omega();

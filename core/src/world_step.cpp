@@ -147,9 +147,8 @@ double World::Impl::drift_and_max_displacement2() {
                            0,
                            0};
   // the skin frame's turn since the rebuild (any turn is a valid frame; this one follows the flow)
-  if (const Vec3 a = config.skin_frame_axis; a.x != 0.0 || a.y != 0.0 || a.z != 0.0) {
-    const double len = std::sqrt(a.x * a.x + a.y * a.y + a.z * a.z);
-    const double n[3] = {a.x / len, a.y / len, a.z / len};
+  if (skin_frame_on) {
+    const double* n = skin_frame_n;
     const double theta = skin_frame_omega * static_cast<double>(step + 1 - rebuild_step) * dt;
     const double c = std::cos(theta), s = std::sin(theta), t = 1.0 - c;
     double* m = frame.reference_turn;  // Rodrigues: R = c I + s [n]x + t n n^T
