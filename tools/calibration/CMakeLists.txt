@@ -2,7 +2,7 @@
 add_library(dem_calibration STATIC compression_curve.cpp compression_fit.cpp compression_sim.cpp synthetic_curve.cpp
                                    calibrate.cpp)
 target_include_directories(dem_calibration PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_calibration PUBLIC dem::dem)
+target_link_libraries(dem_calibration PUBLIC dem::dem dem_tool_io)
 target_compile_definitions(dem_calibration PRIVATE DEM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # the generator of the example's records
 add_executable(make_compression_curves make_compression_curves.cpp)
