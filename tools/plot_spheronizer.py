@@ -8,22 +8,43 @@ Writes into OUT_DIR:
   fig_residence.png  residence probability density in the poloidal cut (Fig 6)
   fig_particle_collisions.png  interparticle collision rate and mean force per cell (Figs 7, 9)
   fig_geometry_collisions.png  plate and wall collision rates and forces (Figs 8, 10)
-Axes in mm (r from the axis, z from the stud tops).
+  fig_collision_distributions.png  per class, the distribution of the collisions' maximum normal
+                     force (if OUT_DIR has collision_distributions.csv)
+Exit code 3 if matplotlib or numpy cannot be imported.
+Axes in mm (r from the axis, z from the stud tops). A class without collisions in the averaging
+window gets an empty panel saying so (and a line on stdout), not a traceback.
 """
 import csv
 import sys
 
-import matplotlib
+try:
+    import matplotlib
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+except ImportError as e:  # exit code 3: what `spheronizer run` reports as a missing package
+    print(f"plot_spheronizer: cannot import {e.name} ({e}); Debian: apt-get install python3-matplotlib python3-numpy",
+          file=sys.stderr)
+    sys.exit(3)
 
 
 def read(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+        reader = csv.DictReader(f)
+        rows = list(reader)
+    return {k: np.array([float(r[k]) for r in rows]) for k in reader.fieldnames or []}
+
+
+NOTED = set()
+
+
+def empty_panel(ax, note, figure):
+    """A panel for a class without collisions: its axes, a note instead of data (said once per figure)."""
+    ax.text(0.5, 0.5, note, transform=ax.transAxes, ha="center", va="center", color="0.4")
+    if (figure, note) not in NOTED:
+        NOTED.add((figure, note))
+        print(f"plot_spheronizer: {figure}: {note}")
 
 
 def grid(d, key):
@@ -49,20 +70,34 @@ def occupied_extent(d):
     return (max(quantile(d["r_mm"], 0.0025) - 5, 0), d["r_mm"].max() + 1, 0, quantile(d["z_mm"], 0.995) + 5)
 
 
-def cut_map(ax, d, key, label, mask, log=False):
+def cut_map(ax, d, key, label, mask, log=False, empty_note=None, figure=""):
     r, z, g = grid(d, key)
     _, _, m = grid(d, "samples")
     g = np.where(mask(m, g), g, np.nan)
     if log:
         g = np.where(g > 0, g, np.nan)
-        im = ax.pcolormesh(r, z, g, shading="nearest", norm=matplotlib.colors.LogNorm())
-    else:
-        im = ax.pcolormesh(r, z, g, shading="nearest")
     ax.set_xlabel("r / mm")
     ax.set_ylabel("z / mm")
     ax.set_aspect("equal", adjustable="box")
+    if not np.isfinite(g).any():  # nothing to colour (a log or linear scale of no value fails)
+        empty_panel(ax, empty_note or f"no data for {label}", figure)
+        return r, z
+    norm = matplotlib.colors.LogNorm() if log else None
+    im = ax.pcolormesh(r, z, g, shading="nearest", norm=norm)
     plt.colorbar(im, ax=ax, label=label)
     return r, z
+
+
+def profile(ax, x, y, counts, note, figure, vertical=False, **kw):
+    """A plate or wall profile; bins without collisions left out; an empty panel if there are none."""
+    if counts.sum() == 0:
+        empty_panel(ax, note, figure)
+        return
+    y = np.where(counts > 0, y, np.nan)
+    if vertical:
+        ax.plot(y, x, **kw)
+    else:
+        ax.plot(x, y, **kw)
 
 
 def main(out):
@@ -95,34 +130,79 @@ def main(out):
     fig.savefig(f"{out}/fig_residence.png", dpi=130)
 
     fig, axes = plt.subplots(2, 1, figsize=(9, 9))
+    name = "fig_particle_collisions.png"
+    none = "no interparticle collisions in the averaging window"
     cut_map(axes[0], d, "particle_collision_rate_1e-4_per_s_mm3", "interparticle collision rate / (1e-4 s^-1 mm^-3)",
-            occupied, log=True)
+            occupied, log=True, empty_note=none, figure=name)
     axes[0].set_title("interparticle collisions (eq. 5), binned where the force peaks")
     cut_map(axes[1], d, "particle_collision_force_N", "mean collision force / N",
-            lambda m, g: g > 0)
+            lambda m, g: g > 0, empty_note=none, figure=name)
     for a in axes:
         a.set_xlim(x0, x1)
         a.set_ylim(y0, y1)
     fig.tight_layout()
-    fig.savefig(f"{out}/fig_particle_collisions.png", dpi=130)
+    fig.savefig(f"{out}/{name}", dpi=130)
 
     p = read(f"{out}/plate_profile.csv")
     w = read(f"{out}/wall_profile.csv")
+    name = "fig_geometry_collisions.png"
     fig, axes = plt.subplots(2, 2, figsize=(11, 7))
-    axes[0, 0].plot(p["r_mm"], p["plate_collision_rate_1e-4_per_s_mm2"])
+    no_plate, no_wall = "no plate collisions in the averaging window", "no wall collisions in the averaging window"
+    pn, wn = p["plate_collisions"], w["wall_collisions"]
+    profile(axes[0, 0], p["r_mm"], p["plate_collision_rate_1e-4_per_s_mm2"], pn, no_plate, name)
     axes[0, 0].set(xlabel="r / mm", ylabel="rate / (1e-4 s^-1 mm^-2)", title="plate collisions (eq. 6)")
-    axes[1, 0].plot(p["r_mm"], p["plate_collision_force_N"])
+    profile(axes[1, 0], p["r_mm"], p["plate_collision_force_N"], pn, no_plate, name)
     axes[1, 0].set(xlabel="r / mm", ylabel="mean force / N")
-    axes[0, 1].plot(w["wall_collision_rate_eq7_as_printed_1e-4_per_s_mm2"], w["z_mm"], label="eq. 7 as printed")
-    axes[0, 1].plot(w["wall_collision_rate_per_area_1e-4_per_s_mm2"], w["z_mm"], label="per true area (/2 pi)")
+    profile(axes[0, 1], w["z_mm"], w["wall_collision_rate_eq7_as_printed_1e-4_per_s_mm2"], wn, no_wall, name,
+            vertical=True, label="eq. 7 as printed")
+    if wn.sum() > 0:
+        profile(axes[0, 1], w["z_mm"], w["wall_collision_rate_per_area_1e-4_per_s_mm2"], wn, no_wall, name,
+                vertical=True, label="per true area (/2 pi)")
+        axes[0, 1].legend()
     axes[0, 1].set(xlabel="rate / (1e-4 s^-1 mm^-2)", ylabel="z / mm", title="wall collisions")
-    axes[0, 1].legend()
-    axes[1, 1].plot(w["wall_collision_force_N"], w["z_mm"])
+    profile(axes[1, 1], w["z_mm"], w["wall_collision_force_N"], wn, no_wall, name, vertical=True)
     axes[1, 1].set(xlabel="mean force / N", ylabel="z / mm")
     for a in axes[:, 1]:
         a.set_ylim(0, y1)
     fig.tight_layout()
-    fig.savefig(f"{out}/fig_geometry_collisions.png", dpi=130)
+    fig.savefig(f"{out}/{name}", dpi=130)
+
+    distributions(out)
+
+
+def distributions(out):
+    """Per class, the collisions per bin of maximum normal force (log bins) and the share above the
+    largest edge / below the smallest, from collision_distributions.csv."""
+    try:
+        f = open(f"{out}/collision_distributions.csv")
+    except FileNotFoundError:
+        return
+    with f:
+        rows = [r for r in csv.DictReader(f) if r["quantity"] == "max_normal_force"]
+    name = "fig_collision_distributions.png"
+    classes = ["particle", "plate", "wall", "lid"]
+    fig, axes = plt.subplots(2, 2, figsize=(11, 7))
+    for ax, cls in zip(axes.flat, classes):
+        own = [r for r in rows if r["class"] == cls]
+        bins = [r for r in own if r["bin"] not in ("below", "above")]
+        total = sum(int(r["count"]) for r in own)
+        ax.set(xscale="log", xlabel="maximum normal force / N", ylabel="share of collisions per bin",
+               title=f"{cls} collisions ({total})")
+        if total == 0:
+            empty_panel(ax, f"no {cls} collisions in the averaging window", name)
+            continue
+        lo = np.array([float(r["bin_low"]) for r in bins])
+        hi = np.array([float(r["bin_high"]) for r in bins])
+        share = np.array([float(r["fraction"]) for r in bins])
+        used = np.nonzero(share)[0]
+        ax.stairs(share, np.append(lo, hi[-1]), fill=True, alpha=0.6)
+        if used.size:
+            ax.set_xlim(lo[used[0]], hi[used[-1]])
+        outside = {r["bin"]: float(r["fraction"]) for r in own if r["bin"] in ("below", "above")}
+        ax.text(0.02, 0.95, f"below {lo[0]:g} N: {outside['below']:.2%}\nat or above {hi[-1]:g} N: "
+                f"{outside['above']:.2%}", transform=ax.transAxes, va="top", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(f"{out}/{name}", dpi=130)
 
 
 if __name__ == "__main__":
