@@ -102,7 +102,7 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
   ASSERT_EQ(stats.count(CollisionClass::particle), 1u);
   // loading on K1: F_max = K1 delta_max = v sqrt(m_eff K1)
   const double m_eff = 0.5 * 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
-  EXPECT_NEAR(stats.forces(CollisionClass::particle)[0] / (v * std::sqrt(m_eff * 800.0)), 1.0, 2e-3);
+  EXPECT_NEAR(stats.force(CollisionClass::particle).mean / (v * std::sqrt(m_eff * 800.0)), 1.0, 2e-3);
   // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step; impulse = m_eff (1 + e) v
   const double k2 = 800.0 / (0.25 * 0.25);
   const double duration = 0.5 * M_PI * (std::sqrt(m_eff / 800.0) + std::sqrt(m_eff / k2));
@@ -173,6 +173,251 @@ TEST(SpheronizerTables, TableMeansFollowTheSummaryConventions) {
   const int cell = grid.index(0.0505, 0.0105);
   EXPECT_NEAR(m.at("Ncp"), c.particle_rate(cell, 2.0, 10) * 1e-9 / 1e-4, 1e-12);
   EXPECT_NEAR(m.at("Ncf"), c.plate_rate(40, 2.0, 10) * 1e-6 / 1e-4, 1e-12);
+}
+
+}  // namespace
+}  // namespace spheronizer
+
+// Streaming collision statistics: moments and histograms instead of every collision's values, a
+// restart size set by the grid alone.
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace spheronizer {
+namespace {
+
+// long-double two-pass reference, independent of both implementations under comparison
+MeanStd reference(const std::vector<double>& v) {
+  long double s = 0;
+  for (double x : v) s += x;
+  const long double m = s / v.size();
+  long double q = 0;
+  for (double x : v) q += (x - m) * (x - m);
+  return {static_cast<double>(m), static_cast<double>(std::sqrt(q / (v.size() - 1))), v.size()};
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::abs(b); }
+
+TEST(SpheronizerMoments, OneToNGivesTheClosedForm) {
+  RunningMoments m;
+  const std::uint64_t n = 100001;
+  for (std::uint64_t k = 1; k <= n; ++k) m.add(static_cast<double>(k));
+  const MeanStd r = m.result();
+  EXPECT_EQ(r.n, n);
+  EXPECT_EQ(r.mean, 0.5 * (n + 1));  // the compensated sum of integers below 2^53 is exact
+  // sample variance of 1..n: n (n + 1) / 12
+  EXPECT_NEAR(r.std / std::sqrt(n * (n + 1.0) / 12.0), 1.0, 1e-14);
+  EXPECT_EQ(m.min(), 1.0);
+  EXPECT_EQ(m.max(), static_cast<double>(n));
+  EXPECT_EQ(RunningMoments().result().n, 0u);
+  RunningMoments one;
+  one.add(0.3);
+  EXPECT_EQ(one.result().mean, 0.3);
+  EXPECT_EQ(one.result().std, 0.0);
+}
+
+// The bound of "the same to rounding of the summation order": old (every value in a vector, two
+// passes, mean_std) and new (streaming) on a million constructed collisions.
+TEST(SpheronizerMoments, StreamingAgreesWithTheStoredTwoPassTo1e12) {
+  std::mt19937_64 rng(11);
+  // forces like Table 3's F_c,p = 0.052 +- 0.082 N: log-normal, heavy tail
+  std::lognormal_distribution<double> force(std::log(0.03), 1.1);
+  // durations near 2.5e-4 s with a spread of 1e-3 relative: an ill-conditioned variance (cv 1e-3)
+  std::normal_distribution<double> duration(2.5e-4, 2.5e-7);
+  std::uniform_real_distribution<double> speed(0.0, 3.0);
+  const PoloidalGrid grid(0.001, 0.15, 0.24);
+  CollisionStatistics stats(grid, 0.15, 0.28);
+  std::vector<double> f, d, s;
+  const int n = 1000000;
+  for (int k = 0; k < n; ++k) {
+    f.push_back(force(rng));
+    d.push_back(duration(rng));
+    s.push_back(speed(rng));
+    stats.add(CollisionClass::particle, 0.1, 0.01, f.back(), d.back(), s.back(), 0.0, f.back());
+  }
+  double worst_mean = 0, worst_std = 0;
+  const std::pair<MeanStd, const std::vector<double>*> cases[] = {{stats.force(CollisionClass::particle), &f},
+                                                                  {stats.duration(CollisionClass::particle), &d},
+                                                                  {stats.impact_speed(CollisionClass::particle), &s},
+                                                                  {stats.mean_force(CollisionClass::particle), &f}};
+  for (const auto& [streamed, values] : cases) {
+    const MeanStd old = mean_std(*values), exact = reference(*values);
+    ASSERT_EQ(streamed.n, static_cast<std::uint64_t>(n));
+    worst_mean = std::max(worst_mean, rel(streamed.mean, old.mean));
+    worst_std = std::max(worst_std, rel(streamed.std, old.std));
+    // both within the bound of the long-double reference
+    EXPECT_LT(rel(streamed.mean, exact.mean), 1e-12);
+    EXPECT_LT(rel(old.mean, exact.mean), 1e-12);
+    EXPECT_LT(rel(streamed.std, exact.std), 1e-12);
+    EXPECT_LT(rel(old.std, exact.std), 1e-12);
+  }
+  std::printf("streaming vs stored two-pass over 1e6 collisions: mean %.2e, std %.2e relative\n", worst_mean,
+              worst_std);
+  EXPECT_LT(worst_mean, 1e-12);
+  EXPECT_LT(worst_std, 1e-12);
+  // Table 3-4 F_c: table_means reads the streamed mean
+  EXPECT_EQ(table_means(PoloidalFields(grid), stats, 1.0, 1).at("Fcp"), stats.force(CollisionClass::particle).mean);
+}
+
+TEST(SpheronizerCollisions, CollisionsAboveTheBreakageForceAreCountedAsTheyCome) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  CollisionStatistics c(grid, 0.1, 0.28);
+  for (double f : {0.1, 0.28, 0.29, 0.5, 0.27}) c.add(CollisionClass::wall, 0.1, 0.01, f, 0, 0, 0, 0);
+  c.add(CollisionClass::plate, 0.05, 0.0, 1.0, 0, 0, 0, 0);
+  EXPECT_EQ(c.above_breakage(CollisionClass::wall), 2u);  // 0.29 and 0.5: strictly above
+  EXPECT_DOUBLE_EQ(c.fraction_above_breakage(CollisionClass::wall), 0.4);
+  EXPECT_DOUBLE_EQ(c.fraction_above_breakage(CollisionClass::plate), 1.0);
+  EXPECT_EQ(c.fraction_above_breakage(CollisionClass::lid), 0.0);  // no collision: 0, not NaN
+  EXPECT_EQ(c.wall_count(10), 5u);
+}
+
+TEST(SpheronizerHistogram, LogBinsHoldHandPlacedValues) {
+  LogHistogram h(1e-3, 3, 10);  // 1e-3 .. 1, 30 bins
+  ASSERT_EQ(h.bins(), 30);
+  for (int k = 0; k <= 30; ++k) EXPECT_NEAR(h.edge(k) / (1e-3 * std::pow(10.0, k / 10.0)), 1.0, 1e-15);
+  // bin of x: floor(10 log10(x / 1e-3)); 2e-3 -> 3.01 -> 3, 0.05 -> 16.99 -> 16, 0.3 -> 24.77 -> 24
+  for (double x : {2e-3, 0.05, 0.05, 0.3, 0.0, -1.0, 5.0, std::nan("")}) h.add(x);
+  EXPECT_EQ(h.count(3), 1u);
+  EXPECT_EQ(h.count(16), 2u);
+  EXPECT_EQ(h.count(24), 1u);
+  EXPECT_EQ(h.below(), 2u);  // 0 and -1
+  EXPECT_EQ(h.above(), 2u);  // 5 and NaN
+  std::uint64_t total = h.below() + h.above();
+  for (int k = 0; k < h.bins(); ++k) total += h.count(k);
+  EXPECT_EQ(total, 8u);
+  // on an edge: the bin above it
+  LogHistogram e(1e-3, 3, 10);
+  e.add(e.edge(7));
+  EXPECT_EQ(e.count(7), 1u);
+}
+
+void add_events(CollisionStatistics& c, std::mt19937_64& rng, int n) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < n; ++k)
+    c.add(static_cast<CollisionClass>(k % 4), 0.1 * u(rng), 0.05 * u(rng), 0.5 * u(rng), 1e-3 * u(rng), u(rng),
+          1e-6 * u(rng), 0.2 * u(rng));
+}
+
+std::string bytes(const CollisionStatistics& c) {
+  std::ostringstream o;
+  c.write(o);
+  return o.str();
+}
+
+TEST(SpheronizerCollisions, WrittenSizeDoesNotGrowWithTheCollisions) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  std::mt19937_64 rng(5);
+  CollisionStatistics none(grid, 0.1, 0.28), few(grid, 0.1, 0.28), many(grid, 0.1, 0.28);
+  add_events(few, rng, 10);
+  add_events(many, rng, 200000);
+  EXPECT_EQ(bytes(few).size(), bytes(none).size());
+  EXPECT_EQ(bytes(many).size(), bytes(none).size());
+  // set by the grid: 100 x 50 cells, 100 annuli, 50 bands (count + force sum each) plus a fixed part
+  const std::size_t grid_part = (100 * 50 + 100 + 50) * 16;
+  EXPECT_GT(bytes(none).size(), grid_part);
+  EXPECT_LT(bytes(none).size(), grid_part + 32 * 1024);
+}
+
+TEST(SpheronizerCollisions, ReadContinuesWithTheSameBits) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  std::mt19937_64 r1(9), r2(9);
+  CollisionStatistics whole(grid, 0.1, 0.28), first(grid, 0.1, 0.28), second(grid, 0.1, 0.28);
+  add_events(whole, r1, 3000);
+  add_events(whole, r1, 5000);
+  add_events(first, r2, 3000);
+  std::istringstream in(bytes(first));
+  ASSERT_TRUE(second.read(in));
+  add_events(second, r2, 5000);
+  EXPECT_EQ(bytes(second), bytes(whole));
+  const double a = second.force(CollisionClass::plate).std, b = whole.force(CollisionClass::plate).std;
+  EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0);
+  EXPECT_EQ(second.count(CollisionClass::lid), 2000u);
+}
+
+TEST(SpheronizerCollisions, ReadRejectsAnotherGridSetupFormatOrATruncatedStream) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  std::mt19937_64 rng(2);
+  CollisionStatistics c(grid, 0.1, 0.28);
+  add_events(c, rng, 100);
+  const std::string good = bytes(c);
+  auto rejects = [&](CollisionStatistics target, const std::string& stream) {
+    const std::string before = bytes(target);
+    std::istringstream in(stream);
+    const bool ok = target.read(in);
+    EXPECT_EQ(bytes(target), before) << "a failed read changed the statistics";
+    return !ok;
+  };
+  EXPECT_TRUE(rejects(CollisionStatistics(PoloidalGrid(0.002, 0.1, 0.05), 0.1, 0.28), good));  // cell
+  EXPECT_TRUE(rejects(CollisionStatistics(PoloidalGrid(0.001, 0.1, 0.06), 0.1, 0.28), good));  // height
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.11, 0.28), good));                           // wall radius
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.3), good));                             // breakage force
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.28), good.substr(0, good.size() / 2)));
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.28), good.substr(0, good.size() - 1)));
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.28), ""));
+  // the previous format: the four class counts first, then the per-bin vectors
+  std::string old(4 * 8, '\0');
+  old[0] = 7;
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.28), old + good));
+  std::ostringstream fields;
+  PoloidalFields(grid).write(fields);
+  EXPECT_TRUE(rejects(CollisionStatistics(grid, 0.1, 0.28), fields.str()));
+  CollisionStatistics same(grid, 0.1, 0.28);
+  std::istringstream in(good);
+  EXPECT_TRUE(same.read(in));
+  EXPECT_EQ(bytes(same), good);
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream l(line);
+    for (std::string cell; std::getline(l, cell, ',');) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
+TEST(SpheronizerCollisions, DistributionsCsvHasEveryBinWithItsCounts) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  CollisionStatistics c(grid, 0.1, 0.28);
+  // max force 0.05 N: bin floor(10 log10(0.05 / 1e-6)) = floor(46.99) = 46; 2 N: floor(63.01) = 63
+  c.add(CollisionClass::particle, 0.05, 0.01, 0.05, 0.0, 0.5, 1e-7, 0.02);
+  c.add(CollisionClass::particle, 0.05, 0.01, 0.05, 2e-4, 0.5, 1e-7, 0.02);
+  c.add(CollisionClass::particle, 0.05, 0.01, 2.0, 2e-4, 0.5, 1e-7, 0.02);
+  c.add(CollisionClass::plate, 0.05, 0.0, 5e3, 2e-4, 0.5, 1e-7, 0.02);  // above 1e3 N
+  std::ostringstream o;
+  c.write_distributions(o);
+  const auto rows = csv_rows(o.str());
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"class", "quantity", "unit", "bin", "bin_low", "bin_high", "count", "fraction"}));
+  // 4 classes x (90 + 90 + 80 + 160 + 90 bins + below + above)
+  EXPECT_EQ(rows.size(), 1u + 4u * (90 + 90 + 80 + 160 + 90 + 5 * 2));
+  std::map<std::string, std::vector<std::string>> by_key;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 8u) << k;
+    by_key[rows[k][0] + "/" + rows[k][1] + "/" + rows[k][3]] = rows[k];
+    if (rows[k][0] == "lid" || rows[k][0] == "wall") {
+      EXPECT_EQ(rows[k][6], "0");
+    }
+  }
+  EXPECT_EQ(by_key.at("particle/max_normal_force/46")[6], "2");
+  EXPECT_NEAR(std::stod(by_key.at("particle/max_normal_force/46")[7]), 2.0 / 3.0, 1e-15);
+  EXPECT_NEAR(std::stod(by_key.at("particle/max_normal_force/46")[4]), 1e-6 * std::pow(10.0, 4.6), 1e-18);
+  EXPECT_EQ(by_key.at("particle/max_normal_force/63")[6], "1");
+  EXPECT_EQ(by_key.at("particle/max_normal_force/46")[2], "N");
+  // a zero duration falls below the lowest edge; the row spans [0, 1e-7)
+  const auto& below = by_key.at("particle/duration/below");
+  EXPECT_EQ(below[6], "1");
+  EXPECT_EQ(std::stod(below[4]), 0.0);
+  EXPECT_NEAR(std::stod(below[5]), 1e-7, 1e-22);
+  const auto& above = by_key.at("plate/max_normal_force/above");
+  EXPECT_EQ(above[6], "1");
+  EXPECT_EQ(std::stod(above[5]), 5e3);
+  EXPECT_EQ(by_key.at("plate/max_normal_force/0")[6], "0");
 }
 
 }  // namespace

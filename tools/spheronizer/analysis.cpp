@@ -1,6 +1,10 @@
 #include "analysis.hpp"
 
+#include "atomic_file.hpp"
+
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <istream>
 #include <ostream>
 
@@ -82,6 +86,95 @@ MeanStd from_sums(double s, double s2, std::uint64_t n) {
 MeanStd PoloidalFields::poloidal_speed() const { return from_sums(sp_sum_, sp_sum2_, total_); }
 MeanStd PoloidalFields::toroidal_speed() const { return from_sums(vt_sum_, vt_sum2_, total_); }
 
+namespace {
+template <class T>
+void put(std::ostream& o, const T& v) {
+  o.write(reinterpret_cast<const char*>(&v), sizeof v);
+}
+template <class T>
+bool get(std::istream& i, T& v) {
+  i.read(reinterpret_cast<char*>(&v), sizeof v);
+  return static_cast<bool>(i);
+}
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  put(o, static_cast<std::uint64_t>(v.size()));
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
+}
+template <class T>
+bool get_vec(std::istream& i, std::vector<T>& v, std::uint64_t expected = ~std::uint64_t{0}) {
+  std::uint64_t n = 0;
+  if (!get(i, n) || (expected != ~std::uint64_t{0} && n != expected) || n > (std::uint64_t{1} << 34)) return false;
+  v.resize(n);
+  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+  return static_cast<bool>(i);
+}
+}  // namespace
+
+void RunningMoments::add(double x) {
+  ++n_;
+  const double t = sum_ + x;  // Neumaier: the low part lost in sum_ + x goes to comp_
+  comp_ += std::abs(sum_) >= std::abs(x) ? (sum_ - t) + x : (x - t) + sum_;
+  sum_ = t;
+  const double d = x - mean_;  // Welford
+  mean_ += d / static_cast<double>(n_);
+  m2_ += d * (x - mean_);
+  min_ = x < min_ ? x : min_;
+  max_ = x > max_ ? x : max_;
+}
+
+MeanStd RunningMoments::result() const {
+  MeanStd m;
+  m.n = n_;
+  if (n_ == 0) return m;
+  m.mean = (sum_ + comp_) / static_cast<double>(n_);
+  m.std = n_ > 1 && m2_ > 0 ? std::sqrt(m2_ / static_cast<double>(n_ - 1)) : 0.0;
+  return m;
+}
+
+void RunningMoments::write(std::ostream& o) const {
+  put(o, n_);
+  for (double x : {sum_, comp_, mean_, m2_, min_, max_}) put(o, x);
+}
+
+bool RunningMoments::read(std::istream& i) {
+  return get(i, n_) && get(i, sum_) && get(i, comp_) && get(i, mean_) && get(i, m2_) && get(i, min_) && get(i, max_);
+}
+
+LogHistogram::LogHistogram(double lo, int decades, int per_decade)
+    : lo_(lo),
+      decades_(decades),
+      per_decade_(per_decade),
+      edges_(static_cast<std::size_t>(decades) * per_decade + 1),
+      counts_(edges_.size() + 1, 0) {
+  for (std::size_t k = 0; k < edges_.size(); ++k)
+    edges_[k] = lo * std::pow(10.0, static_cast<double>(k) / static_cast<double>(per_decade));
+}
+
+void LogHistogram::add(double x) {
+  // the first edge above x: 0 below the lowest edge, edges_.size() at or above the highest (and NaN)
+  ++counts_[static_cast<std::size_t>(std::upper_bound(edges_.begin(), edges_.end(), x) - edges_.begin())];
+}
+
+void LogHistogram::write(std::ostream& o) const { put_vec(o, counts_); }
+bool LogHistogram::read(std::istream& i) { return get_vec(i, counts_, counts_.size()); }
+
+namespace {
+constexpr CollisionQuantityInfo kQuantities[kCollisionQuantities] = {{"max_normal_force", "N", 1e-6, 9, 10},
+                                                                     {"duration", "s", 1e-7, 9, 10},
+                                                                     {"impact_speed", "m/s", 1e-6, 8, 10},
+                                                                     {"dissipated_energy", "J", 1e-16, 16, 10},
+                                                                     {"mean_normal_force", "N", 1e-6, 9, 10}};
+constexpr char kCollisionMagic[8] = {'S', 'P', 'H', 'C', 'S', 'T', '0', '2'};
+}  // namespace
+
+const CollisionQuantityInfo& info(CollisionQuantity q) { return kQuantities[static_cast<int>(q)]; }
+
+const char* name(CollisionClass c) {
+  static const char* const names[4] = {"particle", "plate", "wall", "lid"};
+  return names[static_cast<int>(c)];
+}
+
 CollisionStatistics::CollisionStatistics(const PoloidalGrid& g, double wall_radius, double breakage)
     : g_(g),
       wall_radius_(wall_radius),
@@ -91,17 +184,21 @@ CollisionStatistics::CollisionStatistics(const PoloidalGrid& g, double wall_radi
       wall_n_(g.nz, 0),
       cell_f_(cell_n_.size(), 0.0),
       plate_f_(g.nr, 0.0),
-      wall_f_(g.nz, 0.0) {}
+      wall_f_(g.nz, 0.0) {
+  for (auto& h : hist_)
+    for (const CollisionQuantityInfo& q : kQuantities) h.emplace_back(q.lo, q.decades, q.per_decade);
+}
 
 void CollisionStatistics::add(CollisionClass c, double r, double z, double f, double duration, double impact,
                               double dissipated, double mean_force) {
   const int k = static_cast<int>(c);
   ++n_[k];
-  forces_[k].push_back(f);
-  duration_[k].push_back(duration);
-  impact_[k].push_back(impact);
-  dissipated_[k].push_back(dissipated);
-  mean_force_[k].push_back(mean_force);
+  above_[k] += f > breakage_ ? 1 : 0;
+  const double values[kCollisionQuantities] = {f, duration, impact, dissipated, mean_force};
+  for (int q = 0; q < kCollisionQuantities; ++q) {
+    moments_[k][q].add(values[q]);
+    hist_[k][q].add(values[q]);
+  }
   switch (c) {
     case CollisionClass::particle: {
       const int cell = g_.index(r, z);
@@ -142,37 +239,30 @@ double CollisionStatistics::mean_wall_force(int i) const {
   return wall_n_[i] ? wall_f_[i] / static_cast<double>(wall_n_[i]) : 0.0;
 }
 double CollisionStatistics::fraction_above_breakage(CollisionClass c) const {
-  const auto& f = forces_[static_cast<int>(c)];
-  if (f.empty()) return 0.0;
-  std::uint64_t above = 0;
-  for (double x : f) above += x > breakage_ ? 1 : 0;
-  return static_cast<double>(above) / static_cast<double>(f.size());
+  const int k = static_cast<int>(c);
+  return n_[k] ? static_cast<double>(above_[k]) / static_cast<double>(n_[k]) : 0.0;
 }
 
-namespace {
-template <class T>
-void put(std::ostream& o, const T& v) {
-  o.write(reinterpret_cast<const char*>(&v), sizeof v);
+void CollisionStatistics::write_distributions(std::ostream& o) const {
+  using dem_tools::shortest_decimal;
+  o << "class,quantity,unit,bin,bin_low,bin_high,count,fraction\n";
+  for (int k = 0; k < 4; ++k)
+    for (int q = 0; q < kCollisionQuantities; ++q) {
+      const LogHistogram& h = hist_[k][q];
+      const RunningMoments& m = moments_[k][q];
+      const double n = static_cast<double>(n_[k]);
+      const std::string prefix = std::string(name(static_cast<CollisionClass>(k))) + "," + kQuantities[q].name + "," +
+                                 kQuantities[q].unit + ",";
+      auto row = [&](const std::string& bin, double a, double b, std::uint64_t count) {
+        o << prefix << bin << "," << shortest_decimal(a) << "," << shortest_decimal(b) << "," << count << ","
+          << shortest_decimal(n > 0 ? static_cast<double>(count) / n : 0.0) << "\n";
+      };
+      const double lo = h.edge(0), hi = h.edge(h.bins());
+      row("below", h.below() ? m.min() : lo, lo, h.below());
+      for (int b = 0; b < h.bins(); ++b) row(std::to_string(b), h.edge(b), h.edge(b + 1), h.count(b));
+      row("above", hi, h.above() && m.max() >= hi ? m.max() : hi, h.above());
+    }
 }
-template <class T>
-bool get(std::istream& i, T& v) {
-  i.read(reinterpret_cast<char*>(&v), sizeof v);
-  return static_cast<bool>(i);
-}
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put(o, static_cast<std::uint64_t>(v.size()));
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-template <class T>
-bool get_vec(std::istream& i, std::vector<T>& v, std::uint64_t expected = ~std::uint64_t{0}) {
-  std::uint64_t n = 0;
-  if (!get(i, n) || (expected != ~std::uint64_t{0} && n != expected) || n > (std::uint64_t{1} << 34)) return false;
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  return static_cast<bool>(i);
-}
-}  // namespace
 
 std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window,
                                           std::uint64_t np) {
@@ -189,9 +279,9 @@ std::map<std::string, double> table_means(const PoloidalFields& f, const Collisi
           {"Ncp", mean_std(ncp).mean},
           {"Ncf", mean_std(ncf).mean},
           {"Ncw", mean_std(ncw).mean},
-          {"Fcp", mean_std(c.forces(CollisionClass::particle)).mean},
-          {"Fcf", mean_std(c.forces(CollisionClass::plate)).mean},
-          {"Fcw", mean_std(c.forces(CollisionClass::wall)).mean}};
+          {"Fcp", c.force(CollisionClass::particle).mean},
+          {"Fcf", c.force(CollisionClass::plate).mean},
+          {"Fcw", c.force(CollisionClass::wall).mean}};
 }
 
 void PoloidalFields::write(std::ostream& o) const {
@@ -210,26 +300,61 @@ bool PoloidalFields::read(std::istream& i) {
 }
 
 void CollisionStatistics::write(std::ostream& o) const {
+  o.write(kCollisionMagic, 8);
+  put(o, static_cast<std::int64_t>(g_.nr));
+  put(o, static_cast<std::int64_t>(g_.nz));
+  for (double x : {g_.cell, g_.r_max, g_.z_max, wall_radius_, breakage_}) put(o, x);
+  put(o, static_cast<std::int64_t>(kCollisionQuantities));
+  for (const CollisionQuantityInfo& q : kQuantities) {
+    put(o, q.lo);
+    put(o, static_cast<std::int64_t>(q.decades));
+    put(o, static_cast<std::int64_t>(q.per_decade));
+  }
   for (std::uint64_t x : n_) put(o, x);
+  for (std::uint64_t x : above_) put(o, x);
   put_vec(o, cell_n_);
   put_vec(o, plate_n_);
   put_vec(o, wall_n_);
   put_vec(o, cell_f_);
   put_vec(o, plate_f_);
   put_vec(o, wall_f_);
-  for (const auto* list : {&forces_, &duration_, &impact_, &dissipated_, &mean_force_})
-    for (const auto& f : *list) put_vec(o, f);
+  for (int k = 0; k < 4; ++k)
+    for (int q = 0; q < kCollisionQuantities; ++q) {
+      moments_[k][q].write(o);
+      hist_[k][q].write(o);
+    }
 }
 
 bool CollisionStatistics::read(std::istream& i) {
-  for (std::uint64_t& x : n_)
+  char magic[8];
+  if (!i.read(magic, 8) || std::memcmp(magic, kCollisionMagic, 8) != 0) return false;
+  auto same_int = [&](std::int64_t expected) {
+    std::int64_t v = 0;
+    return get(i, v) && v == expected;
+  };
+  auto same_double = [&](double expected) {  // bit for bit: the same configuration gives the same bits
+    double v = 0;
+    return get(i, v) && std::memcmp(&v, &expected, sizeof v) == 0;
+  };
+  if (!same_int(g_.nr) || !same_int(g_.nz)) return false;
+  for (double x : {g_.cell, g_.r_max, g_.z_max, wall_radius_, breakage_})
+    if (!same_double(x)) return false;
+  if (!same_int(kCollisionQuantities)) return false;
+  for (const CollisionQuantityInfo& q : kQuantities)
+    if (!same_double(q.lo) || !same_int(q.decades) || !same_int(q.per_decade)) return false;
+  CollisionStatistics t(g_, wall_radius_, breakage_);  // read aside: a failed read changes nothing
+  for (std::uint64_t& x : t.n_)
     if (!get(i, x)) return false;
-  bool ok = get_vec(i, cell_n_, cell_n_.size()) && get_vec(i, plate_n_, plate_n_.size()) &&
-            get_vec(i, wall_n_, wall_n_.size()) && get_vec(i, cell_f_, cell_f_.size()) &&
-            get_vec(i, plate_f_, plate_f_.size()) && get_vec(i, wall_f_, wall_f_.size());
-  for (auto* list : {&forces_, &duration_, &impact_, &dissipated_, &mean_force_})
-    for (auto& f : *list) ok = ok && get_vec(i, f);
-  return ok;
+  for (std::uint64_t& x : t.above_)
+    if (!get(i, x)) return false;
+  bool ok = get_vec(i, t.cell_n_, t.cell_n_.size()) && get_vec(i, t.plate_n_, t.plate_n_.size()) &&
+            get_vec(i, t.wall_n_, t.wall_n_.size()) && get_vec(i, t.cell_f_, t.cell_f_.size()) &&
+            get_vec(i, t.plate_f_, t.plate_f_.size()) && get_vec(i, t.wall_f_, t.wall_f_.size());
+  for (int k = 0; k < 4 && ok; ++k)
+    for (int q = 0; q < kCollisionQuantities && ok; ++q) ok = t.moments_[k][q].read(i) && t.hist_[k][q].read(i);
+  if (!ok) return false;
+  *this = std::move(t);
+  return true;
 }
 
 }  // namespace spheronizer

@@ -4,6 +4,7 @@
 #pragma once
 #include <cstdint>
 #include <iosfwd>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -29,7 +30,53 @@ struct MeanStd {
   double mean = 0, std = 0;
   std::uint64_t n = 0;
 };
+/// Two passes over the values: the mean, then the sample standard deviation (n - 1).
 MeanStd mean_std(const std::vector<double>& values);
+
+/// Count, mean, sample standard deviation and extremes of a stream of values, without keeping
+/// them: the sum compensated (Neumaier) for the mean, Welford's update for the sum of squared
+/// deviations. The same values in the same order give the same bits, so a run continued from a
+/// restart agrees with the uninterrupted one.
+class RunningMoments {
+ public:
+  void add(double x);
+  [[nodiscard]] MeanStd result() const;
+  [[nodiscard]] std::uint64_t n() const { return n_; }
+  [[nodiscard]] double min() const { return min_; }  ///< +inf if empty
+  [[nodiscard]] double max() const { return max_; }  ///< -inf if empty
+  void write(std::ostream& out) const;
+  bool read(std::istream& in);
+
+ private:
+  std::uint64_t n_ = 0;
+  double sum_ = 0, comp_ = 0, mean_ = 0, m2_ = 0;
+  double min_ = std::numeric_limits<double>::infinity(), max_ = -std::numeric_limits<double>::infinity();
+};
+
+/// Counts in log-spaced bins: bin k holds edge(k) <= x < edge(k + 1), edge(k) = lo 10^(k / per_decade),
+/// k = 0 .. bins() - 1, bins() = decades x per_decade; below() counts x < lo (zero and negative
+/// values included), above() counts x >= edge(bins()) and NaN.
+class LogHistogram {
+ public:
+  LogHistogram(double lo, int decades, int per_decade);
+  void add(double x);
+  [[nodiscard]] int bins() const { return static_cast<int>(edges_.size()) - 1; }
+  [[nodiscard]] double edge(int k) const { return edges_[k]; }
+  [[nodiscard]] std::uint64_t count(int k) const { return counts_[k + 1]; }
+  [[nodiscard]] std::uint64_t below() const { return counts_.front(); }
+  [[nodiscard]] std::uint64_t above() const { return counts_.back(); }
+  [[nodiscard]] double lo() const { return lo_; }
+  [[nodiscard]] int decades() const { return decades_; }
+  [[nodiscard]] int per_decade() const { return per_decade_; }
+  void write(std::ostream& out) const;  ///< the counts only; the bins are the reader's own
+  bool read(std::istream& in);
+
+ private:
+  double lo_;
+  int decades_, per_decade_;
+  std::vector<double> edges_;          // bins() + 1 edges
+  std::vector<std::uint64_t> counts_;  // below, bins() bins, above
+};
 
 class PoloidalFields {
  public:
@@ -57,8 +104,29 @@ class PoloidalFields {
   std::uint64_t total_ = 0;
 };
 
+/// What CollisionStatistics keeps per collision class, each as moments and a log histogram.
+enum class CollisionQuantity { max_force = 0, duration = 1, impact_speed = 2, dissipated = 3, mean_force = 4 };
+constexpr int kCollisionQuantities = 5;
+/// Name, unit and bins of each quantity's histogram (10 bins per decade):
+///   max_force      "max_normal_force"  N    1e-6 .. 1e3
+///   duration       "duration"          s    1e-7 .. 1e2
+///   impact_speed   "impact_speed"      m/s  1e-6 .. 1e2
+///   dissipated     "dissipated_energy" J    1e-16 .. 1
+///   mean_force     "mean_normal_force" N    1e-6 .. 1e3
+struct CollisionQuantityInfo {
+  const char* name;
+  const char* unit;
+  double lo;
+  int decades, per_decade;
+};
+const CollisionQuantityInfo& info(CollisionQuantity q);
+const char* name(CollisionClass c);
+
 /// Collisions (whole contact lifetimes) binned where their normal force peaked: particle
 /// collisions per poloidal cell, plate and lid collisions per annulus, wall collisions per band.
+/// Per class, every quantity is kept as streaming moments and a histogram, and the collisions above
+/// the breakage force are counted as they come: the size in memory and in write() is set by the
+/// grid alone, not by the number of collisions or the length of the window.
 class CollisionStatistics {
  public:
   CollisionStatistics(const PoloidalGrid& g, double wall_radius, double breakage_force);
@@ -79,14 +147,38 @@ class CollisionStatistics {
   [[nodiscard]] double mean_particle_force(int cell) const;
   [[nodiscard]] double mean_plate_force(int ir) const;
   [[nodiscard]] double mean_wall_force(int iz) const;
-  [[nodiscard]] const std::vector<double>& forces(CollisionClass c) const { return forces_[static_cast<int>(c)]; }
+  /// Per class, over the collisions: the maximum normal force [N] (Tables 3-4 F_c), time with a
+  /// non-zero normal force [s], normal impact speed [m/s], energy the contact took out [J], mean
+  /// normal force over that time [N].
+  [[nodiscard]] MeanStd force(CollisionClass c) const { return moments(c, CollisionQuantity::max_force).result(); }
+  [[nodiscard]] MeanStd duration(CollisionClass c) const { return moments(c, CollisionQuantity::duration).result(); }
+  [[nodiscard]] MeanStd impact_speed(CollisionClass c) const {
+    return moments(c, CollisionQuantity::impact_speed).result();
+  }
+  [[nodiscard]] MeanStd dissipated(CollisionClass c) const {
+    return moments(c, CollisionQuantity::dissipated).result();
+  }
+  [[nodiscard]] MeanStd mean_force(CollisionClass c) const {
+    return moments(c, CollisionQuantity::mean_force).result();
+  }
+  [[nodiscard]] const RunningMoments& moments(CollisionClass c, CollisionQuantity q) const {
+    return moments_[static_cast<int>(c)][static_cast<int>(q)];
+  }
+  [[nodiscard]] const LogHistogram& histogram(CollisionClass c, CollisionQuantity q) const {
+    return hist_[static_cast<int>(c)][static_cast<int>(q)];
+  }
+  /// Collisions whose maximum normal force exceeded the breakage force (strictly), and their fraction.
+  [[nodiscard]] std::uint64_t above_breakage(CollisionClass c) const { return above_[static_cast<int>(c)]; }
   [[nodiscard]] double fraction_above_breakage(CollisionClass c) const;
-  /// Per class, over the collisions: time with a non-zero normal force [s], normal impact speed
-  /// [m/s], energy the contact took out [J], mean normal force over that time [N].
-  [[nodiscard]] MeanStd duration(CollisionClass c) const { return mean_std(duration_[static_cast<int>(c)]); }
-  [[nodiscard]] MeanStd impact_speed(CollisionClass c) const { return mean_std(impact_[static_cast<int>(c)]); }
-  [[nodiscard]] MeanStd dissipated(CollisionClass c) const { return mean_std(dissipated_[static_cast<int>(c)]); }
-  [[nodiscard]] MeanStd mean_force(CollisionClass c) const { return mean_std(mean_force_[static_cast<int>(c)]); }
+  [[nodiscard]] double breakage_force() const { return breakage_; }
+  /// The histograms as CSV (header row, then one row per bin): class, quantity, unit, bin ("below",
+  /// 0, 1, ..., "above"), bin_low, bin_high, count, fraction (of the class's collisions). The
+  /// "below" row spans [smallest value seen, lowest edge), the "above" row [highest edge, largest
+  /// value seen] (the edge itself where the row is empty).
+  void write_distributions(std::ostream& out) const;
+  /// Binary, with a header of the grid, wall radius, breakage force and bins: read() returns false
+  /// (and leaves the statistics as they were) on a stream of another format, grid or setup, or a
+  /// truncated one.
   void write(std::ostream& out) const;
   bool read(std::istream& in);
 
@@ -94,9 +186,11 @@ class CollisionStatistics {
   PoloidalGrid g_;
   double wall_radius_, breakage_;
   std::uint64_t n_[4] = {0, 0, 0, 0};
+  std::uint64_t above_[4] = {0, 0, 0, 0};
   std::vector<std::uint64_t> cell_n_, plate_n_, wall_n_;
   std::vector<double> cell_f_, plate_f_, wall_f_;
-  std::vector<double> forces_[4], duration_[4], impact_[4], dissipated_[4], mean_force_[4];
+  RunningMoments moments_[4][kCollisionQuantities];
+  std::vector<LogHistogram> hist_[4];  // per class, indexed by CollisionQuantity
 };
 
 /// The Tables 3-4 means of one set of statistics gathered over `window_s` with `particles`

@@ -480,10 +480,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 as "
        "printed "
        "(true per-area rate = value / 2 pi); mean and std over the bins with at least one collision\"},\n";
-  j << "  \"collision_force\": {\"particle\": " << ms(mean_std(collisions.forces(CollisionClass::particle)))
-    << ", \"plate\": " << ms(mean_std(collisions.forces(CollisionClass::plate)))
-    << ", \"wall\": " << ms(mean_std(collisions.forces(CollisionClass::wall)))
-    << ", \"lid\": " << ms(mean_std(collisions.forces(CollisionClass::lid))) << ", \"unit\": \"N, per collision\"},\n";
+  j << "  \"collision_force\": {\"particle\": " << ms(collisions.force(CollisionClass::particle))
+    << ", \"plate\": " << ms(collisions.force(CollisionClass::plate))
+    << ", \"wall\": " << ms(collisions.force(CollisionClass::wall))
+    << ", \"lid\": " << ms(collisions.force(CollisionClass::lid)) << ", \"unit\": \"N, per collision\"},\n";
   auto per_class = [&](auto stat) {
     std::ostringstream o;
     o << "{\"particle\": " << ms(stat(CollisionClass::particle)) << ", \"plate\": " << ms(stat(CollisionClass::plate))
