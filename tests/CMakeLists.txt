@@ -92,6 +92,15 @@ add_test(NAME Spheronizer.PivCameraBothModesAndMeasuredOverlay
 add_test(NAME Spheronizer.SweepResumesWithTheSameTables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-run)
 set_tests_properties(Spheronizer.SweepResumesWithTheSameTables PROPERTIES LABELS "slow" TIMEOUT 600)
+# The restart does not grow with the averaging window (issue 13): 0.02 s and 0.04 s of averaging
+# leave the statistics in restart.bin of the same size, with more collisions counted in the longer one.
+add_test(NAME Spheronizer.RestartSizeDoesNotGrowWithTheWindow
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_restart_size.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/restart-size)
+set_tests_properties(Spheronizer.RestartSizeDoesNotGrowWithTheWindow PROPERTIES LABELS "slow" TIMEOUT 600)
+# The figures of an output folder where some collision classes have no collisions: empty panels, no traceback.
+add_test(NAME Spheronizer.PlotDrawsClassesWithoutCollisions
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_plot_empty_class.py ${PROJECT_SOURCE_DIR}/tools/plot_spheronizer.py ${CMAKE_CURRENT_BINARY_DIR}/plot-empty-class)
+set_tests_properties(Spheronizer.PlotDrawsClassesWithoutCollisions PROPERTIES LABELS unit TIMEOUT 120)
 
 if(TARGET dem_peer_engine)
   add_test(NAME Bench.PeerEngineFromADumpThroughSpinWindowAndFlow

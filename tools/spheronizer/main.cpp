@@ -166,7 +166,16 @@ int main(int argc, char** argv) {
   // figures like the seed's Figs 4-10, drawn by Debian's matplotlib
   const std::string plot =
       std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_spheronizer.py '" + c.out_dir + "'";
-  if (std::system(plot.c_str()) != 0)
-    std::fprintf(stderr, "spheronizer: warning: figures not drawn (needs /usr/bin/python3 with python3-matplotlib)\n");
+  if (const int rc = std::system(plot.c_str()); rc != 0) {  // a wait status: exit code in bits 8-15, signal in 0-6
+    const int code = rc == -1 ? -1 : (rc & 0x7f) ? 128 + (rc & 0x7f) : (rc >> 8) & 0xff;
+    const std::string why = code == -1    ? "no shell could be started"
+                            : code == 127 ? "/usr/bin/python3 was not found"
+                            : code == 3   ? "plot_spheronizer.py could not import matplotlib or numpy (Debian: "
+                                            "python3-matplotlib, python3-numpy)"
+                                          : "plot_spheronizer.py failed with exit code " + std::to_string(code) +
+                                              " (its messages are above)";
+    std::fprintf(stderr, "spheronizer: warning: figures not drawn: %s; the results in %s are complete\n", why.c_str(),
+                 c.out_dir.c_str());
+  }
   return 0;
 }
