@@ -96,7 +96,10 @@ int main(int argc, char** argv) {
   spheronizer::Vessel& v = *built;
   if (cmd == "spin") {
     if (dump.empty() || state.empty()) return fail("spin needs --dump and --out");
-    if (dem::Status l = spheronizer::load_initial_state(v, c); !l.ok()) return fail(l.message);
+    if (dem::Status l = spheronizer::load_initial_state(
+            v, c, [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); });
+        !l.ok())
+      return fail(l.message);
     if (dem::Status a = v.world.set_wall_angular_velocity(v.plate, c.plate_rpm * 2.0 * M_PI / 60.0); !a.ok())
       return fail(a.message);
     const auto t0 = std::chrono::steady_clock::now();

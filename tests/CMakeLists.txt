@@ -13,8 +13,11 @@ add_executable(dem_tests
   unit/state_test.cpp
   unit/hooke_law_test.cpp
   unit/skin_frame_test.cpp
+  unit/stl_reader_test.cpp
   api/contact_view_test.cpp
-  api/bad_input_test.cpp)
+  api/bad_input_test.cpp
+  api/initial_state_test.cpp
+  api/result_test.cpp)
 target_link_libraries(dem_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
 # white-box fault injection (health_test) sees the private headers
 target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
@@ -61,7 +64,7 @@ add_test(NAME Tools.PlateStlMatchesThePeerDeck
 set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 
 # The spheronizer tool's configuration, statistics and filling.
-add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/statistics_test.cpp spheronizer/piv_test.cpp spheronizer/dump_test.cpp
+add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/reliability_test.cpp spheronizer/statistics_test.cpp spheronizer/piv_test.cpp spheronizer/dump_test.cpp
                spheronizer/directions_test.cpp)
 target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest_main)
 gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
@@ -109,3 +112,7 @@ if(TARGET dem_peer_engine)
   add_test(NAME Bench.SpheronizerBenchmarksAreRegistered
            COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 48")
 endif()
+# Issue 13: the tool's defects as a user met them (hang, lost results, restarts, config folder).
+add_test(NAME Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_reliability.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/reliability-run)
+set_tests_properties(Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts PROPERTIES LABELS unit TIMEOUT 600)

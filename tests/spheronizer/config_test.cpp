@@ -49,7 +49,8 @@ TEST(SpheronizerConfig, PartialFileOverridesOnlyItsKeys) {
 TEST(SpheronizerConfig, UnknownKeysAndBadValuesAreNamed) {
   auto error = [](const std::string& text) {
     Config c = ref();
-    return apply_toml(c, text, "bad.toml").message;
+    const dem::Status s = apply_toml(c, text, "bad.toml");
+    return s.ok() ? check_config(c).message : s.message;  // keys alone, then the whole configuration
   };
   EXPECT_NE(error("[process]\nROTT = 5\n").find("process.ROTT"), std::string::npos);
   EXPECT_NE(error("[proces]\nROT = 5\n").find("proces.ROT"), std::string::npos);

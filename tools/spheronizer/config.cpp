@@ -1,11 +1,18 @@
 #include "config.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
 
 #include <toml++/toml.h>
+
+#include "atomic_file.hpp"
 
 namespace spheronizer {
 
@@ -16,8 +23,7 @@ ROT = 1000.0      # plate speed [rpm]
 LOAD = 600.0      # pellet mass [g]
 PS = 2.0          # pellet radius [mm]
 CoR = 0.25        # coefficient of restitution, eq. 4
-ST = 0.8          # loading stiffness K1, particle-particle [N/mm]
-ST_wall = 0.8     # loading stiffness K1, particle-wall [N/mm] (the seed: = ST)
+ST = 0.8          # loading stiffness K1, particle-particle [N/mm]; ST_wall (particle-wall) follows it unless given
 CoF = 1.0         # coefficient of friction
 
 [material]
@@ -67,6 +73,9 @@ restart_every_s = 0.1  # simulated seconds between restart files (0: none)
 stop_after_s = 0.0     # stop this invocation after so much simulated time (0: run to the end)
 initial_state = ""     # start from this LIGGGHTS dump (id x y z vx vy vz omegax omegay omegaz radius) instead of filling
 initial_state_dz = 0.0 # [mm] added to its z (the peer deck's hatched frame: -1.5)
+initial_state_radius_tolerance = 0.25 # its radii must be within PS +- this fraction
+initial_state_max_overlap = 0.25      # no pellet-pellet or pellet-wall overlap deeper than this fraction of the radius
+initial_state_check = "error"         # error | warn: a state that fails these checks stops the run, or runs with a warning
 
 [piv]                      # the wall camera of `spheronizer piv` (section 3.3)
 sector_centre_deg = 0.0    # centre of the wall sector seen [deg]
@@ -114,8 +123,24 @@ const std::map<std::string, Key>& keys() {
     num("process.LOAD", 1e-3, 1e6, 1e-3, &Config::load_kg);
     num("process.PS", 1e-3, 100.0, 1e-3, &Config::pellet_radius);
     num("process.CoR", 1e-3, 1.0, 1.0, &Config::restitution);
-    num("process.ST", 1e-6, 1e9, 1e3, &Config::stiffness);
-    num("process.ST_wall", 1e-6, 1e9, 1e3, &Config::stiffness_wall);
+    m["process.ST"] = {1e-6,
+                       1e9,
+                       [](Config& c, double v) {
+                         c.stiffness = 1e3 * v;
+                         if (!c.stiffness_wall_given) c.stiffness_wall = c.stiffness;  // the seed: both = ST
+                       },
+                       [](const Config& c) { return c.stiffness / 1e3; },
+                       nullptr,
+                       nullptr};
+    m["process.ST_wall"] = {1e-6,
+                            1e9,
+                            [](Config& c, double v) {
+                              c.stiffness_wall = 1e3 * v;
+                              c.stiffness_wall_given = true;
+                            },
+                            [](const Config& c) { return c.stiffness_wall / 1e3; },
+                            nullptr,
+                            nullptr};
     num("process.CoF", 0.0, 100.0, 1.0, &Config::friction);
     num("material.density", 1.0, 1e5, 1.0, &Config::density);
     num("material.damping", 0.0, 10.0, 1.0, &Config::damping_ratio);
@@ -145,6 +170,19 @@ const std::map<std::string, Key>& keys() {
     num("material.poisson", 0.0, 0.4999, 1.0, &Config::poisson);
     num("material.characteristic_velocity", 1e-6, 1e3, 1.0, &Config::characteristic_velocity);
     num("run.initial_state_dz", -1e3, 1e3, 1e-3, &Config::initial_state_dz);
+    num("run.initial_state_radius_tolerance", 0.0, 0.99, 1.0, &Config::initial_state_radius_tolerance);
+    num("run.initial_state_max_overlap", 0.0, 1.0, 1.0, &Config::initial_state_max_overlap);
+    m["run.initial_state_check"] = {0,
+                                    0,
+                                    nullptr,
+                                    nullptr,
+                                    [](Config& c, const std::string& v) -> dem::Status {
+                                      if (v != "error" && v != "warn")
+                                        return bad("run.initial_state_check", "'" + v + "' is not one of error, warn");
+                                      c.initial_state_check = v;
+                                      return dem::Status::success();
+                                    },
+                                    [](const Config& c) { return c.initial_state_check; }};
     m["material.model"] = {0,
                            0,
                            nullptr,
@@ -275,9 +313,8 @@ const std::map<std::string, Key>& keys() {
 
 dem::Status set_number(Config& c, const std::string& key, const Key& k, double v) {
   if (!std::isfinite(v) || v < k.lo || v > k.hi) {
-    std::ostringstream m;
-    m << "value " << v << " is outside the allowed range [" << k.lo << ", " << k.hi << "]";
-    return bad(key, m.str());
+    return bad(key, "value " + dem_tools::shortest_decimal(v) + " is outside the allowed range [" +
+                        dem_tools::shortest_decimal(k.lo) + ", " + dem_tools::shortest_decimal(k.hi) + "]");
   }
   if ((key == "run.threads" || key == "run.seed" || key == "analysis.blocks") && v != std::floor(v))
     return bad(key, "must be an integer");
@@ -288,16 +325,16 @@ dem::Status set_number(Config& c, const std::string& key, const Key& k, double v
 dem::Status set_list(Config& c, const std::string& key, const Key& k, const std::vector<double>& v) {
   if (v.empty() || v.size() > 16) return bad(key, "needs 1 to 16 values");
   for (double x : v)
-    if (!std::isfinite(x) || x < k.lo || x > k.hi) {
-      std::ostringstream m;
-      m << "value " << x << " is outside the allowed range [" << k.lo << ", " << k.hi << "]";
-      return bad(key, m.str());
-    }
+    if (!std::isfinite(x) || x < k.lo || x > k.hi)
+      return bad(key, "value " + dem_tools::shortest_decimal(x) + " is outside the allowed range [" +
+                          dem_tools::shortest_decimal(k.lo) + ", " + dem_tools::shortest_decimal(k.hi) + "]");
   k.set_list(c, v);
   return dem::Status::success();
 }
 
-dem::Status check_consistency(const Config& c) {
+}  // namespace
+
+dem::Status check_config(const Config& c) {
   if (c.spinup_max_s < c.spinup_min_s) return bad("time.spinup_max_s", "must be at least time.spinup_min_s");
   if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
   for (std::size_t i = 1; i < c.piv_delta_r.size(); ++i)
@@ -310,9 +347,15 @@ dem::Status check_consistency(const Config& c) {
   return dem::Status::success();
 }
 
+namespace {
+/// A path named in a file, relative to that file's folder.
+std::string relative_to(const std::string& base_dir, const std::string& path) {
+  if (base_dir.empty() || path.empty() || std::filesystem::path(path).is_absolute()) return path;
+  return (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
 }  // namespace
 
-dem::Status apply_toml(Config& c, const std::string& text, const std::string& origin) {
+dem::Status apply_toml(Config& c, const std::string& text, const std::string& origin, const std::string& base_dir) {
   toml::table root;
   try {
     root = toml::parse(text, origin);
@@ -321,7 +364,6 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
     m << origin << ":" << e.source().begin.line << ": " << e.description();
     return dem::Status::error(dem::StatusCode::invalid_parameter, m.str());
   }
-  bool wall_stiffness_given = false, stiffness_given = false;
   for (const auto& [section, node] : root) {
     const std::string s(section.str());
     const toml::table* t = node.as_table();
@@ -331,8 +373,6 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
       const auto it = keys().find(key);
       if (it == keys().end()) return bad(key, "unknown key (in " + origin + ")");
       const Key& k = it->second;
-      wall_stiffness_given = wall_stiffness_given || key == "process.ST_wall";
-      stiffness_given = stiffness_given || key == "process.ST";
       if (k.set_list) {
         const toml::array* a = value.as_array();
         if (!a) return bad(key, "must be a list of numbers, e.g. [2.0, 4.0]");
@@ -350,12 +390,29 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
       } else {
         const std::optional<std::string> v = value.value<std::string>();
         if (!v) return bad(key, "must be a string");
-        if (dem::Status st = k.set_text(c, *v); !st.ok()) return st;
+        const bool is_path = key == "geometry.plate_stl" || key == "run.initial_state";
+        if (dem::Status st = k.set_text(c, is_path ? relative_to(base_dir, *v) : *v); !st.ok()) return st;
       }
     }
   }
-  if (stiffness_given && !wall_stiffness_given) c.stiffness_wall = c.stiffness;  // the seed: both = ST
-  return check_consistency(c);
+  return dem::Status::success();
+}
+
+dem::Status apply_toml_file(Config& c, const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    return dem::Status::error(dem::StatusCode::invalid_parameter, "config '" + path + "' is a folder, not a TOML file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "cannot open config '" + path + "': " + std::strerror(errno));
+  std::stringstream text;
+  text << in.rdbuf();
+  if (in.bad())
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "cannot read config '" + path + "': " + std::strerror(errno));
+  return apply_toml(c, text.str(), path, fs::path(path).parent_path().string());
 }
 
 dem::Status apply_set(Config& c, const std::string& assignment) {
@@ -385,16 +442,14 @@ dem::Status apply_set(Config& c, const std::string& assignment) {
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') return bad(key, "'" + value + "' is not a number");
     if (dem::Status st = set_number(c, key, it->second, v); !st.ok()) return st;
-    if (key == "process.ST" && assignment.rfind("ST=", 0) == 0) c.stiffness_wall = c.stiffness;  // as the seed
   } else if (dem::Status st = it->second.set_text(c, value); !st.ok()) {
     return st;
   }
-  return check_consistency(c);
+  return dem::Status::success();
 }
 
 std::string to_toml(const Config& c, bool with_run_environment) {
   std::ostringstream out;
-  out.precision(17);
   std::string section;
   for (const auto& [key, k] : keys()) {
     const std::string s = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
@@ -405,14 +460,42 @@ std::string to_toml(const Config& c, bool with_run_environment) {
     if (k.get_list) {
       out << name << " = [";
       const std::vector<double> v = k.get_list(c);
-      for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << v[i];
+      for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << dem_tools::shortest_decimal(v[i]);
       out << "]\n";
     } else if (k.get_number)
-      out << name << " = " << k.get_number(c) << "\n";
+      out << name << " = " << dem_tools::shortest_decimal(k.get_number(c)) << "\n";
     else
       out << name << " = \"" << k.get_text(c) << "\"\n";
   }
   return out.str();
+}
+
+const std::vector<std::string>& keys_free_on_continuation() {
+  static const std::vector<std::string> k = {
+      "run.threads",    "run.out_dir", "run.restart_every_s", "run.stop_after_s",
+      "time.average_s", "time.skin",   "time.skin_frame",     "analysis.vtu_interval_s"};
+  return k;
+}
+
+std::vector<std::string> differing_keys(const Config& restart, const Config& now) {
+  std::vector<std::string> out;
+  const auto& free = keys_free_on_continuation();
+  for (const auto& [key, k] : keys()) {
+    if (std::find(free.begin(), free.end(), key) != free.end()) continue;
+    std::string a, b;
+    if (k.get_list) {
+      for (double x : k.get_list(restart)) a += (a.empty() ? "" : ", ") + dem_tools::shortest_decimal(x);
+      for (double x : k.get_list(now)) b += (b.empty() ? "" : ", ") + dem_tools::shortest_decimal(x);
+    } else if (k.get_number) {
+      a = dem_tools::shortest_decimal(k.get_number(restart));
+      b = dem_tools::shortest_decimal(k.get_number(now));
+    } else {
+      a = "\"" + k.get_text(restart) + "\"";
+      b = "\"" + k.get_text(now) + "\"";
+    }
+    if (a != b) out.push_back(key + ": " + a + " (restart) vs " + b + " (now)");
+  }
+  return out;
 }
 
 }  // namespace spheronizer

@@ -13,15 +13,16 @@ enum class PlateKind { hatched, flat, stl };
 
 struct Config {
   // process and pellets (seed Table 2), SI
-  double plate_rpm = 1000.0;      ///< ROT [rpm]
-  double load_kg = 0.600;         ///< LOAD [kg] (g in the file)
-  double pellet_radius = 0.002;   ///< PS [m] (mm in the file)
-  double restitution = 0.25;      ///< CoR, eq. 4
-  double stiffness = 800.0;       ///< ST, K1 particle-particle [N/m] (N/mm in the file)
-  double stiffness_wall = 800.0;  ///< ST_wall, K1 particle-wall [N/m]; default = ST
-  double friction = 1.0;          ///< CoF
-  double density = 1500.0;        ///< [kg/m^3], not stated by the seed
-  double damping_ratio = 0.0;     ///< zeta of the viscous term
+  double plate_rpm = 1000.0;          ///< ROT [rpm]
+  double load_kg = 0.600;             ///< LOAD [kg] (g in the file)
+  double pellet_radius = 0.002;       ///< PS [m] (mm in the file)
+  double restitution = 0.25;          ///< CoR, eq. 4
+  double stiffness = 800.0;           ///< ST, K1 particle-particle [N/m] (N/mm in the file)
+  double stiffness_wall = 800.0;      ///< ST_wall, K1 particle-wall [N/m]; follows ST unless given
+  bool stiffness_wall_given = false;  ///< ST_wall was set by a file or --set (else it follows ST)
+  double friction = 1.0;              ///< CoF
+  double density = 1500.0;            ///< [kg/m^3], not stated by the seed
+  double damping_ratio = 0.0;         ///< zeta of the viscous term
   /// contact model: walton_braun (the seed's) or hooke (LIGGGHTS' linear spring-dashpot, for the
   /// peer comparison: kn from the Young's moduli below, CoR its dashpot's e, ST unused)
   std::string contact_model = "walton_braun";
@@ -68,6 +69,11 @@ struct Config {
   /// radius) instead of filling; positions shifted by initial_state_dz
   std::string initial_state;
   double initial_state_dz = 0.0;  ///< [m] (the peer deck's hatched frame: -1.5 mm)
+  /// checks of a loaded state before the first step: radii within PS +- this fraction, no pair or
+  /// wall overlap deeper than initial_state_max_overlap of the (smaller) radius
+  double initial_state_radius_tolerance = 0.25;
+  double initial_state_max_overlap = 0.25;
+  std::string initial_state_check = "error";  ///< error | warn (run a state that fails the checks anyway)
   // the wall camera of the PIV comparison (section 3.3; used by `spheronizer piv`)
   double piv_sector_centre_deg = 0.0;                       ///< centre of the wall sector seen [deg]
   double piv_sector_width_deg = 30.0;                       ///< its angular width [deg]
@@ -86,10 +92,26 @@ struct Config {
 const char* ref_toml();
 
 /// Applies TOML text over `c`. Unknown keys and out-of-range values are errors naming the key.
-dem::Status apply_toml(Config& c, const std::string& text, const std::string& origin);
+/// Relative paths in the text (geometry.plate_stl, run.initial_state) are taken relative to
+/// `base_dir` (the folder of the file that names them; empty: the working directory). The
+/// configuration as a whole is checked by check_config once every layer is applied.
+dem::Status apply_toml(Config& c, const std::string& text, const std::string& origin, const std::string& base_dir = "");
+/// Reads a TOML file (an error names it if it cannot be read or is a folder) and applies it,
+/// its relative paths taken relative to the file's folder.
+dem::Status apply_toml_file(Config& c, const std::string& path);
 /// Applies KEY=VALUE (KEY as in the file, e.g. ROT, LOAD, time.average_s; short names ROT, LOAD,
-/// PS, CoR, ST, CoF, average_s, threads work too).
+/// PS, CoR, ST, CoF, average_s, threads work too). ST sets ST_wall too unless ST_wall was given,
+/// whichever way ST is named (ST, process.ST, or a file's ST).
 dem::Status apply_set(Config& c, const std::string& assignment);
+/// Checks the keys against each other (plate = "stl" needs plate_stl, spinup_max_s >= spinup_min_s,
+/// ...): once, after all files and --set values, so that their order does not matter.
+dem::Status check_config(const Config& c);
+/// Keys that may differ between a restart file and the run that continues it (they cannot change
+/// the dynamics: threads, output, restart cadence, the averaging length, the skin, snapshots).
+const std::vector<std::string>& keys_free_on_continuation();
+/// The keys whose values differ between two configurations (as printed by to_toml), with both
+/// values: "process.LOAD: 600 (restart) vs 300 (now)"; the free keys are left out.
+std::vector<std::string> differing_keys(const Config& restart, const Config& now);
 /// The resolved configuration as TOML (round-trips through apply_toml). Without the run
 /// environment, the keys that cannot change a result are left out (threads, output folder,
 /// restart cadence), so that a continued run's summary equals the uninterrupted one's.

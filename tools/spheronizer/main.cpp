@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "calibrate.hpp"
@@ -97,14 +98,7 @@ int main(int argc, char** argv) {
     } else if (args[i] == "--config") {
       const std::string* f = value("--config");
       if (!f) return 2;
-      std::ifstream in(*f);
-      if (!in) {
-        std::fprintf(stderr, "spheronizer: cannot open config '%s'\n", f->c_str());
-        return 1;
-      }
-      std::stringstream text;
-      text << in.rdbuf();
-      s = spheronizer::apply_toml(c, text.str(), *f);
+      s = spheronizer::apply_toml_file(c, *f);
     } else if (args[i] == "--set") {
       const std::string* kv = value("--set");
       if (!kv) return 2;
@@ -132,6 +126,16 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  // the whole configuration is checked once, after every file and --set: their order does not matter
+  if (dem::Status s = spheronizer::check_config(c); !s.ok()) {
+    std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    return 1;
+  }
+  if (const unsigned hw = std::thread::hardware_concurrency(); hw > 0 && c.threads > static_cast<int>(hw))
+    std::fprintf(stderr,
+                 "spheronizer: note: run.threads = %d is more than the %u hardware threads of this machine; the "
+                 "results are the same, the run is slower than with %u\n",
+                 c.threads, hw, hw);
   if (command == "sweep") {
     std::vector<std::string> only;
     for (std::size_t i = 1; i + 1 < args.size(); ++i)

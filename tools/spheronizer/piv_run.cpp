@@ -1,5 +1,7 @@
 #include "piv_run.hpp"
 
+#include "atomic_file.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -79,7 +81,7 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
   std::size_t nbins = 0;
   for (const auto& d : curves) nbins = std::max(nbins, d.bin_centre.size());
   {
-    std::ofstream f(c.out_dir + "/piv_distribution.csv");
+    dem_tools::AtomicFile f(c.out_dir + "/piv_distribution.csv");
     f << "speed_m_s";
     for (const auto& d : curves) f << ",histogram_" << curve_name(d.delta_r) << ",density_" << curve_name(d.delta_r);
     if (measured) f << ",measured";
@@ -103,14 +105,16 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
       }
       f << "\n";
     }
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   for (const auto& d : curves) {  // each curve alone, in the format --measured reads
-    std::ofstream f(c.out_dir + "/piv_curve_" + curve_name(d.delta_r) + ".csv");
+    dem_tools::AtomicFile f(c.out_dir + "/piv_curve_" + curve_name(d.delta_r) + ".csv");
     f << "velocity_m_s,density\n";
     for (std::size_t b = 0; b < d.smooth.size(); ++b) f << d.bin_centre[b] << "," << d.smooth[b] << "\n";
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
-    std::ofstream f(c.out_dir + "/piv_modes.csv");
+    dem_tools::AtomicFile f(c.out_dir + "/piv_modes.csv");
     f << "curve,delta_r_mm,mode,speed_m_s\n";
     for (const auto& d : curves)
       for (std::size_t k = 0; k < d.modes.size(); ++k)
@@ -118,10 +122,11 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
     if (measured)
       for (std::size_t k = 0; k < measured->modes.size(); ++k)
         f << "measured,," << k + 1 << "," << measured->modes[k] << "\n";
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
-    std::ofstream f(c.out_dir + "/piv_summary.json");
-    f.precision(6);
+    dem_tools::AtomicFile f(c.out_dir + "/piv_summary.json");
+    f.stream().precision(6);
     auto list = [&](const std::vector<double>& v) {
       std::ostringstream o;
       o.precision(6);
@@ -154,6 +159,7 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
       f << ",\n  \"measured\": {\"file\": \"" << measured->source << "\", \"modes_m_s\": " << list(measured->modes)
         << "}";
     f << ",\n  \"wall_time_s\": " << r->wall_time_s << "\n}\n";
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   for (const auto& d : curves)
     progress("piv: delta_r = " + std::to_string(1e3 * d.delta_r).substr(0, 4) +

@@ -1,7 +1,8 @@
 #include "run.hpp"
 
+#include "atomic_file.hpp"
 #include "liggghts_dump.hpp"
-
+#include "restart_file.hpp"
 #include "vtu.hpp"
 
 #include <chrono>
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <array>
 #include <map>
 #include <random>
 #include <sstream>
@@ -135,10 +137,98 @@ void json_pair(std::ostream& o, const char* key, const MeanStd& m) {
 }
 }  // namespace
 
-dem::Status load_initial_state(Vessel& v, const Config& c) {
+dem::Status check_initial_state(const DumpFrame& f, const Config& c,
+                                const std::function<void(const std::string&)>& warn) {
+  const std::string where = "run.initial_state '" + c.initial_state + "'";
+  const double tol = c.initial_state_radius_tolerance, depth = c.initial_state_max_overlap;
+  const double r_lo = (1.0 - tol) * c.pellet_radius, r_hi = (1.0 + tol) * c.pellet_radius;
+  // the plate's lowest surface (the groove floor of a hatched or STL plate) and the lid
+  const double floor_z = c.plate == PlateKind::flat ? 0.0 : -c.groove_depth;
+  std::vector<std::string> problems;
+  std::uint64_t count = 0;
+  auto problem = [&](const std::string& text) {
+    if (++count <= 20) problems.push_back(text);
+  };
+  auto mm = [](double x) { return dem_tools::shortest_decimal(std::round(x * 1e7) / 1e4); };
+  for (std::size_t i = 0; i < f.atoms.size(); ++i) {
+    const DumpAtom& a = f.atoms[i];
+    const std::string atom = "atom " + std::to_string(a.id);
+    if (i > 0 && f.atoms[i - 1].id == a.id) problem(atom + ": the id appears twice");
+    if (!(a.radius >= r_lo && a.radius <= r_hi))
+      problem(atom + ": radius " + mm(a.radius) + " mm is outside PS +- " + dem_tools::shortest_decimal(100 * tol) +
+              " % = [" + mm(r_lo) + ", " + mm(r_hi) + "] mm (run.initial_state_radius_tolerance)");
+    const double z = a.position.z + c.initial_state_dz, rr = std::hypot(a.position.x, a.position.y);
+    if (rr > c.vessel_radius)
+      problem(atom + ": centre outside the vessel (r = " + mm(rr) + " mm > " + mm(c.vessel_radius) + " mm)");
+    else if (c.vessel_radius - rr < (1.0 - depth) * a.radius)
+      problem(atom + ": overlaps the cylinder by more than " + dem_tools::shortest_decimal(depth) +
+              " of its radius (r = " + mm(rr) + " mm)");
+    if (z < floor_z)
+      problem(atom + ": centre below the plate (z = " + mm(z) + " mm, the plate's floor at " + mm(floor_z) + " mm)");
+    else if (z - floor_z < (1.0 - depth) * a.radius)
+      problem(atom + ": overlaps the plate's floor by more than " + dem_tools::shortest_decimal(depth) +
+              " of its radius (z = " + mm(z) + " mm)");
+    if (z > c.lid_height - (1.0 - depth) * a.radius)
+      problem(atom + ": " + (z > c.lid_height ? "centre above the lid" : "overlaps the lid") + " (z = " + mm(z) +
+              " mm)");
+  }
+  // pairs overlapping deeper than `depth` of the smaller radius: a uniform grid of the largest diameter
+  double r_max = 0;
+  for (const DumpAtom& a : f.atoms) r_max = std::max(r_max, std::isfinite(a.radius) ? a.radius : 0.0);
+  if (r_max > 0 && f.atoms.size() > 1) {
+    const double cell = 2.0 * r_max;
+    std::map<std::array<std::int64_t, 3>, std::vector<std::size_t>> grid;
+    auto key = [&](const DumpAtom& a) {
+      return std::array<std::int64_t, 3>{static_cast<std::int64_t>(std::floor(a.position.x / cell)),
+                                         static_cast<std::int64_t>(std::floor(a.position.y / cell)),
+                                         static_cast<std::int64_t>(std::floor(a.position.z / cell))};
+    };
+    for (std::size_t i = 0; i < f.atoms.size(); ++i)
+      if (std::isfinite(f.atoms[i].position.x + f.atoms[i].position.y + f.atoms[i].position.z))
+        grid[key(f.atoms[i])].push_back(i);
+    for (const auto& [k, members] : grid)
+      for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dz = -1; dz <= 1; ++dz) {
+            const auto other = grid.find({k[0] + dx, k[1] + dy, k[2] + dz});
+            if (other == grid.end()) continue;
+            for (std::size_t i : members)
+              for (std::size_t j : other->second) {
+                if (j <= i) continue;
+                const DumpAtom &a = f.atoms[i], &b = f.atoms[j];
+                const double d = std::sqrt((a.position.x - b.position.x) * (a.position.x - b.position.x) +
+                                           (a.position.y - b.position.y) * (a.position.y - b.position.y) +
+                                           (a.position.z - b.position.z) * (a.position.z - b.position.z));
+                const double overlap = a.radius + b.radius - d, r_small = std::min(a.radius, b.radius);
+                if (overlap > depth * r_small)
+                  problem("atoms " + std::to_string(a.id) + " and " + std::to_string(b.id) + " overlap by " +
+                          dem_tools::shortest_decimal(std::round(100.0 * overlap / r_small)) +
+                          " % of the smaller radius (more than run.initial_state_max_overlap = " +
+                          dem_tools::shortest_decimal(depth) + ")");
+              }
+          }
+  }
+  if (count == 0) return dem::Status::success();
+  std::string text = where + ": " + std::to_string(count) + " pellet" + (count > 1 ? "s are" : " is") +
+                     " not a valid start (" + std::to_string(f.atoms.size()) + " atoms):";
+  for (const std::string& p : problems) text += "\n  " + p;
+  if (count > problems.size()) text += "\n  ... and " + std::to_string(count - problems.size()) + " more";
+  if (c.initial_state_check == "warn") {
+    warn("warning: " + text + "\n(run.initial_state_check = \"warn\": running anyway)");
+    return dem::Status::success();
+  }
+  return dem::Status::error(dem::StatusCode::invalid_parameter,
+                            text + "\n(set run.initial_state_check = \"warn\" to run it anyway)");
+}
+
+dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<void(const std::string&)>& warn) {
   auto frames = read_liggghts_dump(c.initial_state);
   if (!frames) return frames.status();
   const DumpFrame& f = frames->back();  // the last frame of the file
+  if (f.atoms.empty())
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "run.initial_state '" + c.initial_state + "': its last frame has no atoms");
+  if (dem::Status s = check_initial_state(f, c, warn); !s.ok()) return s;
   for (const DumpAtom& a : f.atoms) {
     const dem::Vec3 x{a.position.x, a.position.y, a.position.z + c.initial_state_dz};
     auto id = v.world.add_sphere({x, a.radius, a.velocity, a.angular_velocity, dem::MaterialId{0}});
@@ -161,7 +251,12 @@ struct RunState {
   double steady_time = 0;
   std::uint64_t steps = 0;
 };
-constexpr char kRestartMagic[8] = {'S', 'P', 'H', 'R', 'S', 'T', '0', '1'};
+/// What a restart's payload holds, in order (its hash is checked before anything is parsed).
+constexpr const char* kRestartLayout =
+    "RunState{int phase; double spin_start; u64 average_start; double average_t0; int snapshot; bool steady; "
+    "double steady_time; u64 steps} as bytes; u64 n + n doubles window_means; u64 n + n (double t, u32 len, name) "
+    "pvd entries; PoloidalFields x blocks; CollisionStatistics x blocks; PoloidalFields; CollisionStatistics; "
+    "World::write_state";
 }  // namespace
 
 dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress,
@@ -190,14 +285,12 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                               "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
 
   if (c.restart_from.empty()) {
-    if (dem::Status s = c.initial_state.empty() ? fill(v, c) : load_initial_state(v, c); !s.ok()) return s;
+    if (dem::Status s = c.initial_state.empty() ? fill(v, c) : load_initial_state(v, c, progress); !s.ok()) return s;
   } else {  // continue: the vessel is built the same way, the state comes from the file
-    std::ifstream in(c.restart_from, std::ios::binary);
-    char magic[8];
-    in.read(magic, 8);
-    if (!in || std::memcmp(magic, kRestartMagic, 8) != 0)
-      return dem::Status::error(dem::StatusCode::invalid_parameter,
-                                "restart '" + c.restart_from + "': not a restart file");
+    auto file = read_restart_file(c.restart_from, kRestartLayout);
+    if (!file) return file.status();
+    if (dem::Status s = check_continuation(file->config_toml, c, c.restart_from); !s.ok()) return s;
+    std::istringstream in(std::move(file->payload));
     in.read(reinterpret_cast<char*>(&st), sizeof st);
     std::uint64_t nw = 0, ne = 0;
     in.read(reinterpret_cast<char*>(&nw), sizeof nw);
@@ -222,16 +315,25 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     if (dem::Status s = w.read_state(in); !s.ok())
       return dem::Status::error(s.code, "restart '" + c.restart_from + "': " + s.message);
   }
+  // the time step, the law table and the new spheres are checked here, before any phase loop
+  if (const dem::StepStatus s0 = w.advance_steps(0); !s0.ok()) return s0.status;
   const double dt = w.time_step();
-  progress(fmt("spheronizer: %.0f pellets (r = %.2f mm), dt = %.3g s, %.1f steps per stiffest quarter-period",
-               static_cast<double>(w.particles().size()), 1e3 * c.pellet_radius, dt, w.steps_per_quarter_period()));
+  for (const auto& [what, seconds] : std::initializer_list<std::pair<const char*, double>>{
+           {"the spin-up's 0.05 s plateau window", 0.05}, {"time.average_s", c.average_s}})
+    if (std::llround(seconds / dt) < 1)
+      return dem::Status::error(dem::StatusCode::invalid_parameter,
+                                "key 'time.dt': a step of " + dem_tools::shortest_decimal(dt) + " s leaves " + what +
+                                    " (" + dem_tools::shortest_decimal(seconds) + " s) without a step");
+  double r_min = INFINITY, r_max = 0;
+  for (double r : w.particles().radius) r_min = std::min(r_min, r), r_max = std::max(r_max, r);
+  progress(fmt("spheronizer: %.0f pellets (r = %.3g", static_cast<double>(w.particles().size()), 1e3 * r_min) +
+           (r_max > r_min ? fmt("-%.3g", 1e3 * r_max) : std::string()) +
+           fmt(" mm), dt = %.3g s, %.1f steps per stiffest quarter-period", dt, w.steps_per_quarter_period()));
   RunResult out;
 
   auto write_restart = [&]() -> dem::Status {
-    const std::string tmp = c.out_dir + "/restart.bin.tmp";
     {
-      std::ofstream f(tmp, std::ios::binary);
-      f.write(kRestartMagic, 8);
+      std::ostringstream f(std::ios::binary);
       st.steps = out.steps;
       f.write(reinterpret_cast<const char*>(&st), sizeof st);
       const std::uint64_t nw = window_means.size(), ne = series.entries().size();
@@ -249,12 +351,9 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       fields.write(f);
       collisions.write(f);
       if (dem::Status s = w.write_state(f); !s.ok()) return s;
-      if (!f) return dem::Status::error(dem::StatusCode::invalid_state, "cannot write '" + tmp + "'");
+      // atomic: a crash or a full disk never leaves half a restart; the last good one stays
+      return write_restart_file(c.out_dir + "/restart.bin", c, kRestartLayout, f.view());
     }
-    std::error_code e;
-    fs::rename(tmp, c.out_dir + "/restart.bin", e);  // atomic: a crash never leaves half a restart
-    return e ? dem::Status::error(dem::StatusCode::invalid_state, "cannot rename the restart: " + e.message())
-             : dem::Status::success();
   };
   out.steps = st.steps;
 
@@ -425,7 +524,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   const double window = out.averaging_time_s;
   std::vector<double> ncp, ncf, ncw;
   {
-    std::ofstream f(c.out_dir + "/fields.csv");
+    dem_tools::AtomicFile f(c.out_dir + "/fields.csv");
     f << "r_mm,z_mm,samples,residence_per_m3,v_r_m_per_s,v_z_m_per_s,v_theta_m_per_s,"
          "particle_collisions,particle_collision_rate_1e-4_per_s_mm3,particle_collision_force_N\n";
     for (int iz = 0; iz < grid.nz; ++iz)
@@ -437,9 +536,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
           << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << "," << fields.mean_vtheta(k)
           << "," << collisions.particle_count(k) << "," << rate << "," << collisions.mean_particle_force(k) << "\n";
       }
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
-    std::ofstream f(c.out_dir + "/plate_profile.csv");
+    dem_tools::AtomicFile f(c.out_dir + "/plate_profile.csv");
     f << "r_mm,plate_collisions,plate_collision_rate_1e-4_per_s_mm2,plate_collision_force_N\n";
     for (int ir = 0; ir < grid.nr; ++ir) {
       const double rate = collisions.plate_rate(ir, window, np) * 1e-6 / 1e-4;
@@ -447,9 +547,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       f << 1e3 * (ir + 0.5) * c.cell << "," << collisions.plate_count(ir) << "," << rate << ","
         << collisions.mean_plate_force(ir) << "\n";
     }
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
-    std::ofstream f(c.out_dir + "/wall_profile.csv");
+    dem_tools::AtomicFile f(c.out_dir + "/wall_profile.csv");
     f << "z_mm,wall_collisions,wall_collision_rate_eq7_as_printed_1e-4_per_s_mm2,"
          "wall_collision_rate_per_area_1e-4_per_s_mm2,wall_collision_force_N\n";
     for (int iz = 0; iz < grid.nz; ++iz) {
@@ -458,14 +559,16 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       f << 1e3 * (iz + 0.5) * c.cell << "," << collisions.wall_count(iz) << "," << printed << ","
         << printed / (2.0 * M_PI) << "," << collisions.mean_wall_force(iz) << "\n";
     }
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
-    std::ofstream f(c.out_dir + "/config.toml");
+    dem_tools::AtomicFile f(c.out_dir + "/config.toml");
     f << to_toml(c);
+    if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   const dem::OverlapStatistics ov = w.overlap_statistics();
-  std::ofstream j(c.out_dir + "/summary.json");
-  j.precision(10);
+  dem_tools::AtomicFile j(c.out_dir + "/summary.json");
+  j.stream().precision(10);
   auto ms = [&](const MeanStd& m) {
     std::ostringstream o;
     o.precision(10);
@@ -537,14 +640,16 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   info = info.substr(0, info.find("; DEM_ISA"));
   j << "  \"build_info\": \"" << info << "\",\n";
   {
-    std::ofstream ri(c.out_dir + "/run_info.json");
+    dem_tools::AtomicFile ri(c.out_dir + "/run_info.json");
     ri << "{\"kernel_path\": \"" << w.kernel_path_name() << "\", \"threads\": " << c.threads
        << ", \"wall_time_s\": " << out.wall_time_s << ", \"continued_from\": \"" << c.restart_from << "\"}\n";
+    if (dem::Status s = ri.commit(); !s.ok()) return s;
   }
   std::string cfg = to_toml(c, false);
   std::string esc;
   for (char ch : cfg) esc += ch == '"' ? std::string("\\\"") : ch == '\n' ? std::string("\\n") : std::string(1, ch);
   j << "  \"configuration\": \"" << esc << "\"\n}\n";
+  if (dem::Status s = j.commit(); !s.ok()) return s;
   return out;
 }
 

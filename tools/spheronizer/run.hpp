@@ -10,6 +10,7 @@
 
 #include "analysis.hpp"
 #include "config.hpp"
+#include "liggghts_dump.hpp"
 
 namespace spheronizer {
 
@@ -24,8 +25,15 @@ struct Vessel {
 dem::Result<Vessel> build_vessel(const Config& c);
 /// Inserts round(LOAD / m_p) pellets on a jittered lattice inside the vessel, none overlapping.
 dem::Status fill(Vessel& v, const Config& c);
-/// Inserts the pellets of c.initial_state (the last frame of a LIGGGHTS dump), z + initial_state_dz.
-dem::Status load_initial_state(Vessel& v, const Config& c);
+/// Checks a loaded state before the first step: duplicate ids, radii outside PS +- the tolerance,
+/// centres outside the vessel, below the plate or above the lid, wall and pair overlaps deeper than
+/// c.initial_state_max_overlap of the radius. An error naming the atoms (up to 20 of them), or a
+/// warning through `warn` with c.initial_state_check = "warn".
+dem::Status check_initial_state(const DumpFrame& f, const Config& c,
+                                const std::function<void(const std::string&)>& warn);
+/// Inserts the pellets of c.initial_state (the last frame of a LIGGGHTS dump), z + initial_state_dz,
+/// after check_initial_state.
+dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<void(const std::string&)>& warn);
 
 struct RunResult {
   double steady_state_time_s = 0;

@@ -1,5 +1,7 @@
 #include "sweep.hpp"
 
+#include "atomic_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -119,6 +121,7 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
     Config cfg = base;
     for (const std::string& s : c.settings)
       if (dem::Status st = apply_set(cfg, s); !st.ok()) return st;
+    if (dem::Status st = check_config(cfg); !st.ok()) return dem::Status::error(st.code, c.name + ": " + st.message);
     cfg.out_dir = out_dir + "/" + c.name;
     plan.push_back({c, cfg, relative_cost(cfg, base)});
   }
@@ -161,12 +164,12 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
   }
   const auto& seed = seed_tables();
   const char* quantities[] = {"v_poloidal", "v_toroidal", "Ncp", "Ncf", "Ncw", "Fcp", "Fcf", "Fcw"};
-  std::ofstream t3(out_dir + "/table3.csv"), t4(out_dir + "/table4.csv"), dir(out_dir + "/directions.csv");
+  dem_tools::AtomicFile t3(out_dir + "/table3.csv"), t4(out_dir + "/table4.csv"), dir(out_dir + "/directions.csv");
   t3 << "quantity,case,seed_mean,seed_std,our_mean,our_std,our_standard_error\n";
   t4 << "quantity,case,seed_mean,seed_std,our_mean,our_std,our_standard_error\n";
   dir << "quantity,variation,seed_direction,our_direction,agree\n";
   for (const char* q : quantities) {
-    std::ofstream& table = q[0] == 'v' ? t3 : t4;
+    dem_tools::AtomicFile& table = q[0] == 'v' ? t3 : t4;
     double ref_mean = 0, ref_sd = 0;
     const bool have_ref = summaries.count("REF") && our_value(summaries["REF"], q, ref_mean, ref_sd);
     for (const SweepCase& c : table2_cases()) {
@@ -186,6 +189,8 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
       dir << q << "," << c.name << "," << sd_dir << "," << our_dir << "," << (sd_dir == our_dir ? "yes" : "no") << "\n";
     }
   }
+  for (const dem_tools::AtomicFile* f : {&t3, &t4, &dir})
+    if (dem::Status s = f->commit(); !s.ok()) return s;
   progress("sweep: tables written to " + out_dir);
   return dem::Status::success();
 }

@@ -1,13 +1,12 @@
 #include "vtu.hpp"
 
-#include <fstream>
+#include "atomic_file.hpp"
 
 namespace spheronizer {
 
 dem::Status write_vtu(const std::string& path, const dem::ParticleView& p) {
-  std::ofstream f(path);
-  if (!f) return dem::Status::error(dem::StatusCode::invalid_parameter, "cannot write '" + path + "'");
-  f.precision(9);
+  dem_tools::AtomicFile f(path);
+  f.stream().precision(9);
   const std::size_t n = p.size();
   f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
     << " <UnstructuredGrid>\n  <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n";
@@ -32,20 +31,18 @@ dem::Status write_vtu(const std::string& path, const dem::ParticleView& p) {
        "format=\"ascii\">\n";
   for (std::size_t i = 0; i < n; ++i) f << p.omega_x[i] << " " << p.omega_y[i] << " " << p.omega_z[i] << "\n";
   f << "    </DataArray>\n   </PointData>\n  </Piece>\n </UnstructuredGrid>\n</VTKFile>\n";
-  if (!f) return dem::Status::error(dem::StatusCode::invalid_parameter, "write to '" + path + "' failed");
-  return dem::Status::success();
+  return f.commit();
 }
 
 dem::Status PvdSeries::add(double time, const std::string& file) {
   entries_.emplace_back(time, file);
-  std::ofstream f(path_);
-  if (!f) return dem::Status::error(dem::StatusCode::invalid_parameter, "cannot write '" + path_ + "'");
-  f.precision(9);
+  dem_tools::AtomicFile f(path_);
+  f.stream().precision(9);
   f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n <Collection>\n";
   for (const auto& [t, name] : entries_)
     f << "  <DataSet timestep=\"" << t << "\" part=\"0\" file=\"" << name << "\"/>\n";
   f << " </Collection>\n</VTKFile>\n";
-  return dem::Status::success();
+  return f.commit();
 }
 
 }  // namespace spheronizer
