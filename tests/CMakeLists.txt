@@ -116,3 +116,7 @@ endif()
 add_test(NAME Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_reliability.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/reliability-run)
 set_tests_properties(Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts PROPERTIES LABELS unit TIMEOUT 600)
+# Issue 13: a run killed with SIGKILL mid-averaging resumes from its restart with the same bits.
+add_test(NAME Spheronizer.KilledRunResumesWithTheSameBits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_kill_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-run)
+set_tests_properties(Spheronizer.KilledRunResumesWithTheSameBits PROPERTIES LABELS "slow;kill_resume" TIMEOUT 600)
