@@ -4,13 +4,49 @@
 #include <cstring>
 #include <istream>
 #include <ostream>
+#include <sstream>
+#include <string_view>
 
 #include "world_impl.hpp"
 
 namespace dem {
 
 namespace {
-constexpr char kMagic[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '1'};
+// Format 2: a header (magic, version, layout signature, body length, FNV-1a checksum of the body)
+// before the body that format 1 was. The body is checked whole before anything is committed.
+constexpr char kMagic[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '2'};
+constexpr char kMagicV1[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '1'};
+constexpr std::uint32_t kFormatVersion = 2;
+
+struct StateHeader {
+  char magic[8];
+  std::uint32_t version;
+  std::uint32_t reserved;
+  std::uint64_t layout;  ///< hash of the columns' count and element sizes and the record sizes
+  std::uint64_t body_bytes;
+  std::uint64_t checksum;  ///< FNV-1a over the body
+};
+static_assert(sizeof(StateHeader) == 40);
+
+std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 1469598103934665603ull) {
+  for (unsigned char b : bytes) {
+    h ^= b;
+    h *= 1099511628211ull;
+  }
+  return h;
+}
+
+/// The layout a body of this build has: a reader of another build refuses it before parsing.
+std::uint64_t layout_signature() {
+  std::string d = "particles:";
+  detail::ParticleStore store;
+  store.for_each_column([&](const auto& c) { d += std::to_string(sizeof(c[0])) + ","; });
+  d += ";rows:";
+  detail::LiveContacts rows;
+  rows.for_each_column([&](const auto& c) { d += std::to_string(sizeof(c[0])) + ","; });
+  d += ";lost:" + std::to_string(sizeof(LostParticle)) + ";overlaps:" + std::to_string(sizeof(OverlapStatistics));
+  return fnv1a(d);
+}
 
 struct Writer {
   std::ostream& out;
@@ -49,11 +85,11 @@ struct Reader {
 
 }  // namespace
 
-Status World::write_state(std::ostream& out) const noexcept {
+Status World::write_state(std::ostream& file) const noexcept {
   try {
     const Impl& w = *impl_;
+    std::ostringstream out(std::ios::binary);
     Writer wr{out};
-    out.write(kMagic, sizeof kMagic);
     wr.pod(static_cast<std::uint64_t>(w.materials.size()));
     wr.pod(static_cast<std::uint64_t>(w.walls.size()));
     wr.pod(w.step);
@@ -81,20 +117,57 @@ Status World::write_state(std::ostream& out) const noexcept {
     wr.pod(static_cast<std::uint64_t>(w.lost.size()));
     for (const LostParticle& l : w.lost) wr.pod(l);
     wr.pod(w.overlaps);
-    if (!out) return Status::error(StatusCode::invalid_state, "writing the state failed");
+    const std::string_view body = out.view();
+    StateHeader h{};
+    std::memcpy(h.magic, kMagic, sizeof kMagic);
+    h.version = kFormatVersion;
+    h.layout = layout_signature();
+    h.body_bytes = body.size();
+    h.checksum = fnv1a(body);
+    file.write(reinterpret_cast<const char*>(&h), sizeof h);
+    file.write(body.data(), static_cast<std::streamsize>(body.size()));
+    if (!file) return Status::error(StatusCode::invalid_state, "writing the state failed");
     return Status::success();
   } catch (const std::exception& e) {
     return Status::error(StatusCode::internal_error, e.what());
   }
 }
 
-Status World::read_state(std::istream& in) noexcept {
+Status World::read_state(std::istream& file) noexcept {
   try {
     Impl& w = *impl_;
-    char magic[sizeof kMagic];
-    in.read(magic, sizeof magic);
-    if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    StateHeader h{};
+    file.read(reinterpret_cast<char*>(&h), sizeof h);
+    const auto got = static_cast<std::size_t>(file.gcount());
+    if (got >= sizeof kMagicV1 && std::memcmp(h.magic, kMagicV1, sizeof kMagicV1) == 0)
+      return Status::error(StatusCode::invalid_parameter,
+                           "state: written by an older version (state format 1; this build reads format 2)");
+    if (got < sizeof kMagic || std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
       return Status::error(StatusCode::invalid_parameter, "state: not a DEM state (bad magic)");
+    if (got < sizeof h) return Status::error(StatusCode::invalid_parameter, "state: truncated header");
+    if (h.version != kFormatVersion)
+      return Status::error(StatusCode::invalid_parameter, "state: format " + std::to_string(h.version) +
+                                                              ", this build reads " + std::to_string(kFormatVersion));
+    if (h.layout != layout_signature())
+      return Status::error(StatusCode::invalid_parameter,
+                           "state: its particle and contact columns differ from this build's (another version)");
+    // the body, read in pieces so that a corrupt length cannot ask for more memory than the file has
+    std::string body;
+    for (std::uint64_t left = h.body_bytes; left > 0 && file;) {
+      const std::size_t piece = static_cast<std::size_t>(std::min<std::uint64_t>(left, 1u << 24));
+      const std::size_t at = body.size();
+      body.resize(at + piece);
+      file.read(body.data() + at, static_cast<std::streamsize>(piece));
+      body.resize(at + static_cast<std::size_t>(file.gcount()));
+      left -= static_cast<std::uint64_t>(file.gcount());
+    }
+    if (body.size() != h.body_bytes)
+      return Status::error(StatusCode::invalid_parameter, "state: truncated (" + std::to_string(body.size()) + " of " +
+                                                              std::to_string(h.body_bytes) + " bytes)");
+    if (fnv1a(body) != h.checksum)
+      return Status::error(StatusCode::invalid_parameter,
+                           "state: damaged (its checksum does not match: changed after it was written)");
+    std::istringstream in(std::move(body), std::ios::binary);
     Reader rd{in};
     std::uint64_t materials = 0, walls = 0;
     rd.pod(materials);

@@ -55,5 +55,34 @@ TEST(State, BadStatesAreRefused) {
   EXPECT_NE(other.read_state(again).message.find("materials"), std::string::npos);
 }
 
+TEST(State, DamagedOrOlderStatesAreRefusedAndTheWorldIsLeftAsItWas) {
+  World w = bed(KernelPath::automatic, 1);
+  ASSERT_TRUE(w.advance_steps(50).ok());
+  const std::uint64_t before = w.state_hash();
+  std::stringstream full;
+  ASSERT_TRUE(w.write_state(full).ok());
+  const std::string bytes = full.str();
+  ASSERT_EQ(bytes.substr(0, 8), "DEMSTAT2");  // format 2: versioned, with a checksum
+  for (std::size_t at :
+       {std::size_t{40}, bytes.size() / 2, bytes.size() - 1}) {  // one flipped byte anywhere in the body
+    std::string damaged = bytes;
+    damaged[at] = static_cast<char>(damaged[at] ^ 0x01);
+    std::stringstream in(damaged);
+    EXPECT_NE(w.read_state(in).message.find("damaged"), std::string::npos) << "byte " << at;
+    EXPECT_EQ(w.state_hash(), before);
+  }
+  std::string layout = bytes;  // a header of another build's column layout
+  layout[16] = static_cast<char>(layout[16] ^ 0x01);
+  std::stringstream other_layout(layout);
+  EXPECT_NE(w.read_state(other_layout).message.find("columns differ"), std::string::npos);
+  std::string old = bytes;
+  old[7] = '1';
+  std::stringstream older(old);
+  EXPECT_NE(w.read_state(older).message.find("older version"), std::string::npos);
+  std::stringstream good(bytes);
+  EXPECT_TRUE(w.read_state(good).ok());
+  EXPECT_EQ(w.state_hash(), before);
+}
+
 }  // namespace
 }  // namespace dem::test
