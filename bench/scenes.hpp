@@ -107,10 +107,12 @@ inline World make_dense_bed(const DenseBedSpec& s) {
     plate.material = m;
     if (!w.add_hatched_plate(plate)) throw std::runtime_error("add_hatched_plate failed");
   } else {
-    w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, radius, s.plate_rpm * 2 * M_PI / 60.0, {}, m});
+    if (!w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, radius, s.plate_rpm * 2 * M_PI / 60.0, {}, m}))
+      throw std::runtime_error("add_disk_wall failed");
   }
-  w.add_cylinder_wall({{0, 0, 0}, {0, 0, 1}, radius, lid, 0.0, m});
-  w.add_disk_wall({{0, 0, lid}, {0, 0, -1}, radius, 0.0, {}, m});
+  if (!w.add_cylinder_wall({{0, 0, 0}, {0, 0, 1}, radius, lid, 0.0, m}))
+    throw std::runtime_error("add_cylinder_wall failed");
+  if (!w.add_disk_wall({{0, 0, lid}, {0, 0, -1}, radius, 0.0, {}, m})) throw std::runtime_error("add_disk_wall failed");
   // a lattice 1 % wider than the largest diameter, filled from the bottom up, stirred
   std::mt19937_64 rng(s.seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -16,11 +16,31 @@ inline xsimd::batch<double, A> vselect(const xsimd::batch_bool<double, A>& m, co
 }
 template <class A>
 inline xsimd::batch<double, A> vsqrt(const xsimd::batch<double, A>& a) {
-  return xsimd::sqrt(a);
+  // AVX-512: the same vsqrtpd on all lanes, merged into a zeroed source (GCC 12's
+  // _mm512_sqrt_pd passes an uninitialised one, which -Wall reports at every inlined call)
+  if constexpr (xsimd::batch<double, A>::size == 8)
+    return xsimd::batch<double, A>(_mm512_mask_sqrt_pd(_mm512_setzero_pd(), static_cast<__mmask8>(0xFF), a));
+  else
+    return xsimd::sqrt(a);
 }
 
 struct IndexPair {
   std::uint32_t v[2];
+};
+
+/// The index register of a width (a specialisation, not std::conditional_t: an intrinsic vector
+/// type as a template argument loses its attributes, which GCC warns about).
+template <std::size_t W>
+struct IndexLanes {
+  using type = IndexPair;
+};
+template <>
+struct IndexLanes<4> {
+  using type = __m128i;
+};
+template <>
+struct IndexLanes<8> {
+  using type = __m256i;
 };
 
 /// Lane policy of the wide paths: W doubles per batch, W 32-bit indices in I. Gathers and
@@ -32,7 +52,7 @@ struct BatchPolicy {
   using V = xsimd::batch<double, A>;
   using M = xsimd::batch_bool<double, A>;
   static constexpr std::size_t width = V::size;
-  using I = std::conditional_t<width == 8, __m256i, std::conditional_t<width == 4, __m128i, IndexPair>>;
+  using I = typename IndexLanes<width>::type;
 
   static I load_index(const std::uint32_t* p) {
     if constexpr (width == 8)
@@ -61,7 +81,9 @@ struct BatchPolicy {
   }
   static V gather(const double* base, const I& idx) {
     if constexpr (width == 8) {
-      return V(_mm512_i32gather_pd(idx, base, 8));
+      // the masked form with a zeroed source: all eight lanes are gathered (the same bits as
+      // _mm512_i32gather_pd), and GCC 12's header no longer reads an uninitialised register
+      return V(_mm512_mask_i32gather_pd(_mm512_setzero_pd(), static_cast<__mmask8>(0xFF), idx, base, 8));
     } else if constexpr (width == 4) {
       alignas(16) std::uint32_t at[4];
       _mm_store_si128(reinterpret_cast<__m128i*>(at), idx);

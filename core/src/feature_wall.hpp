@@ -56,6 +56,13 @@ class FeatureWall {
                       int capacity) const = 0;
   /// True if the sphere may come within `margin` of the wall at any angle (candidate search).
   [[nodiscard]] virtual bool near(const double x[3], double r, double margin) const = 0;
+  /// True if the sphere's centre lies inside the wall's solid, or behind its surface within r of
+  /// it (below a plate's floor, inside a stud, behind every nearby face of a mesh patch): a state
+  /// no contact can start from with the right side. Sets the feature and how far behind [m].
+  /// For the check of new spheres (once, before their first step), not the step.
+  virtual bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const = 0;
+  /// "hatched plate", "mesh": for messages.
+  [[nodiscard]] virtual const char* kind_name() const = 0;
   /// The feature's extent along its normal that counts as "deep" (the stud height): overlap
   /// classes report contacts deeper than this; infinity where it has no meaning.
   [[nodiscard]] virtual double feature_height(std::uint32_t feature) const = 0;

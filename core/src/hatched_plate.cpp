@@ -65,6 +65,26 @@ bool HatchedPlate::near(const double x[3], double r, double margin) const {
   return w < p.depth + r + margin && u * u + v * v < reach * reach;
 }
 
+bool HatchedPlate::behind(const WallFrame& f, const double x[3], double, std::uint32_t& feature,
+                          double& depth_behind) const {
+  const HatchedPlate& p = *this;
+  const double q[3] = {x[0] - p.center[0], x[1] - p.center[1], x[2] - p.center[2]};
+  const double u0 = dot(q, p.e1), v0 = dot(q, p.e2), w = dot(q, p.n);
+  const double u = f.cos_theta * u0 + f.sin_theta * v0, v = -f.sin_theta * u0 + f.cos_theta * v0;
+  if (u * u + v * v <= p.radius * p.radius && w < 0.0) {  // below the groove floor
+    feature = 0;
+    depth_behind = -w;
+    return true;
+  }
+  if (!(w > 0.0 && w < p.depth)) return false;
+  const int i = static_cast<int>(std::lround(u / p.pitch)), j = static_cast<int>(std::lround(v / p.pitch));
+  const double half = 0.5 * p.stud, du = half - std::abs(u - i * p.pitch), dv = half - std::abs(v - j * p.pitch);
+  if (!(du > 0.0 && dv > 0.0) || !p.stud_exists(i, j)) return false;  // strictly inside the stud only
+  feature = p.feature_of(i, j);
+  depth_behind = std::min({du, dv, p.depth - w});  // to the nearest face
+  return true;
+}
+
 int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
                           int capacity) const {
   const HatchedPlate& p = *this;

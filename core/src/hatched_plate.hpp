@@ -34,6 +34,8 @@ struct HatchedPlate final : FeatureWall {
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
+  bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
+  [[nodiscard]] const char* kind_name() const override { return "hatched plate"; }
   [[nodiscard]] double feature_height(std::uint32_t feature) const override;
 };
 

@@ -207,6 +207,51 @@ bool MeshBody::near(const double x[3], double r, double margin) const {
   return s > axial_min_ - r - margin && s < axial_max_ + r + margin && dot(radial, radial) < reach * reach;
 }
 
+bool MeshBody::behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature,
+                      double& depth_behind) const {
+  const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
+  const V3 q = sub(V3{x[0], x[1], x[2]}, o);  // into the mesh frame, as touches() does
+  const double c = f.cos_theta, s = -f.sin_theta;
+  const V3 kq = cross(k, q);
+  const double kd = dot(k, q);
+  const V3 p{o[0] + q[0] * c + kq[0] * s + k[0] * kd * (1 - c), o[1] + q[1] * c + kq[1] * s + k[1] * kd * (1 - c),
+             o[2] + q[2] * c + kq[2] * s + k[2] * kd * (1 - c)};
+  // per patch within r: whether the centre is in front of any of its triangles within r, and
+  // how far behind the closest one it is (a patch with none in front has the centre inside it)
+  std::map<std::uint32_t, std::pair<bool, double>> patch;  // patch -> (any in front, closest distance)
+  const auto& v = mesh_.vertices;
+  const auto& t = mesh_.triangles;
+  int lo_c[3], hi_c[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - r - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + r - lo_[a]) / cell_)), 0, dims_[a] - 1);
+  }
+  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
+    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
+      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
+        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
+          const std::uint32_t i = bin_tri_[b];
+          const V3 d = sub(p, closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]));
+          const double d2 = dot(d, d);
+          if (!(d2 < r * r)) continue;
+          const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;
+          auto [it, fresh] = patch.emplace(patch_[i], std::pair<bool, double>{front, std::sqrt(d2)});
+          if (!fresh) {
+            it->second.first = it->second.first || front;
+            it->second.second = std::min(it->second.second, std::sqrt(d2));
+          }
+        }
+      }
+  for (const auto& [id, e] : patch)  // the lowest patch index first
+    if (!e.first) {
+      feature = id;
+      depth_behind = e.second;
+      return true;
+    }
+  return false;
+}
+
 int MeshBody::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
                       int capacity) const {
   const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};

@@ -25,6 +25,8 @@ class MeshBody final : public FeatureWall {
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
+  bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
+  [[nodiscard]] const char* kind_name() const override { return "mesh"; }
   [[nodiscard]] double feature_height(std::uint32_t feature) const override;
 
   [[nodiscard]] std::uint32_t patch_count() const { return patches_; }

@@ -58,6 +58,10 @@ Status validate(const WorldConfig& c) {
     return s;
   if (s = check_finite_vec("config.skin_frame_point", c.skin_frame_point, 1e6); !s.ok()) return s;
   if (s = check_finite_vec("config.skin_frame_axis", c.skin_frame_axis, 1e12); !s.ok()) return s;
+  if (s = check_range("config.max_initial_overlap_fraction", c.max_initial_overlap_fraction, 0.0, Bound::closed, 1.0,
+                      Bound::closed);
+      !s.ok())
+    return s;
   return check_range("config.thread_count", c.thread_count, 1, Bound::closed, 1024, Bound::closed);
 }
 

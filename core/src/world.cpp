@@ -312,6 +312,12 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
       Result<detail::TriangleMesh> read = detail::read_stl(d.stl_path, d.stl_scale);
       if (!read) return read.status();
       mesh = std::move(read).value();
+      if (mesh.dropped_degenerate > 0) {
+        const std::string text = "STL '" + std::string(d.stl_path) + "': " + std::to_string(mesh.dropped_degenerate) +
+                                 " zero-area triangles dropped (" + std::to_string(mesh.triangles.size()) + " kept)";
+        w.warnings.push_back(text);
+        if (w.config.log) w.config.log(LogLevel::warning, text);
+      }
     } else {
       if (d.vertex_count == 0 || d.triangle_count == 0 || !d.vertices || !d.triangles)
         return Status::error(StatusCode::invalid_parameter,
@@ -438,6 +444,7 @@ Result<ParticleId> World::add_sphere(const SphereDef& d) noexcept {
     const std::uint32_t id = w.next_particle_id++;
     p.id.push_back(id);
     w.index_of_id.push_back(static_cast<std::int64_t>(p.size() - 1));
+    w.unchecked_particles.push_back(id);  // against walls and neighbours before its first step
     w.rebuild_needed = true;
     w.forces_valid = false;
     w.tables_dirty = true;  // the smallest particle may have changed: re-check the time step

@@ -169,7 +169,6 @@ void World::Impl::rebuild() {
     }
   });
   const std::uint32_t* ca = pair_slots.a.data();
-  const std::uint32_t* cb = pair_slots.b.data();
   const std::size_t n_pair_slots = pair_slots.size();
   const std::size_t n = p.size();
   // wall slots are wall-major, particles ascending within a wall

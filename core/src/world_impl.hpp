@@ -96,6 +96,9 @@ struct World::Impl {
   std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> cell_block_pairs;
   std::vector<std::int64_t> index_of_id;  ///< stable id -> memory index, -1 when gone
   std::uint32_t next_particle_id = 0;
+  /// ids of spheres added since the last check of new spheres (initial_check.cpp), which runs
+  /// once at the next prepare(), after the neighbour rebuild and before the first forces
+  std::vector<std::uint32_t> unchecked_particles;
   std::uint64_t next_contact_id = 1;
 
   std::vector<LostParticle> lost;
@@ -152,6 +155,12 @@ struct World::Impl {
   void update_feature_rows();
   /// Records an ended contact: its event and its overlap class.
   void record_end(const detail::LiveContacts& rows, std::size_t r, bool wall);
+
+  // ---- initial_check.cpp ----
+  /// New spheres against the walls and each other, over the fresh candidate lists (so never
+  /// O(N^2)): an error naming them, or with config.allow_initial_overlaps one warning. Clears
+  /// unchecked_particles unless it fails.
+  Status check_new_particles();
 
   // ---- tables and checks ----
   Status rebuild_law_table();

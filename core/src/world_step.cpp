@@ -74,6 +74,8 @@ Status World::Impl::prepare() {
     const auto t0 = Clock::now();
     rebuild();
     phase.neighbour_upkeep += seconds_since(t0);
+    if (!unchecked_particles.empty())  // once per batch of new spheres, never per step
+      if (Status s = check_new_particles(); !s.ok()) return s;
     evaluate_forces();
     // F = contact + m g, as the kick forms it
     detail::ParticleStore& p = store;

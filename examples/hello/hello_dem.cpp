@@ -15,8 +15,13 @@ int main() {
   dem::MaterialDef pellet;  // rho = 1500 kg/m^3, K1 = 800 N/m, e = 0.25, mu = 1
   pellet.contact.normal_damping_ratio = 0.05;
   const dem::MaterialId m = world->add_material(pellet).value();
-  world->add_disk_wall({.center = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.04, .material = m});
-  world->add_cylinder_wall({.base = {0, 0, 0}, .axis = {0, 0, 1}, .radius = 0.04, .height = 0.2, .material = m});
+  const dem::Status walls[] = {
+      world->add_disk_wall({.center = {0, 0, 0}, .normal = {0, 0, 1}, .radius = 0.04, .material = m}).status(),
+      world->add_cylinder_wall({.base = {0, 0, 0}, .axis = {0, 0, 1}, .radius = 0.04, .height = 0.2, .material = m})
+          .status()};
+  for (const dem::Status& w : walls)
+    if (!w.ok()) return std::fprintf(stderr, "%s
+", w.message.c_str()), 1;
 
   std::vector<dem::Vec3> positions;
   for (int k = 0; k < 8; ++k)

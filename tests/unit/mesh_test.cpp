@@ -273,6 +273,7 @@ PlateWorld plate_world(bool mesh, double omega, double k_load) {
   cfg.gravity = {0, 0, -9.81};
   cfg.domain_min = {-0.05, -0.05, -0.02};
   cfg.domain_max = {0.05, 0.05, 0.1};
+  cfg.allow_initial_overlaps = true;  // the side contact below starts 0.985 r into a stud, on purpose
   World w = must(World::create(cfg));
   MaterialDef mat;
   mat.contact.k_load = k_load;

@@ -84,9 +84,11 @@ TEST(Tangential, SpinningSphereDroppedOnPlaneEndsRollingAtTwoSeventhsRw0) {
   const double drop = 5e-5;  // 0.05 mm: peak overlap v sqrt(m/K1) = 7.8 um = 0.39 % of R
   const ParticleId p = must(w.add_sphere({{0, 0, kRadius + drop}, kRadius, {}, {0, w0, 0}, mid}));
   double peak = 0;
-  w.add_observer({1, [&](const World& world) {
+  w.add_observer({1,
+                  [&](const World& world) {
                     for (const auto& c : world.contacts()) peak = std::max(peak, c.overlap);
-                  }});
+                  },
+                  nullptr});
   must(w.advance(0.3).status);
   const ParticleView v = w.particles();
   const auto i = static_cast<std::size_t>(w.index_of(p));

@@ -46,6 +46,15 @@ struct WorldConfig {
   double interaction_range = 0.0;
   int thread_count = 1;  ///< worker threads; clamped to the machine's parallelism; >= 1
   KernelPath kernel_path = KernelPath::automatic;
+  /// New spheres are checked once, before the first step after they were added (see
+  /// World::advance_steps): an overlap with another sphere or a wall deeper than this fraction
+  /// of the smaller radius (the sphere's own for a wall) is refused, as are centres behind a wall
+  /// or outside a cylinder and coincident centres. [0, 1]; 0 refuses any overlap.
+  double max_initial_overlap_fraction = 0.5;
+  /// Accept such new spheres with one warning per check (through `log` and World::warnings(),
+  /// naming the first few) instead of an error. The state is then run as it is: a centre behind
+  /// a wall is pushed out by the wall's full overlap.
+  bool allow_initial_overlaps = false;
   /// Called for warnings (e.g. a coarse time step). The library never prints by itself.
   std::function<void(LogLevel, std::string_view)> log;
 };

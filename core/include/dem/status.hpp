@@ -16,8 +16,9 @@ enum class StatusCode {
   internal_error,
 };
 
-/// A result code with a human-readable message. `ok()` is true for success.
-struct Status {
+/// A result code with a human-readable message. `ok()` is true for success. [[nodiscard]]: a
+/// call whose Status is dropped unread does not compile warning-free.
+struct [[nodiscard]] Status {
   StatusCode code = StatusCode::ok;
   std::string message;
   [[nodiscard]] bool ok() const { return code == StatusCode::ok; }
@@ -25,25 +26,49 @@ struct Status {
   static Status error(StatusCode c, std::string m) { return {c, std::move(m)}; }
 };
 
+namespace detail {
+/// Called by Result's accessors on an error (`error`; null for a variant left valueless by an
+/// exception): writes "dem: Result::value() called on an error: <message>" to stderr and calls
+/// std::abort(), in every build type. Never returns.
+[[noreturn]] void result_access_failed(const Status* error) noexcept;
+}  // namespace detail
+
 /// Either a value or an error Status (never both).
+///
+/// Precondition of value(), operator* and operator->: ok(). Reading the value of an error is a
+/// bug in the calling code, not an error the library reports: it is not a C++ exception (the
+/// library throws nothing across its API) and not undefined behaviour either. It prints the
+/// error's message to stderr and aborts the process, in debug and release builds alike. Check
+/// ok() (or the explicit bool conversion) first, or read status().
 template <class T>
-class Result {
+class [[nodiscard]] Result {
  public:
   Result(T value) : v_(std::move(value)) {}       // NOLINT: implicit by design
   Result(Status error) : v_(std::move(error)) {}  // NOLINT
   [[nodiscard]] bool ok() const { return std::holds_alternative<T>(v_); }
   explicit operator bool() const { return ok(); }
-  T& value() & { return std::get<T>(v_); }
-  const T& value() const& { return std::get<T>(v_); }
-  T&& value() && { return std::get<T>(std::move(v_)); }
-  T* operator->() { return &std::get<T>(v_); }
-  const T* operator->() const { return &std::get<T>(v_); }
-  T& operator*() & { return std::get<T>(v_); }
-  const T& operator*() const& { return std::get<T>(v_); }
+  [[nodiscard]] T& value() & { return checked(); }
+  [[nodiscard]] const T& value() const& { return checked(); }
+  [[nodiscard]] T&& value() && { return std::move(checked()); }
+  T* operator->() { return &checked(); }
+  const T* operator->() const { return &checked(); }
+  T& operator*() & { return checked(); }
+  const T& operator*() const& { return checked(); }
   /// The error; a success Status when ok().
-  [[nodiscard]] Status status() const { return ok() ? Status{} : std::get<Status>(v_); }
+  [[nodiscard]] Status status() const {
+    if (const Status* s = std::get_if<Status>(&v_)) return *s;
+    return ok() ? Status{} : Status{StatusCode::internal_error, "result holds neither a value nor a status"};
+  }
 
  private:
+  T& checked() {
+    if (T* v = std::get_if<T>(&v_)) return *v;
+    detail::result_access_failed(std::get_if<Status>(&v_));
+  }
+  const T& checked() const {
+    if (const T* v = std::get_if<T>(&v_)) return *v;
+    detail::result_access_failed(std::get_if<Status>(&v_));
+  }
   std::variant<T, Status> v_;
 };
 

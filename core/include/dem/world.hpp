@@ -17,8 +17,8 @@
 
 namespace dem {
 
-/// The outcome of advance(): how many steps ran and why it stopped.
-struct StepStatus {
+/// The outcome of advance(): how many steps ran and why it stopped. [[nodiscard]], like Status.
+struct [[nodiscard]] StepStatus {
   Status status;                     ///< ok, or why the advance stopped early
   std::uint64_t steps_done = 0;      ///< steps completed in this call
   std::uint64_t lost_particles = 0;  ///< particles that left the domain during this call
@@ -77,7 +77,14 @@ class World {
   /// Sets a particle's velocity [m/s] and angular velocity [rad/s] (e.g. a test or a restart).
   Status set_velocity(ParticleId id, const Vec3& velocity, const Vec3& angular_velocity) noexcept;
 
-  /// Advances by `steps` time steps; stops early on a non-finite state.
+  /// Advances by `steps` time steps; stops early on a non-finite state. Before the first step
+  /// after spheres were added (add_sphere, add_spheres) the new spheres are checked once against
+  /// the walls and the other spheres: a centre behind a plane, a disk (within its radius), a
+  /// hatched plate (below its floor or inside a stud) or a mesh patch, or outside a cylinder
+  /// (within its height), two coincident centres, or an overlap with a sphere or a wall deeper
+  /// than config.max_initial_overlap_fraction of the smaller radius is an invalid_parameter
+  /// error naming the particle id(s), the position and the wall or partner, and no step runs
+  /// (unless config.allow_initial_overlaps: then a warning, see WorldConfig).
   StepStatus advance_steps(std::uint64_t steps) noexcept;
   /// Advances by round(duration / time_step) steps.
   StepStatus advance(double duration) noexcept;
