@@ -21,6 +21,23 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 # between the scalar oracle and the SIMD paths. Never -ffast-math.
 add_compile_options(-march=${DEM_BASELINE_MARCH} -ffp-contract=off -fno-fast-math -Wall -Wextra)
 
+# Reliability (tests/fuzz/README.md). DEM_SANITIZE: everything under AddressSanitizer and
+# UndefinedBehaviorSanitizer, any report fatal. DEM_BUILD_FUZZERS (Clang only): the libFuzzer
+# targets of tests/fuzz; the libraries get coverage instrumentation and both sanitizers too.
+option(DEM_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+option(DEM_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (Clang only)" OFF)
+if(DEM_SANITIZE OR DEM_BUILD_FUZZERS)
+  set(DEM_SANITIZER_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(DEM_BUILD_FUZZERS)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "DEM_BUILD_FUZZERS needs Clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++-14")
+    endif()
+    list(APPEND DEM_SANITIZER_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${DEM_SANITIZER_FLAGS})
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
 find_package(TBB REQUIRED CONFIG)
 find_package(xsimd 8 REQUIRED CONFIG)
 # Debian xsimd 8.1: the target's INTERFACE_LINK_LIBRARIES is the bare word "xtl" (not needed).
@@ -45,6 +62,10 @@ if(DEM_BUILD_TESTS)
 endif()
 if(DEM_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(DEM_BUILD_TESTS OR DEM_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)  # fuzz targets, or (without DEM_BUILD_FUZZERS) the replay of their regressions
 endif()
 
 # ---- install and package export --------------------------------------------------------------

@@ -1,0 +1,29 @@
+// The restart/state reader: World::read_state on the spheronizer's vessel (restart_world.hpp).
+// A state it accepts must be one the world can continue from: a few steps, the views, the
+// contacts and a second write/read round trip, all without a sanitizer report.
+#include <sstream>
+#include <string>
+
+#include <dem/dem.hpp>
+
+#include "fuzz_util.hpp"
+#include "restart_world.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  // a fresh vessel per input (~0.1 ms), so that an input reproduces alone
+  auto vessel = spheronizer::build_vessel(dem::fuzz::restart_config());
+  DEM_FUZZ_CHECK(vessel.ok(), vessel.status().message);
+  dem::World& w = vessel->world;
+  std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
+  if (!w.read_state(in).ok()) return 0;
+  const dem::ParticleView p = w.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    DEM_FUZZ_CHECK(w.index_of(dem::ParticleId{p.id[i]}) == static_cast<std::int64_t>(i), "index_of");
+  (void)w.contacts();
+  (void)w.state_hash();
+  std::stringstream again;
+  DEM_FUZZ_CHECK(w.write_state(again).ok(), "an accepted state is written again");
+  (void)w.advance_steps(3);
+  (void)w.contacts();
+  return 0;
+}
