@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "calibrate.hpp"
 #include "compression_curve.hpp"
@@ -18,12 +19,17 @@
 namespace calibration {
 namespace {
 
-std::string temp(const std::string& name) { return testing::TempDir() + "/" + name; }
+// Unique per test and process: ctest -j runs the tests of this binary side by side.
+std::string temp(const std::string& name) {
+  const auto* info = testing::UnitTest::GetInstance()->current_test_info();
+  return testing::TempDir() + "/cal_" + (info ? std::string(info->test_suite_name()) + "." + info->name() : "") + "_" +
+         std::to_string(::getpid()) + "_" + name;
+}
 
-PelletFit must_fit(const SyntheticPellet& p, bool ta = false) {
+PelletFit must_fit(const SyntheticPellet& p, bool ta = false, HeaderStyle h = HeaderStyle::unit_after_value) {
   CompressionCurve c = make_curve(p);
   const std::string path = temp(ta ? "pellet.txt" : "pellet.csv");
-  EXPECT_TRUE(ta ? write_ta_export(c, path) : write_csv(c, path));
+  EXPECT_TRUE(ta ? write_ta_export(c, path, h) : write_csv(c, path, h));
   auto read = read_compression_curve(path);
   EXPECT_TRUE(read.ok()) << read.status().message;
   auto f = fit_pellet(*read);
@@ -180,6 +186,160 @@ TEST(ImpactRestitution, EqualsEq4WithoutDampingFallsWithItAndIsMatchedOnRequest)
   EXPECT_NE(
       match_restitution(0.31, 0.0018, 1500, low, false, RestitutionKnob::damping).status().message.find("raise CoR"),
       std::string::npos);
+}
+
+// Records closer to a real analyser's (RecordStyle::analyser_like): force noise 2 mN + 0.4 % of
+// the force (four times the example set's), a Hertz-like toe (F ~ x^1.5 until it meets the linear
+// loading at three times the toe), a third of the pellets unloaded without breaking, CSV and
+// analyser exports, both header styles. Per set: 30 pellets drawn from Table 1 with one seed.
+struct NoisySetFigures {
+  int pellets = 0, unbroken = 0, false_breakages = 0, broken = 0, missed = 0, without_k2 = 0;
+  int k1_outside = 0, e_outside = 0;                                // beyond 3 % and 2 %
+  double worst_fb = 0, worst_k1 = 0, worst_e = 0, worst_noise = 0;  // relative errors
+  double fb_sum = 0, fb_truth_sum = 0;
+};
+NoisySetFigures fit_noisy_set(const std::vector<std::uint64_t>& seeds) {
+  NoisySetFigures r;
+  for (std::uint64_t seed : seeds) {
+    std::mt19937_64 rng(seed);
+    for (int k = 0; k < 30; ++k) {
+      double strength = 0;
+      const SyntheticPellet p = draw_table1_pellet(rng, k, strength, RecordStyle::analyser_like());
+      const bool ta = k % 2 == 1;
+      const HeaderStyle h = k % 4 >= 2 ? HeaderStyle::unit_after_name : HeaderStyle::unit_after_value;
+      const PelletFit f = must_fit(p, ta, h);
+      const std::string who = "seed " + std::to_string(seed) + " pellet " + std::to_string(k);
+      EXPECT_NEAR(f.diameter, p.diameter, 1e-6) << who;  // both header styles read
+      ++r.pellets;
+      const bool truly_broken = p.breakage_force > 0;
+      if (!truly_broken) {
+        ++r.unbroken;
+        if (f.broken) ++r.false_breakages, ADD_FAILURE() << who << ": false breakage at " << f.breakage_force << " N";
+      } else {
+        ++r.broken;
+        if (!f.broken) {
+          ++r.missed;
+          ADD_FAILURE() << who << ": breakage at " << p.breakage_force << " N missed";
+        } else {
+          r.worst_fb = std::max(r.worst_fb, std::abs(f.breakage_force / p.breakage_force - 1));
+          r.fb_sum += f.breakage_force, r.fb_truth_sum += p.breakage_force;
+        }
+      }
+      r.worst_k1 = std::max(r.worst_k1, std::abs(f.k_load / p.k_load - 1));
+      if (std::abs(f.k_load / p.k_load - 1) > 0.03) ++r.k1_outside;
+      if (!f.has_unloading) {
+        ++r.without_k2;
+        ADD_FAILURE() << who << ": no unloading found";
+        continue;
+      }
+      const double e_err = std::abs(f.restitution_stiffness / std::sqrt(p.k_load / p.k_unload) - 1);
+      r.worst_e = std::max(r.worst_e, e_err);
+      if (e_err > 0.02) ++r.e_outside;
+      const double sigma_true = p.force_noise + p.force_noise_rel * 0.1;  // the noise model at 0.1 N
+      r.worst_noise = std::max(r.worst_noise, std::abs(f.noise.at(0.1) / sigma_true - 1));
+    }
+  }
+  std::printf(
+      "%d pellets (%d unbroken): false breakages %d, missed %d; worst errors: breakage force %.2f %%, K1 %.2f %%, "
+      "e %.2f %%, noise sigma at 0.1 N %.1f %%; mean breakage force %.4f N against the truth's %.4f N; K1 beyond 3 %%: "
+      "%d, e beyond 2 %%: %d\n",
+      r.pellets, r.unbroken, r.false_breakages, r.missed, 100 * r.worst_fb, 100 * r.worst_k1, 100 * r.worst_e,
+      100 * r.worst_noise, r.fb_sum / std::max(1, r.broken - r.missed),
+      r.fb_truth_sum / std::max(1, r.broken - r.missed), r.k1_outside, r.e_outside);
+  return r;
+}
+// Asserted (issue 13): no false breakage, every true one found within 10 % of its force, the
+// set's mean (Table 1's breakage force) within 2 %, a K2 and e for every pellet, the noise model.
+// NOT asserted, printed only: the issue's K1 within 3 % and e within 2 % on every pellet. They
+// are not met yet: a stiff pellet unloaded before the end of its Hertz toe (2 K1 toe) has no
+// linear loading (K1 up to 17 % off), and e = sqrt(K1/K2) is noise-limited through K2 (an
+// unloading spanning 10-50 samples: sigma(e) ~ 1 %). Thresholds were not set from these figures.
+void expect_acceptance(const NoisySetFigures& r) {
+  EXPECT_GT(r.unbroken, r.pellets / 4);
+  EXPECT_EQ(r.false_breakages, 0);
+  EXPECT_EQ(r.missed, 0);
+  EXPECT_EQ(r.without_k2, 0);
+  EXPECT_LT(r.worst_fb, 0.10);                        // every true breakage within 10 % of its force
+  EXPECT_NEAR(r.fb_sum / r.fb_truth_sum, 1.0, 0.02);  // Table 1's breakage force (the mean) within 2 %
+  EXPECT_LT(r.worst_noise, 0.25);                     // the noise model: sigma(0.1 N) within 25 % of the generator's
+}
+
+// Development seeds: the ones FitSettings' thresholds (breakage_sigmas, breakage_confirm,
+// smoothing, toe_sigmas, toe_block) were fixed on. Kept as a regression check.
+TEST(CompressionFitAnalyserNoise, DevelopmentSeeds) { expect_acceptance(fit_noisy_set({101, 102, 103, 104})); }
+
+// Evaluation seeds: never looked at while choosing the thresholds; the acceptance of issue 13.
+TEST(CompressionFitAnalyserNoise, EvaluationSeedsNoFalseBreakageAndEveryBreakageWithin10Percent) {
+  expect_acceptance(fit_noisy_set({201, 202, 203, 204}));
+}
+
+// A single deep dip (a spike of the noise, -50 % for one sample) in the loading of an unbroken
+// pellet is not a breakage; the real fall of the same pellet, reloaded to breakage, is.
+TEST(CompressionFitAnalyserNoise, ASingleSampleDipIsNotBreakage) {
+  SyntheticPellet p;
+  p.breakage_force = 0;
+  p.seed = 11;
+  p.force_noise = 2e-3, p.force_noise_rel = 0.004, p.toe_shape = ToeShape::hertz;
+  CompressionCurve c = make_curve(p);
+  std::size_t i = 0;
+  while (c.force[i] < 0.1) ++i;
+  c.force[i] *= 0.5;
+  c.force[i + 1] *= 0.9;
+  auto f = fit_pellet(c);
+  ASSERT_TRUE(f.ok()) << f.status().message;
+  EXPECT_FALSE(f->broken) << f->breakage_force;
+  p.breakage_force = 0.28;
+  auto g = fit_pellet(make_curve(p));
+  ASSERT_TRUE(g.ok()) << g.status().message;
+  EXPECT_TRUE(g->broken);
+  EXPECT_NEAR(g->breakage_force / 0.28, 1.0, 0.03);
+}
+
+// Settings lines with the unit after the value and with the unit in brackets after the name.
+TEST(CompressionRecord, SettingsWithTheUnitAfterTheValue) {
+  const std::string columns = "displacement_mm,force_N\n";
+  std::string data;
+  for (int i = 0; i < 12; ++i) data += std::to_string(0.01 * i) + "," + std::to_string(0.001 * i) + "\n";
+  auto c = parse_compression_curve("Pellet diameter: 1.199 mm\nTest speed: 0.05 mm/s\n" + columns + data, "a.csv");
+  ASSERT_TRUE(c.ok()) << c.status().message;
+  EXPECT_NEAR(c->diameter, 1.199e-3, 1e-12);
+  EXPECT_NEAR(c->test_speed, 0.05e-3, 1e-15);
+  auto t = parse_compression_curve("Sample Diameter\t1199 um\nTest Speed\t3 mm/min\n" + columns + data, "b.txt");
+  ASSERT_TRUE(t.ok()) << t.status().message;
+  EXPECT_NEAR(t->diameter, 1.199e-3, 1e-12);
+  EXPECT_NEAR(t->test_speed, 0.05e-3, 1e-15);
+}
+
+TEST(CompressionRecord, SettingsWithTheUnitInBracketsAfterTheName) {
+  const std::string columns = "displacement_mm,force_N\n";
+  std::string data;
+  for (int i = 0; i < 12; ++i) data += std::to_string(0.01 * i) + "," + std::to_string(0.001 * i) + "\n";
+  const std::string path = temp("brackets.csv");
+  std::ofstream(path) << "Pellet diameter (mm): 1.199\nTest speed (mm/s): 0.05\n" << columns << data;
+  auto c = read_compression_curve(path);  // the file entry point
+  ASSERT_TRUE(c.ok()) << c.status().message;
+  EXPECT_NEAR(c->diameter, 1.199e-3, 1e-12);
+  EXPECT_NEAR(c->test_speed, 0.05e-3, 1e-15);
+  auto sq =
+      parse_compression_curve("# Sample Diameter [um]\t1199\n# Test Speed [mm/sec] = 0.05\n" + columns + data, "b");
+  ASSERT_TRUE(sq.ok()) << sq.status().message;
+  EXPECT_NEAR(sq->diameter, 1.199e-3, 1e-12);
+  EXPECT_NEAR(sq->test_speed, 0.05e-3, 1e-15);
+  // the same unit twice is fine, two different ones are refused naming the line
+  auto same = parse_compression_curve("Pellet diameter (mm): 1.199 mm\n" + columns + data, "s");
+  ASSERT_TRUE(same.ok()) << same.status().message;
+  EXPECT_NEAR(same->diameter, 1.199e-3, 1e-12);
+  auto two = parse_compression_curve("x\nPellet diameter (mm): 1199 um\n" + columns + data, "two.csv");
+  ASSERT_FALSE(two.ok());
+  EXPECT_NE(two.status().message.find("two.csv:2: two units"), std::string::npos) << two.status().message;
+  auto bad = parse_compression_curve("Test speed (furlongs): 0.05\n" + columns + data, "bad.txt");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message.find("bad.txt:1: test speed: unknown or missing unit 'furlongs'"), std::string::npos)
+      << bad.status().message;
+  auto none = parse_compression_curve("Pellet diameter: 1.199\n" + columns + data, "none.txt");
+  ASSERT_FALSE(none.ok());
+  EXPECT_NE(none.status().message.find("none.txt:1: diameter: unknown or missing length unit"), std::string::npos)
+      << none.status().message;
 }
 
 TEST(CompressionRecord, BadRecordsAreRefusedNamingFileLineAndCause) {

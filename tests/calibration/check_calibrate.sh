@@ -2,7 +2,8 @@
 # The calibration command end to end: the generator's records (CSV and analyser exports) to
 # table1.csv, pellets.csv, contact.toml (accepted by `spheronizer config --config`), the curves
 # and a figure per record; with damping on, the effective e is reported below sqrt(K1/K2) and
-# --match-restitution K2 brings it back; a bad record is refused naming its file.
+# --match-restitution K2 brings it back; a bad record is refused naming its file; an output that
+# cannot be written (table1.csv and contact.toml are folders) is an error naming it, exit != 0.
 set -euo pipefail
 gen=$1; tool=$2; out=$3
 rm -rf "$out"; mkdir -p "$out"
@@ -43,4 +44,13 @@ grep -q "effective e = " "$out/cal.log"
 printf 'displacement_mm,force_N\n0,0\n0.1,0.1\n0.2,0.2\n0.3,0.3\n0.4,0.4\n0.5,0.5\n0.6,0.6\n0.7,0.7\n0.8,0.8\n0.9,0.9\n' > "$out/rising.csv"
 if msg=$("$tool" calibrate compression "$out/rising.csv" --out "$out/bad" 2>&1); then echo "accepted a record without unloading"; exit 1; fi
 grep -q "rising.csv:11: no unloading branch" <<<"$msg"
+mkdir -p "$out/unwritable/table1.csv" "$out/unwritable/contact.toml"
+if msg=$("$tool" calibrate compression "$out"/data/pellet_*.* --out "$out/unwritable" --no-simulation --no-figures 2>&1); then
+  echo "exit 0 although table1.csv and contact.toml could not be written"; echo "$msg"; exit 1
+fi
+grep -q "'$out/unwritable/table1.csv': Is a directory" <<<"$msg" || { echo "table1.csv not named: $msg"; exit 1; }
+grep -q "'$out/unwritable/contact.toml': Is a directory" <<<"$msg" || { echo "contact.toml not named: $msg"; exit 1; }
+if grep -q "written to" <<<"$msg"; then echo "reported as written: $msg"; exit 1; fi
+[ -d "$out/unwritable/table1.csv" ] && [ -s "$out/unwritable/pellets.csv" ]  # the others are written
+if ls "$out"/unwritable/*.tmp.* >/dev/null 2>&1; then echo "temporaries left behind"; exit 1; fi
 echo "calibration command checked"

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "compression_curve.hpp"
 #include "compression_fit.hpp"
 #include "compression_sim.hpp"
@@ -103,9 +103,17 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out_dir + "/curves", ec);
-  if (ec) return dem::Status::error(dem::StatusCode::invalid_parameter, "--out: cannot create '" + o.out_dir + "'");
+  if (ec)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "--out: cannot create '" + o.out_dir + "/curves': " + ec.message());
   std::vector<PelletFit> fits;
   std::vector<CompressionCurve> curves;
+  // every output is written whole (temporary, fsync, rename) and checked; the failures are
+  // gathered so that one message names every file not written
+  std::vector<std::string> failed;
+  auto commit = [&](const dem_tools::AtomicFile& file) {
+    if (const dem::Status st = file.commit(); !st.ok()) failed.push_back(st.message);
+  };
   for (const std::string& file : o.files) {
     auto c = read_compression_curve(file);
     if (!c) return c.status();
@@ -151,7 +159,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
     fit_vs_measured[k] = nn ? std::sqrt(ss / static_cast<double>(nn)) : NAN;
     std::vector<double> sim_at(c.force.size(), NAN);  // the simulated force at the measured samples
     auto write_measured = [&]() {
-      std::ofstream m(o.out_dir + "/curves/" + stem(f.source) + "_measured.csv");
+      dem_tools::AtomicFile m(o.out_dir + "/curves/" + stem(f.source) + "_measured.csv");
       m << "displacement_from_toe_mm,force_N,fitted_force_N,fit_residual_N,simulated_force_N,sim_residual_N\n";
       for (std::size_t i = 0; i <= last; ++i) {
         m << 1e3 * travel[i] << "," << c.force[i] << "," << fitted[i] << "," << c.force[i] - fitted[i] << ",";
@@ -161,6 +169,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
           m << ",";
         m << "\n";
       }
+      commit(m);
     };
     if (!o.simulate) {
       write_measured();
@@ -210,10 +219,11 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
         seg_meas[i] = static_cast<int>(s);
       }
     }
-    std::ofstream sf(o.out_dir + "/curves/" + stem(f.source) + "_simulated.csv");
+    dem_tools::AtomicFile sf(o.out_dir + "/curves/" + stem(f.source) + "_simulated.csv");
     sf << "displacement_from_toe_mm,force_N\n";
     for (std::size_t i = 0; i < sim->force.size(); ++i)
       sf << 1e3 * sim->displacement[i] << "," << sim->force[i] << "\n";
+    commit(sf);
     double ssm = 0;
     std::size_t nm = 0;
     for (std::size_t i = 0; i <= last; ++i) {
@@ -240,7 +250,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
   }
 
   {  // Table 1's layout, the values as the curves show them
-    std::ofstream t(o.out_dir + "/table1.csv");
+    dem_tools::AtomicFile t(o.out_dir + "/table1.csv");
     t << "# Table 1 layout from " << fits.size()
       << " records (spheronizer calibrate compression); strength = 4 F_b / (pi d^2)\n";
     t << "parameter,unit,mean,std\n";
@@ -251,12 +261,15 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
     row("breakage_force", "N", FB, 1.0);
     row("equivalent_coefficient_of_restitution", "-", E, 1.0);
     row("stiffness", "N/mm", K1, 1e-3);
+    commit(t);
   }
   {
-    std::ofstream p(o.out_dir + "/pellets.csv");
+    dem_tools::AtomicFile p(o.out_dir + "/pellets.csv");
     p << "file,diameter_mm,cycles,toe_mm,K1_N_per_mm,loading_r2,peak_force_N,delta_max_mm,K2_N_per_mm,delta0_mm,"
          "delta0_model_mm,e_stiffness,e_energy,dwell_relaxation_N,unload_end_force_N,broken,breakage_force_N,"
-         "strength_MPa,test_speed_mm_per_s,fit_rms_residual_N,sim_max_dev_from_fit_rel,sim_rms_residual_N\n";
+         "strength_MPa,test_speed_mm_per_s,fit_rms_residual_N,sim_max_dev_from_fit_rel,sim_rms_residual_N,noise_floor_"
+         "N,"
+         "noise_rel,loading_fit_from_N\n";
     for (std::size_t k = 0; k < fits.size(); ++k) {
       const PelletFit& f = fits[k];
       auto opt = [](bool have, double v) { return have ? g(v) : std::string(); };
@@ -269,8 +282,10 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
         << (f.broken ? 1 : 0) << "," << opt(f.broken, f.breakage_force) << "," << opt(f.strength > 0, 1e-6 * f.strength)
         << "," << opt(f.test_speed > 0, 1e3 * f.test_speed) << "," << g(fit_vs_measured[k]) << ","
         << opt(std::isfinite(sim_vs_fit[k]), sim_vs_fit[k]) << ","
-        << opt(std::isfinite(sim_vs_measured[k]), sim_vs_measured[k]) << "\n";
+        << opt(std::isfinite(sim_vs_measured[k]), sim_vs_measured[k]) << "," << g(f.noise.floor) << ","
+        << g(f.noise.rel) << "," << g(f.loading_from) << "\n";
     }
+    commit(p);
   }
   // the contact values and the impact check
   const double d_mean = D.n ? D.mean : 0.002;
@@ -299,7 +314,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
     }
   }
   {
-    std::ofstream t(o.out_dir + "/contact.toml");
+    dem_tools::AtomicFile t(o.out_dir + "/contact.toml");
     t << "# Contact parameters from " << fits.size() << " compression records (spheronizer calibrate compression).\n"
       << "# Convention (half-contact picture): the platen test loads two pellet-platen contacts in series, so the\n"
       << "# measured stiffness K is half a pellet-platen contact's: ST_wall = 2 K; a pellet-pellet contact is two\n"
@@ -318,9 +333,10 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
       << "        # particle-particle K1 [N/mm]\nST_wall = " << g(2e-3 * K1.mean) << "   # particle-wall K1 [N/mm]\n";
     if (E.n) t << "CoR = " << g(cor) << "\n";
     t << "\n[material]\ndamping = " << g(damping) << "\n";
+    commit(t);
   }
   {
-    std::ofstream j(o.out_dir + "/calibration.json");
+    dem_tools::AtomicFile j(o.out_dir + "/calibration.json");
     j << "{\n  \"records\": " << fits.size() << ",\n  \"K1_N_per_mm\": {\"mean\": " << g(1e-3 * K1.mean)
       << ", \"std\": " << g(1e-3 * K1.std) << ", \"n\": " << K1.n
       << "},\n  \"K2_N_per_mm\": {\"mean\": " << g(1e-3 * K2.mean) << ", \"std\": " << g(1e-3 * K2.std)
@@ -331,6 +347,12 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
       << ", \"n\": " << S.n << "},\n  \"effective_e_pair\": " << (std::isfinite(e_eff_pair) ? g(e_eff_pair) : "null")
       << ",\n  \"effective_e_wall\": " << (std::isfinite(e_eff_wall) ? g(e_eff_wall) : "null")
       << ",\n  \"CoR\": " << g(cor) << ",\n  \"damping\": " << g(damping) << "\n}\n";
+    commit(j);
+  }
+  if (!failed.empty()) {
+    std::string why = "calibrate: " + std::to_string(failed.size()) + " output file(s) not written: ";
+    for (std::size_t k = 0; k < failed.size(); ++k) why += (k ? "; " : "") + failed[k];
+    return dem::Status::error(dem::StatusCode::invalid_state, why);
   }
   progress("calibrate: K1 = " + g(1e-3 * K1.mean, 4) + " +- " + g(1e-3 * K1.std, 3) + " N/mm, e = " + g(E.mean, 4) +
            " +- " + g(E.std, 3) + ", F_b = " + g(FB.mean, 3) + " +- " + g(FB.std, 3) +

@@ -92,12 +92,20 @@ bool time_in_seconds(const std::string& unit, double& scale) {
 }
 
 dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return dem::Status::error(dem::StatusCode::invalid_parameter, path + ": cannot open");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) return dem::Status::error(dem::StatusCode::invalid_parameter, path + ": cannot read");
+  return parse_compression_curve(bytes.str(), path);
+}
+
+dem::Result<CompressionCurve> parse_compression_curve(const std::string& bytes, const std::string& path) {
   auto error = [&](std::size_t line, const std::string& why) {
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               path + (line ? ":" + std::to_string(line) : "") + ": " + why);
   };
-  std::ifstream in(path);
-  if (!in) return error(0, "cannot open");
+  std::istringstream in(bytes);
   CompressionCurve c;
   c.source = path;
   int col_force = -1, col_disp = -1, col_time = -1;
@@ -119,8 +127,23 @@ dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
         if (cells.size() >= 2 && !number(cells[0], k0) && (first >> v)) sep = text.find_first_of("\t,;");
       }
       if (sep != std::string::npos) {
-        const std::string key = lower(trim(text.substr(0, sep)));
+        // the unit may follow the key in brackets ("Pellet diameter (mm): 1.199", "Test speed
+        // [mm/s]: 0.05") or the value ("Sample Diameter: 1.80 mm"); "diameter_mm: 1.8" as well
+        std::string key = lower(trim(text.substr(0, sep))), key_unit;
+        if (!key.empty() && (key.back() == ')' || key.back() == ']')) {
+          const auto open = key.rfind(key.back() == ')' ? '(' : '[');
+          if (open != std::string::npos) {
+            key_unit = trim(key.substr(open + 1, key.size() - open - 2));
+            key = trim(key.substr(0, open));
+          }
+        }
         const bool is_diameter = key.find("diameter") != std::string::npos, is_speed = key == "test speed";
+        bool unit_in_brackets = !key_unit.empty();
+        if (!unit_in_brackets && is_diameter) {  // "diameter_mm": the value's own unit, if any, wins
+          const auto u = key.rfind('_');
+          double sc = 0;
+          if (u != std::string::npos && length_in_metres(key.substr(u + 1), sc)) key_unit = key.substr(u + 1);
+        }
         if (is_diameter || is_speed) {
           std::string rest = trim(text.substr(sep + 1));
           std::replace(rest.begin(), rest.end(), '\t', ' ');
@@ -128,12 +151,17 @@ dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
           std::stringstream value(rest);
           double v = 0;
           std::string unit;
-          if (!(value >> v)) return error(n, "expected 'name: value unit', got '" + line + "'");
+          if (!(value >> v)) return error(n, "expected 'name: value unit' or 'name (unit): value', got '" + line + "'");
           value >> unit;
+          if (unit_in_brackets && !unit.empty() && lower(unit) != key_unit)
+            return error(n, "two units: '" + key_unit + "' after the name and '" + unit + "' after the value");
+          if (unit.empty()) unit = key_unit;
+          if (!std::isfinite(v)) return error(n, "non-finite value in '" + line + "'");
           if (is_diameter) {
             double sc = 0;
             if (!length_in_metres(unit, sc))
-              return error(n, "diameter: unknown or missing length unit '" + unit + "' (mm, um, m)");
+              return error(n, "diameter: unknown or missing length unit '" + unit +
+                                  "' (mm, um, m; after the value or in brackets after the name)");
             if (!(v > 0)) return error(n, "diameter must be > 0");
             c.diameter = v * sc;
           } else {
@@ -141,7 +169,9 @@ dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
             double sl = 0, st = 0;
             if (slash == std::string::npos || !length_in_metres(unit.substr(0, slash), sl) ||
                 !time_in_seconds(unit.substr(slash + 1), st))
-              return error(n, "test speed: unknown or missing unit '" + unit + "' (e.g. mm/s)");
+              return error(n, "test speed: unknown or missing unit '" + unit +
+                                  "' (e.g. mm/s; after the value or in brackets after the name)");
+            if (!(v > 0)) return error(n, "test speed must be > 0");
             c.test_speed = v * sl / st;
           }
         }

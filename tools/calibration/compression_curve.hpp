@@ -23,7 +23,13 @@ struct CompressionCurve {
 
 /// Reads one file. Errors name the file and line: no data, a column without a unit or with an
 /// unknown one, a missing force or displacement column, a non-number, a non-finite value.
+/// Settings lines give their unit after the value (`Sample Diameter: 1.80 mm`) or in brackets
+/// after the name (`Pellet diameter (mm): 1.199`, `Test speed [mm/s]: 0.05`).
 dem::Result<CompressionCurve> read_compression_curve(const std::string& path);
+
+/// The same on a record already in memory (`bytes`: the file's content; `name` stands for the
+/// path in the CompressionCurve and in messages). Never reads a file: the fuzzing entry point.
+dem::Result<CompressionCurve> parse_compression_curve(const std::string& bytes, const std::string& name);
 
 /// Parses "<number> <unit>" into SI for a length (m, mm, um, µm, cm), force (N, mN, kN, g, kg as
 /// force) or time (s, sec, ms, min), or returns false.

@@ -12,13 +12,31 @@
 
 namespace calibration {
 
+// The thresholds below marked "dev set" were fixed on the development seeds of the noise test
+// (tests/calibration/calibration_test.cpp, CompressionFitAnalyserNoise) and checked on others.
 struct FitSettings {
   double loading_lo = 0.2, loading_hi = 0.8;      ///< linear loading range, fractions of the peak force
+  double loading_core = 0.5;                      ///< the range first fitted is [loading_core, loading_hi]
+  double toe_sigmas = 3.5;                        ///< a block of the range's lower part leaving the line by more
+                                                  ///< than this many of its standard errors is the toe (dev set)
+  std::size_t toe_block = 16;                     ///< samples per block of that test
   double unloading_lo = 0.3, unloading_hi = 0.9;  ///< unloading fit range, fractions of the unloading start force
-  double breakage_drop = 0.2;  ///< a fall by this fraction of the running peak while loading is breakage
-  double reversal = 0.02;      ///< a displacement reversal by this fraction of the range starts an unloading
-  double jitter = 0.002;       ///< backward steps below this fraction of the range are noise
+  double breakage_drop = 0.2;         ///< breakage: while loading, the force falls by this fraction of the running peak
+  double breakage_sigmas = 5.0;       ///< ... and by at least this many noise sigmas at the peak force (dev set)
+  std::size_t smoothing = 8;          ///< samples of the trailing mean the peak and the fall are read on
+  std::size_t breakage_confirm = 16;  ///< ... and the fall lasts this many samples with the platen advancing
+  double reversal = 0.02;             ///< a displacement reversal by this fraction of the range starts an unloading
+  double jitter = 0.002;              ///< backward steps below this fraction of the range are noise
 };
+
+/// The force noise of a record, sigma(F) = floor + rel * |F|, from the robust spread (MAD) of
+/// the force's second differences (a straight segment has none) at low and at high force.
+struct NoiseModel {
+  double floor = 0;  ///< [N]
+  double rel = 0;    ///< fraction of the force
+  [[nodiscard]] double at(double force) const { return floor + rel * (force < 0 ? -force : force); }
+};
+NoiseModel estimate_noise(const CompressionCurve& c);
 
 struct Cycle {
   std::size_t load_begin = 0, load_end = 0;      ///< sample range of the loading (load_end: peak displacement reached)
@@ -32,6 +50,8 @@ struct PelletFit {
   double toe = 0;             ///< displacement where the linear loading meets F = 0 [m]
   double k_load = 0;          ///< K1 [N/m]
   double loading_r2 = 0;      ///< coefficient of determination of the linear loading fit
+  double loading_from = 0;    ///< the K1 fit's lower force bound (above the toe's curvature) [N]
+  NoiseModel noise;           ///< the record's force noise
   double peak_force = 0;      ///< [N] at the first unloading (or the breakage)
   double overlap_max = 0;     ///< delta_max: displacement at the first unloading, from the toe [m]
   bool has_unloading = false;

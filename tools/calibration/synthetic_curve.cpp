@@ -16,7 +16,9 @@ double lognormal(std::mt19937_64& rng, double mean, double sd) {
 }
 }  // namespace
 
-SyntheticPellet draw_table1_pellet(std::mt19937_64& rng, int k, double& strength) {
+bool is_unbroken_pellet(int k) { return (k + k / 3) % 3 == 1; }
+
+SyntheticPellet draw_table1_pellet(std::mt19937_64& rng, int k, double& strength, const RecordStyle& style) {
   SyntheticPellet p;
   std::uniform_real_distribution<double> toe(15e-6, 25e-6);
   p.k_load = 1e3 * lognormal(rng, 0.87, 0.34);
@@ -32,6 +34,10 @@ SyntheticPellet draw_table1_pellet(std::mt19937_64& rng, int k, double& strength
   p.dwell_relaxation = k % 3 == 2 ? 0.10 : 0.0;
   p.unload_stop = k % 5 == 4 ? 0.05 : 0.0;
   p.seed = rng();
+  p.force_noise = style.force_noise;
+  p.force_noise_rel = style.force_noise_rel;
+  p.toe_shape = style.toe_shape;
+  if (style.some_unbroken && is_unbroken_pellet(k)) p.breakage_force = 0;
   return p;
 }
 
@@ -41,8 +47,10 @@ CompressionCurve make_curve(const SyntheticPellet& p) {
   c.diameter = p.diameter;
   c.test_speed = p.speed;
   std::mt19937_64 rng(p.seed);
-  std::normal_distribution<double> fn(0.0, p.force_noise > 0 ? p.force_noise : 1.0),
-      dn(0.0, p.displacement_noise > 0 ? p.displacement_noise : 1.0);
+  // force noise: a unit normal times sigma(F) (the same draws as N(0, force_noise) when the
+  // relative part is 0)
+  std::normal_distribution<double> fn(0.0, 1.0), dn(0.0, p.displacement_noise > 0 ? p.displacement_noise : 1.0);
+  const bool force_noisy = p.force_noise > 0 || p.force_noise_rel > 0;
   const double step = p.speed / p.sample_rate;
   // the model in delta = x - toe, x = travel after first touch; the toe is a parabola that meets
   // the loading line with its value and slope at x = 2 toe
@@ -51,14 +59,16 @@ CompressionCurve make_curve(const SyntheticPellet& p) {
   auto force_at = [&](double travel) {
     const double x = travel - p.gap, d = x - p.toe;
     if (x <= 0) return 0.0;
-    if (!unloaded_once && x < 2 * p.toe) return p.k_load * x * x / (4 * p.toe);
+    if (!unloaded_once && p.toe_shape == ToeShape::parabolic && x < 2 * p.toe) return p.k_load * x * x / (4 * p.toe);
+    if (!unloaded_once && p.toe_shape == ToeShape::hertz && x < 3 * p.toe)
+      return p.k_load * x * std::sqrt(x) / (1.5 * std::sqrt(3 * p.toe));
     if (d >= delta_max) return p.k_load * d;
     return std::max(0.0, p.k_unload * (d - delta_0));
   };
   double t = 0, travel = 0;
   auto sample = [&](double f) {
     c.displacement.push_back(travel + (p.displacement_noise > 0 ? dn(rng) : 0.0));
-    c.force.push_back(f + (p.force_noise > 0 ? fn(rng) : 0.0));
+    c.force.push_back(f + (force_noisy ? fn(rng) * (p.force_noise + p.force_noise_rel * std::abs(f)) : 0.0));
     c.time.push_back(t);
     c.line.push_back(c.line.size() + 4);  // after the two settings lines and the header
     t += 1.0 / p.sample_rate;
@@ -106,23 +116,30 @@ CompressionCurve make_curve(const SyntheticPellet& p) {
   return c;
 }
 
-bool write_csv(const CompressionCurve& c, const std::string& path) {
+bool write_csv(const CompressionCurve& c, const std::string& path, HeaderStyle h) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
-  std::fprintf(f, "# diameter_mm: %.4f mm\n# test speed: %.4f mm/s\ndisplacement_mm,force_N,time_s\n", 1e3 * c.diameter,
-               1e3 * c.test_speed);
+  std::fprintf(f,
+               h == HeaderStyle::unit_after_value
+                   ? "# diameter_mm: %.4f mm\n# test speed: %.4f mm/s\ndisplacement_mm,force_N,time_s\n"
+                   : "# Pellet diameter (mm): %.4f\n# Test speed (mm/s): %.4f\ndisplacement_mm,force_N,time_s\n",
+               1e3 * c.diameter, 1e3 * c.test_speed);
   for (std::size_t i = 0; i < c.force.size(); ++i)
     std::fprintf(f, "%.6f,%.6f,%.4f\n", 1e3 * c.displacement[i], c.force[i], c.time.empty() ? 0.0 : c.time[i]);
   return std::fclose(f) == 0;
 }
 
-bool write_ta_export(const CompressionCurve& c, const std::string& path) {
+bool write_ta_export(const CompressionCurve& c, const std::string& path, HeaderStyle h) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
   std::fprintf(f,
-               "Project: synthetic pellets (tools/calibration, Walton-Braun model)\nTest Mode: Compression\n"
-               "Pre-Test Speed: 1.00 mm/sec\nTest Speed: %.2f mm/sec\nTrigger Force: 0.5 g\n"
-               "Sample Diameter: %.3f mm\n\nForce (g)\tDistance (mm)\tTime (sec)\n",
+               h == HeaderStyle::unit_after_value
+                   ? "Project: synthetic pellets (tools/calibration, Walton-Braun model)\nTest Mode: Compression\n"
+                     "Pre-Test Speed: 1.00 mm/sec\nTest Speed: %.2f mm/sec\nTrigger Force: 0.5 g\n"
+                     "Sample Diameter: %.3f mm\n\nForce (g)\tDistance (mm)\tTime (sec)\n"
+                   : "Project: synthetic pellets (tools/calibration, Walton-Braun model)\nTest Mode: Compression\n"
+                     "Pre-Test Speed (mm/sec): 1.00\nTest Speed (mm/sec): %.2f\nTrigger Force (g): 0.5\n"
+                     "Sample Diameter (mm): %.3f\n\nForce (g)\tDistance (mm)\tTime (sec)\n",
                1e3 * c.test_speed, 1e3 * c.diameter);
   for (std::size_t i = 0; i < c.force.size(); ++i)
     std::fprintf(f, "%.4f\t%.6f\t%.4f\n", c.force[i] / 9.80665e-3, 1e3 * c.displacement[i],
