@@ -172,12 +172,12 @@ int main(int argc, char** argv) {
       std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_spheronizer.py '" + c.out_dir + "'";
   if (const int rc = std::system(plot.c_str()); rc != 0) {  // a wait status: exit code in bits 8-15, signal in 0-6
     const int code = rc == -1 ? -1 : (rc & 0x7f) ? 128 + (rc & 0x7f) : (rc >> 8) & 0xff;
-    const std::string why = code == -1    ? "no shell could be started"
-                            : code == 127 ? "/usr/bin/python3 was not found"
-                            : code == 3   ? "plot_spheronizer.py could not import matplotlib or numpy (Debian: "
-                                            "python3-matplotlib, python3-numpy)"
-                                          : "plot_spheronizer.py failed with exit code " + std::to_string(code) +
-                                              " (its messages are above)";
+    const std::string why =
+        code == -1    ? "no shell could be started"
+        : code == 127 ? "/usr/bin/python3 was not found"
+        : code == 3   ? "plot_spheronizer.py could not import matplotlib or numpy (Debian: "
+                        "python3-matplotlib, python3-numpy)"
+                    : "plot_spheronizer.py failed with exit code " + std::to_string(code) + " (its messages are above)";
     std::fprintf(stderr, "spheronizer: warning: figures not drawn: %s; the results in %s are complete\n", why.c_str(),
                  c.out_dir.c_str());
   }
