@@ -2,7 +2,7 @@
 # The restart file does not grow with the averaging window: a tiny case (597 pellets) averaged over
 # 0.02 s and over 0.04 s (restart every 0.01 s, so the last one is written at the end of the
 # window) leaves restart.bin of the same size, although the longer run counts more collisions.
-# The world's state (written after the statistics, from its magic DEMSTAT1) holds the contacts
+# The world's state (written after the statistics, from its magic DEMSTATn) holds the contacts
 # alive at that instant, which differ between the two moments: the part before it (run state,
 # block, field and collision statistics) must have the same size in both files, and the whole
 # files differ by no more than the world states do.
@@ -14,15 +14,16 @@ for avg in 0.02 0.04; do
   "$tool" run $S --set average_s=$avg --out "$out/avg-$avg" 2> "$out/avg-$avg.log" || { cat "$out/avg-$avg.log"; exit 1; }
 done
 python3 - "$out" <<'PY'
-import json, os, sys
+import json, os, re, sys
 out = sys.argv[1]
 runs = {}
 for avg in ("0.02", "0.04"):
     d = f"{out}/avg-{avg}"
     s = json.load(open(f"{d}/summary.json"))
     data = open(f"{d}/restart.bin", "rb").read()
-    assert data.count(b"DEMSTAT1") == 1, f"{d}/restart.bin: the world state's magic DEMSTAT1 not found exactly once"
-    world = data.index(b"DEMSTAT1")
+    magic = [m.start() for m in re.finditer(rb"DEMSTAT[0-9]", data)]  # World::write_state, any version
+    assert len(magic) == 1, f"{d}/restart.bin: the world state's magic DEMSTATn found {len(magic)} times, not once"
+    world = magic[0]
     runs[avg] = (sum(s["collisions"].values()), s["averaging_time_s"], len(data), world)
     print(f"average_s = {avg}: averaged {s['averaging_time_s']:.4f} s, {runs[avg][0]} collisions "
           f"({s['collisions']}), restart.bin {len(data)} bytes: {world} before the world state, "
