@@ -18,11 +18,14 @@ int main(int argc, char** argv) {
     const fs::path p(argv[i]);
     if (fs::is_directory(p)) {
       for (const auto& e : fs::directory_iterator(p))
-        if (e.is_regular_file() && e.path().filename() != "README.md") files.push_back(e.path());
+        if (e.is_regular_file() && e.path().filename() != "README.md" && e.path().filename().c_str()[0] != '.')
+          files.push_back(e.path());
     } else if (fs::is_regular_file(p)) {
       files.push_back(p);
+    } else if (!fs::exists(p)) {  // an empty folder is not in git
+      std::fprintf(stderr, "replay: no folder '%s' (no inputs)\n", argv[i]);
     } else {
-      std::fprintf(stderr, "replay: no such file or folder '%s'\n", argv[i]);
+      std::fprintf(stderr, "replay: '%s' is not a file or folder\n", argv[i]);
       return 2;
     }
   }

@@ -61,7 +61,10 @@ dem::Result<std::vector<DumpFrame>> read_liggghts_dump(const std::string& path) 
       for (double x : v)
         if (!std::isfinite(x)) return error(n, "non-finite value");
       DumpAtom d;
-      d.id = static_cast<std::uint64_t>(at(v, "id"));
+      const double id = at(v, "id");  // a negative or too large id does not convert (UB): refused
+      if (!(id >= 0 && id < 18446744073709551616.0) || id != std::floor(id))
+        return error(n, "id must be a non-negative integer");
+      d.id = static_cast<std::uint64_t>(id);
       d.position = {at(v, "x"), at(v, "y"), at(v, "z")};
       d.velocity = {at(v, "vx"), at(v, "vy"), at(v, "vz")};
       d.angular_velocity = {at(v, "omegax"), at(v, "omegay"), at(v, "omegaz")};
