@@ -198,10 +198,10 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
 
   // 2. K1 and the toe: the virgin loading line, on the first loading and on every later loading
   // past the previous maximum (Walton-Braun: the same line), the toe where it meets F = 0. The
-  // line is fitted first on the later loadings' virgin parts if there are any, else on
-  // [loading_core, loading_hi] of the first loading's peak; then the range is extended down the
-  // first loading, block by block, while the record stays on that line within toe_sigmas of a
-  // block's standard error: the toe's curvature (parabolic seating, Hertz-like contact) stays out.
+  // line is fitted first on the later loadings' virgin parts and [loading_core, loading_hi] of
+  // the first loading's peak; then the range is extended down the first loading, block by block, while the record stays
+  // on that line within toe_sigmas of a block's standard error: the toe's curvature (parabolic seating, Hertz-like
+  // contact) stays out.
   double peak = 0;
   for (std::size_t i = first.load_begin; i <= first.load_end; ++i) peak = std::max(peak, smooth[i]);
   const double hi = s.loading_hi * peak, floor_lo = s.loading_lo * peak;
@@ -221,14 +221,14 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
   }
   const Range top = index_range(smooth, first.load_begin, first.load_end, s.loading_core * peak, hi);
   std::vector<Range> ranges = later;
-  if (later.empty() && top.first <= top.second) ranges.push_back(top);
+  if (top.first <= top.second) ranges.push_back(top);
   Line load = fit_ranges(c, ranges);
-  // the first loading, walked down from its top (from the core if the core is all there is)
+  // the first loading, walked down from its core
   const Range whole = index_range(smooth, first.load_begin, first.load_end, floor_lo, hi);
-  std::size_t from = whole.first <= whole.second ? (later.empty() ? top.first : whole.second + 1) : 0;
+  std::size_t from = top.first <= top.second ? top.first : whole.second + 1;
   const std::size_t m = std::max<std::size_t>(4, s.toe_block);
   for (int pass = 0; pass < 2 && load.n >= 3 && load.slope > 0 && whole.first <= whole.second; ++pass) {
-    std::size_t lo_i = later.empty() ? top.first : whole.second + 1;
+    std::size_t lo_i = top.first <= top.second ? top.first : whole.second + 1;
     for (std::size_t b = lo_i; b >= whole.first + m; b -= m) {
       double res = 0, fsum = 0;
       for (std::size_t i = b - m; i < b; ++i) {
