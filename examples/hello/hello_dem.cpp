@@ -20,8 +20,7 @@ int main() {
       world->add_cylinder_wall({.base = {0, 0, 0}, .axis = {0, 0, 1}, .radius = 0.04, .height = 0.2, .material = m})
           .status()};
   for (const dem::Status& w : walls)
-    if (!w.ok()) return std::fprintf(stderr, "%s
-", w.message.c_str()), 1;
+    if (!w.ok()) return std::fprintf(stderr, "%s\n", w.message.c_str()), 1;
 
   std::vector<dem::Vec3> positions;
   for (int k = 0; k < 8; ++k)

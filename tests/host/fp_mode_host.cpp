@@ -17,9 +17,9 @@ int main() {
   auto world = dem::World::create(cfg);
   if (!world) return 2;
   const dem::MaterialId m = world->add_material({}).value();
-  world->add_sphere({{0.0, 0.0, 0.0}, 0.002, {1e-303, 0, 0}, {}, m});  // dt v = 1e-308: subnormal
-  world->add_sphere({{0.01, 0.0, 0.0}, 0.002, {-0.5, 0, 0}, {0, 0, 3}, m});
-  world->add_sphere({{0.0, 0.0, 0.0041}, 0.002, {0, 0, -0.2}, {}, m});
+  if (!world->add_sphere({{0.0, 0.0, 0.0}, 0.002, {1e-303, 0, 0}, {}, m})) return 2;  // dt v = 1e-308: subnormal
+  if (!world->add_sphere({{0.01, 0.0, 0.0}, 0.002, {-0.5, 0, 0}, {0, 0, 3}, m})) return 2;
+  if (!world->add_sphere({{0.0, 0.0, 0.0041}, 0.002, {0, 0, -0.2}, {}, m})) return 2;
   const dem::StepStatus s = world->advance_steps(4000);
   if (!s.ok()) return 3;
   const unsigned mode_after = _mm_getcsr() & kControl;

@@ -51,7 +51,7 @@ TEST(SpheronizerCollisions, ElasticBouncesOnThePlateGiveEq6) {
   const auto mid = w.add_material(m).value();
   const dem::WallId plate = w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, 0.1, 0.0, {}, mid}).value();
   const double r0 = 0.0305, h = 0.01;  // dropped from 10 mm above contact
-  w.add_sphere({{r0, 0, 0.002 + h}, 0.002, {}, {}, mid});
+  EXPECT_TRUE(w.add_sphere({{r0, 0, 0.002 + h}, 0.002, {}, {}, mid}).ok());
   const PoloidalGrid grid(0.001, 0.1, 0.05);
   CollisionStatistics stats(grid, 0.1, 0.28);
   w.add_observer({1, nullptr, [&](const dem::World&, std::span<const dem::ContactEvent> ev) {
@@ -67,8 +67,8 @@ TEST(SpheronizerCollisions, ElasticBouncesOnThePlateGiveEq6) {
   const int bounces = 20;
   const double window = bounces * period;
   // start the window at the first contact (the drop takes sqrt(2h/g)), end mid-flight
-  w.advance(std::sqrt(2.0 * h / 9.81) - 0.5 * period);
-  w.advance(window);
+  EXPECT_TRUE(w.advance(std::sqrt(2.0 * h / 9.81) - 0.5 * period).ok());
+  EXPECT_TRUE(w.advance(window).ok());
   ASSERT_EQ(stats.count(CollisionClass::plate), static_cast<std::uint64_t>(bounces));
   const int ir = static_cast<int>(r0 / 0.001);
   EXPECT_EQ(stats.plate_count(ir), static_cast<std::uint64_t>(bounces));
@@ -84,8 +84,8 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
   auto w = dem::World::create(wc).value();
   const auto mid = w.add_material({}).value();
   const double v = 1.0;  // relative approach speed
-  w.add_sphere({{-0.0021, 0, 0}, 0.002, {0.5 * v, 0, 0}, {}, mid});
-  w.add_sphere({{0.0021, 0, 0}, 0.002, {-0.5 * v, 0, 0}, {}, mid});
+  EXPECT_TRUE(w.add_sphere({{-0.0021, 0, 0}, 0.002, {0.5 * v, 0, 0}, {}, mid}).ok());
+  EXPECT_TRUE(w.add_sphere({{0.0021, 0, 0}, 0.002, {-0.5 * v, 0, 0}, {}, mid}).ok());
   const PoloidalGrid grid(0.001, 0.1, 0.05);
   CollisionStatistics stats(grid, 0.1, 0.28);
   dem::ContactView ended;
@@ -98,7 +98,7 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
                                   e.contact.impulse / e.contact.force_time);
                       }
                   }});
-  w.advance(0.01);
+  EXPECT_TRUE(w.advance(0.01).ok());
   ASSERT_EQ(stats.count(CollisionClass::particle), 1u);
   // loading on K1: F_max = K1 delta_max = v sqrt(m_eff K1)
   const double m_eff = 0.5 * 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
@@ -137,8 +137,8 @@ TEST(SpheronizerGeometry, PelletFallingThroughThePlateGapIsCountedAsLost) {
   auto v = build_vessel(c);
   ASSERT_TRUE(v.ok()) << v.status().message;
   // one pellet over the gap (between the plate's rim at 142 mm and the wall at 150 mm), one on the plate
-  v->world.add_sphere({{0.146, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}});
-  v->world.add_sphere({{0.100, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}});
+  EXPECT_TRUE(v->world.add_sphere({{0.146, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}}).ok());
+  EXPECT_TRUE(v->world.add_sphere({{0.100, 0, 0.01}, 0.002, {}, {}, dem::MaterialId{0}}).ok());
   const dem::StepStatus s = v->world.advance(0.2);
   ASSERT_TRUE(s.ok()) << s.status.message;
   EXPECT_EQ(s.lost_particles, 1u);

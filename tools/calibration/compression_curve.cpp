@@ -103,7 +103,7 @@ dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
 dem::Result<CompressionCurve> parse_compression_curve(const std::string& bytes, const std::string& path) {
   auto error = [&](std::size_t line, const std::string& why) {
     return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              path + (line ? ":" + std::to_string(line) : "") + ": " + why);
+                              path + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
   };
   std::istringstream in(bytes);
   CompressionCurve c;

@@ -88,7 +88,7 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
   auto error = [&](std::size_t i, const std::string& why) {
     const std::size_t line = i < c.line.size() ? c.line[i] : 0;
     return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              c.source + (line ? ":" + std::to_string(line) : "") + ": " + why);
+                              c.source + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
   };
   const std::size_t n = c.force.size();
   PelletFit f;

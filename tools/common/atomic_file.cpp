@@ -52,7 +52,7 @@ dem::Status write_file_atomically(const std::string& path, std::string_view cont
   }
   // the rename itself is durable once the folder is flushed
   std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
+  if (dir.empty()) dir.assign(1, '.');  // (dir = "." trips GCC 12's -Wrestrict)
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);

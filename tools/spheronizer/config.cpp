@@ -490,8 +490,8 @@ std::vector<std::string> differing_keys(const Config& restart, const Config& now
       a = dem_tools::shortest_decimal(k.get_number(restart));
       b = dem_tools::shortest_decimal(k.get_number(now));
     } else {
-      a = "\"" + k.get_text(restart) + "\"";
-      b = "\"" + k.get_text(now) + "\"";
+      a = std::string("\"") + k.get_text(restart) + "\"";
+      b = std::string("\"") + k.get_text(now) + "\"";
     }
     if (a != b) out.push_back(key + ": " + a + " (restart) vs " + b + " (now)");
   }

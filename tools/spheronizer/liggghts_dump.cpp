@@ -12,8 +12,9 @@ namespace spheronizer {
 dem::Result<std::vector<DumpFrame>> read_liggghts_dump(const std::string& path) {
   std::ifstream in(path);
   auto error = [&](std::size_t line, const std::string& why) {
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "dump '" + path + "'" + (line ? ":" + std::to_string(line) : "") + ": " + why);
+    return dem::Status::error(
+        dem::StatusCode::invalid_parameter,
+        "dump '" + path + "'" + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
   };
   if (!in) return error(0, "cannot open");
   std::vector<DumpFrame> frames;

@@ -128,7 +128,7 @@ dem::Result<MeasuredDistribution> read_measured(const std::string& path) {
   auto error = [&](std::size_t line, const std::string& why) {
     return dem::Status::error(
         dem::StatusCode::invalid_parameter,
-        "measured distribution '" + path + "'" + (line ? ":" + std::to_string(line) : "") + ": " + why);
+        "measured distribution '" + path + "'" + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
   };
   std::ifstream in(path);
   if (!in) return error(0, "cannot open");

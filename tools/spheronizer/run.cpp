@@ -364,7 +364,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     return static_cast<std::size_t>(std::min<std::uint64_t>(k, static_cast<std::uint64_t>(c.blocks - 1)));
   };
   auto start_observers = [&]() {
-    w.add_observer({1, nullptr, [&](const dem::World& world, std::span<const dem::ContactEvent> ev) {
+    w.add_observer({1, nullptr, [&](const dem::World&, std::span<const dem::ContactEvent> ev) {
                       for (const dem::ContactEvent& e : ev) {
                         if (e.type != dem::ContactEvent::Type::end || e.contact.start_step < st.average_start) continue;
                         const dem::Vec3 pk = e.contact.peak_position;
