@@ -22,15 +22,17 @@ start=$(date +%s)
 rc=$?
 end=$(date +%s)
 execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$work/log.txt" | tail -1)
-crashes=$(find "$work/artifacts" -type f | wc -l)
+# crash-, leak-, oom-, timeout- files fail the test; slow-unit- files (> 10 s) are only counted
+crashes=$(find "$work/artifacts" -type f ! -name 'slow-unit-*' | wc -l)
+slow=$(find "$work/artifacts" -type f -name 'slow-unit-*' | wc -l)
 corpus=$(find "$work/corpus" -type f | wc -l)
-line="fuzz $name: ${execs:-?} executions in $((end - start)) s, corpus $corpus inputs, crashes $crashes, exit $rc"
+line="fuzz $name: ${execs:-?} executions in $((end - start)) s, corpus $corpus inputs, crashes $crashes, slow units $slow, exit $rc"
 echo "$line"
 echo "$line" >> "$work/../summary.txt"
 if [ $rc -ne 0 ] || [ "$crashes" -ne 0 ]; then
   tail -n 80 "$work/log.txt"
   echo "inputs that failed (copy into tests/fuzz/regressions/$name/ once fixed):" >&2
-  find "$work/artifacts" -type f >&2
+  find "$work/artifacts" -type f ! -name 'slow-unit-*' >&2
   exit 1
 fi
 grep -E '^(#[0-9]+ +DONE|stat::)' "$work/log.txt" || true
