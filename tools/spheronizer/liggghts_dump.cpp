@@ -44,7 +44,8 @@ dem::Result<std::vector<DumpFrame>> read_liggghts_dump(const std::string& path) 
     {
       std::istringstream h(line.substr(11));
       std::string name;
-      for (int k = 0; h >> name; ++k) col[name] = k;
+      for (int k = 0; h >> name; ++k)  // a name twice would make a row shorter than its columns' indices
+        if (!col.emplace(name, k).second) return error(n, "the ATOMS line has the column '" + name + "' twice");
     }
     for (const char* need : {"id", "x", "y", "z", "radius"})
       if (!col.count(need)) return error(n, std::string("the ATOMS line has no '") + need + "' column");
