@@ -102,8 +102,9 @@ dem::Result<CompressionCurve> read_compression_curve(const std::string& path) {
 
 dem::Result<CompressionCurve> parse_compression_curve(const std::string& bytes, const std::string& path) {
   auto error = [&](std::size_t line, const std::string& why) {
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              path + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
+    return dem::Status::error(
+        dem::StatusCode::invalid_parameter,
+        path + (line ? std::string(":").append(std::to_string(line)) : std::string()) + ": " + why);
   };
   std::istringstream in(bytes);
   CompressionCurve c;

@@ -126,9 +126,9 @@ void finish(SpeedDistribution& d, double bin_width, double bandwidth, double min
 
 dem::Result<MeasuredDistribution> read_measured(const std::string& path) {
   auto error = [&](std::size_t line, const std::string& why) {
-    return dem::Status::error(
-        dem::StatusCode::invalid_parameter,
-        "measured distribution '" + path + "'" + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "measured distribution '" + path + "'" +
+                                  (line ? std::string(":").append(std::to_string(line)) : std::string()) + ": " + why);
   };
   std::ifstream in(path);
   if (!in) return error(0, "cannot open");
