@@ -120,3 +120,13 @@ set_tests_properties(Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts P
 add_test(NAME Spheronizer.KilledRunResumesWithTheSameBits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_kill_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-run)
 set_tests_properties(Spheronizer.KilledRunResumesWithTheSameBits PROPERTIES LABELS "slow;kill_resume" TIMEOUT 600)
+# Issue 13: long-run health, 10 s at 1500 rpm and 1200 g (about an hour on 2 cores): outside
+# .ci/run, built with -DDEM_LONG_TESTS=ON and run with `ctest -L long`.
+option(DEM_LONG_TESTS "Register the hour-long health test (ctest -L long)" OFF)
+if(DEM_LONG_TESTS)
+  add_executable(dem_long_run_health long/long_run_health.cpp)
+  target_link_libraries(dem_long_run_health PRIVATE dem_spheronizer)
+  add_test(NAME Long.TenSecondsAt1500RpmAnd1200gKeepEveryPellet
+           COMMAND dem_long_run_health ${CMAKE_CURRENT_BINARY_DIR}/long_run_health.csv)
+  set_tests_properties(Long.TenSecondsAt1500RpmAnd1200gKeepEveryPellet PROPERTIES LABELS "slow;long" TIMEOUT 10800)
+endif()

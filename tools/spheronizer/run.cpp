@@ -562,6 +562,11 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {
+    dem_tools::AtomicFile f(c.out_dir + "/collision_distributions.csv");  // per class, log bins
+    collisions.write_distributions(f.stream());
+    if (dem::Status s = f.commit(); !s.ok()) return s;
+  }
+  {
     dem_tools::AtomicFile f(c.out_dir + "/config.toml");
     f << to_toml(c);
     if (dem::Status s = f.commit(); !s.ok()) return s;
