@@ -66,8 +66,8 @@ TEST(SpheronizerCollisions, ElasticBouncesOnThePlateGiveEq6) {
   const double period = 2.0 * std::sqrt(2.0 * h / 9.81) + M_PI * std::sqrt(mass / 800.0);
   const int bounces = 20;
   const double window = bounces * period;
-  // start the window at the first contact (the drop takes sqrt(2h/g)), end mid-flight
-  EXPECT_TRUE(w.advance(std::sqrt(2.0 * h / 9.81) - 0.5 * period).ok());
+  // the window starts at the drop: the first contact begins at sqrt(2h/g) < T/2, so the window of
+  // 20 periods holds exactly 20 contact ends (the k-th at sqrt(2h/g) + k T + contact time < 20 T)
   EXPECT_TRUE(w.advance(window).ok());
   ASSERT_EQ(stats.count(CollisionClass::plate), static_cast<std::uint64_t>(bounces));
   const int ir = static_cast<int>(r0 / 0.001);

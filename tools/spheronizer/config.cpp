@@ -457,6 +457,10 @@ std::string to_toml(const Config& c, bool with_run_environment) {
         (key == "run.threads" || key == "run.out_dir" || key == "run.restart_every_s" || key == "run.stop_after_s"))
       continue;
     if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
+    if (key == "process.ST_wall" && !c.stiffness_wall_given) {  // it follows ST: printed so, so it still does
+      out << "# ST_wall follows ST (give it to set the particle-wall stiffness alone)\n";
+      continue;
+    }
     if (k.get_list) {
       out << name << " = [";
       const std::vector<double> v = k.get_list(c);
