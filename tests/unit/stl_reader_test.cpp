@@ -4,11 +4,14 @@
 // count, 50 bytes per triangle) and from hand-made geometry.
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include <dem/dem.hpp>
 
 #include "stl_reader.hpp"
 
@@ -71,6 +74,31 @@ TEST(StlReader, ZeroAreaTrianglesAreDroppedAndCounted) {
   ASSERT_TRUE(b.ok()) << b.status().message;
   EXPECT_EQ(b->triangles.size(), 1u);
   EXPECT_EQ(b->dropped_degenerate, 1u);
+}
+
+TEST(StlReader, AMeshWallFromAFileWithZeroAreaTrianglesWarnsWithTheCounts) {
+  const std::string path = ::testing::TempDir() + "dem_with_slivers.stl";
+  {
+    std::ofstream f(path, std::ios::binary);
+    f << binary_stl("solid slivers", {kUnitTriangle, {{{0, 0, 0}, {1, 1, 0}, {2, 2, 0}}}, kUnitTriangle});
+  }
+  std::vector<std::string> logged;
+  WorldConfig c;
+  c.log = [&](LogLevel level, std::string_view text) {
+    if (level == LogLevel::warning) logged.emplace_back(text);
+  };
+  auto w = World::create(c);
+  ASSERT_TRUE(w.ok());
+  const auto m = w->add_material({});
+  ASSERT_TRUE(m.ok());
+  MeshWallDef d;
+  d.stl_path = path.c_str();
+  d.material = *m;
+  ASSERT_TRUE(w->add_mesh_wall(d).ok());
+  ASSERT_EQ(logged.size(), 1u);
+  EXPECT_NE(logged[0].find("dem_with_slivers.stl': 1 zero-area triangles dropped (2 kept)"), std::string::npos)
+      << logged[0];
+  EXPECT_EQ(w->warnings(), logged);
 }
 
 TEST(StlReader, HugeOrNonFiniteCoordinatesNameTheTriangle) {

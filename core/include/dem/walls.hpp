@@ -66,7 +66,11 @@ struct HatchedPlateDef {
 
 /// A triangle mesh as a wall: from an STL file (ASCII or binary) or from arrays, static or
 /// turning about an axis. Triangles' vertex order gives their outward normal (right hand), the
-/// side particles are on. See ARCHITECTURE.md for how patches become contacts.
+/// side particles are on. See ARCHITECTURE.md for how patches become contacts. An STL file is
+/// binary when its size is 84 + 50 n for its count n (whatever its header says), else ASCII;
+/// its zero-area triangles are dropped with a warning (log and World::warnings()), and a file
+/// with none left, or with a coordinate that is not finite or beyond 1e6 m after stl_scale, is
+/// refused naming the triangle.
 struct MeshWallDef {
   const char* stl_path = nullptr;  ///< read this file if set; else vertices/triangles below
   double stl_scale = 1.0;          ///< file units to metres (1e-3 for a file in mm); > 0
