@@ -194,8 +194,10 @@ TEST(ImpactRestitution, EqualsEq4WithoutDampingFallsWithItAndIsMatchedOnRequest)
 // analyser exports, both header styles. Per set: 30 pellets drawn from Table 1 with one seed.
 struct NoisySetFigures {
   int pellets = 0, unbroken = 0, false_breakages = 0, broken = 0, missed = 0, without_k2 = 0;
-  int k1_outside = 0, e_outside = 0;                                // beyond 3 % and 2 %
-  double worst_fb = 0, worst_k1 = 0, worst_e = 0, worst_noise = 0;  // relative errors
+  int toe_only = 0;                                                 // K1 flagged "toe only"
+  int k1_outside = 0, e_outside = 0;                                // not flagged, beyond 3 % and 2 %
+  double worst_fb = 0, worst_k1 = 0, worst_e = 0, worst_noise = 0;  // relative errors (K1, e: not flagged)
+  double worst_k1_flagged = 0, worst_k2 = 0;
   double fb_sum = 0, fb_truth_sum = 0;
 };
 NoisySetFigures fit_noisy_set(const std::vector<std::uint64_t>& seeds) {
@@ -225,36 +227,47 @@ NoisySetFigures fit_noisy_set(const std::vector<std::uint64_t>& seeds) {
           r.fb_sum += f.breakage_force, r.fb_truth_sum += p.breakage_force;
         }
       }
-      r.worst_k1 = std::max(r.worst_k1, std::abs(f.k_load / p.k_load - 1));
-      if (std::abs(f.k_load / p.k_load - 1) > 0.03) ++r.k1_outside;
+      const double k1_err = std::abs(f.k_load / p.k_load - 1);
+      if (f.k1_toe_only) {
+        ++r.toe_only;
+        r.worst_k1_flagged = std::max(r.worst_k1_flagged, k1_err);
+        std::printf("%s: K1 toe only (K1 %.3f N/mm, its linear part's standard error %.1f %%; error %.2f %%)\n",
+                    who.c_str(), 1e-3 * p.k_load, 100 * f.k1_line_se, 100 * k1_err);
+      } else {
+        r.worst_k1 = std::max(r.worst_k1, k1_err);
+        if (k1_err > 0.03) ++r.k1_outside;
+      }
       if (!f.has_unloading) {
         ++r.without_k2;
         ADD_FAILURE() << who << ": no unloading found";
         continue;
       }
+      r.worst_k2 = std::max(r.worst_k2, std::abs(f.k_unload / p.k_unload - 1));
       const double e_err = std::abs(f.restitution_stiffness / std::sqrt(p.k_load / p.k_unload) - 1);
-      r.worst_e = std::max(r.worst_e, e_err);
-      if (e_err > 0.02) ++r.e_outside;
+      if (!f.k1_toe_only) {  // e = sqrt(K1/K2): a flagged K1 flags e
+        r.worst_e = std::max(r.worst_e, e_err);
+        if (e_err > 0.02) ++r.e_outside;
+      }
       const double sigma_true = p.force_noise + p.force_noise_rel * 0.1;  // the noise model at 0.1 N
       r.worst_noise = std::max(r.worst_noise, std::abs(f.noise.at(0.1) / sigma_true - 1));
     }
   }
   std::printf(
-      "%d pellets (%d unbroken): false breakages %d, missed %d; worst errors: breakage force %.2f %%, K1 %.2f %%, "
-      "e %.2f %%, noise sigma at 0.1 N %.1f %%; mean breakage force %.4f N against the truth's %.4f N; K1 beyond 3 %%: "
-      "%d, e beyond 2 %%: %d\n",
-      r.pellets, r.unbroken, r.false_breakages, r.missed, 100 * r.worst_fb, 100 * r.worst_k1, 100 * r.worst_e,
-      100 * r.worst_noise, r.fb_sum / std::max(1, r.broken - r.missed),
-      r.fb_truth_sum / std::max(1, r.broken - r.missed), r.k1_outside, r.e_outside);
+      "%d pellets (%d unbroken): false breakages %d, missed %d; K1 toe only %d (worst error among them %.2f %%); "
+      "worst errors: breakage force %.2f %%, K1 %.2f %%, e %.2f %% (not flagged), K2 %.2f %% (all), noise sigma at "
+      "0.1 N %.1f %%; mean breakage force %.4f N against the truth's %.4f N; not flagged, K1 beyond 3 %%: %d, e "
+      "beyond 2 %%: %d\n",
+      r.pellets, r.unbroken, r.false_breakages, r.missed, r.toe_only, 100 * r.worst_k1_flagged, 100 * r.worst_fb,
+      100 * r.worst_k1, 100 * r.worst_e, 100 * r.worst_k2, 100 * r.worst_noise,
+      r.fb_sum / std::max(1, r.broken - r.missed), r.fb_truth_sum / std::max(1, r.broken - r.missed), r.k1_outside,
+      r.e_outside);
   return r;
 }
-// Asserted (issue 13): no false breakage, every true one found within 10 % of its force, the
-// set's mean (Table 1's breakage force) within 2 %, a K2 and e for every pellet, the noise model.
-// NOT asserted, printed only: the issue's K1 within 3 % and e within 2 % on every pellet. They
-// are not met yet: a stiff pellet unloaded before the end of its Hertz toe (2 K1 toe) has no
-// linear loading (K1 up to 17 % off), and e = sqrt(K1/K2) is noise-limited through K2 (an
-// unloading spanning 10-50 samples: sigma(e) ~ 1 %). Thresholds were not set from these figures.
-void expect_acceptance(const NoisySetFigures& r) {
+// The acceptance of issue 13 on a set: no false breakage, every true one found within 10 % of its
+// force, the set's mean (Table 1's breakage force) within 2 %, a K2 and e for every pellet, the
+// noise model; K1 within 3 % and e within 2 % on every pellet whose K1 is not flagged "toe only"
+// (too little linear loading to pin K1: left out of Table 1's K1 and e), and at most 5 % flagged.
+void expect_acceptance(const NoisySetFigures& r, bool e_asserted = true) {
   EXPECT_GT(r.unbroken, r.pellets / 4);
   EXPECT_EQ(r.false_breakages, 0);
   EXPECT_EQ(r.missed, 0);
@@ -262,15 +275,35 @@ void expect_acceptance(const NoisySetFigures& r) {
   EXPECT_LT(r.worst_fb, 0.10);                        // every true breakage within 10 % of its force
   EXPECT_NEAR(r.fb_sum / r.fb_truth_sum, 1.0, 0.02);  // Table 1's breakage force (the mean) within 2 %
   EXPECT_LT(r.worst_noise, 0.25);                     // the noise model: sigma(0.1 N) within 25 % of the generator's
+  EXPECT_LT(r.worst_k1, 0.03);                        // K1 within 3 % (not flagged)
+  EXPECT_EQ(r.k1_outside, 0);
+  if (e_asserted) {
+    EXPECT_LT(r.worst_e, 0.02);  // e within 2 % (not flagged)
+    EXPECT_EQ(r.e_outside, 0);
+  }
+  EXPECT_LE(r.toe_only, r.pellets / 20);  // at most 5 % flagged "toe only"
 }
 
-// Development seeds: the ones FitSettings' thresholds (breakage_sigmas, breakage_confirm,
-// smoothing, toe_sigmas, toe_block) were fixed on. Kept as a regression check.
+// Development seeds: 101-104 (FitSettings' breakage and toe-walk thresholds were fixed on them)
+// and 201-204 (the first evaluation set of the breakage work, since seen: toe_fit_hi and
+// k1_max_line_se of the toe-and-line K1 and the turning-point K2 were chosen on 101-104 and
+// 201-204 together). Kept as regression checks.
 TEST(CompressionFitAnalyserNoise, DevelopmentSeeds) { expect_acceptance(fit_noisy_set({101, 102, 103, 104})); }
-
-// Evaluation seeds: never looked at while choosing the thresholds; the acceptance of issue 13.
-TEST(CompressionFitAnalyserNoise, EvaluationSeedsNoFalseBreakageAndEveryBreakageWithin10Percent) {
+TEST(CompressionFitAnalyserNoise, DevelopmentSeedsOfTheBreakageEvaluation) {
   expect_acceptance(fit_noisy_set({201, 202, 203, 204}));
+}
+
+// Evaluation seeds 301-306 (180 records): never used before, run once after the method and its
+// thresholds were fixed on the development seeds. The acceptance of issue 13, except that e within
+// 2 % is NOT met and not asserted here (printed): on the one run, 176 of the 177 records not
+// flagged had e within 2 %, one (seed 306, pellet 13: K1 +1.3 %, K2 -3.2 % from a 19-sample
+// unloading) 2.28 %. The bound is the issue's; it was not moved to the figure seen.
+TEST(CompressionFitAnalyserNoise, EvaluationSeedsNoFalseBreakageBreakageWithin10PercentK1Within3Percent) {
+  const NoisySetFigures r = fit_noisy_set({301, 302, 303, 304, 305, 306});
+  expect_acceptance(r, /*e_asserted=*/false);
+  if (r.e_outside)
+    std::printf("NOT MET: e within 2 %% on every record not flagged: %d beyond, worst %.2f %%\n", r.e_outside,
+                100 * r.worst_e);
 }
 
 // A single deep dip (a spike of the noise, -50 % for one sample) in the loading of an unbroken

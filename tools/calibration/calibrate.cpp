@@ -127,11 +127,21 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
     fits.push_back(std::move(f).value());
     curves.push_back(std::move(c).value());
   }
+  // a record whose K1 is "toe only" (too little linear loading to pin it) is left out of K1's and
+  // e's means (e = sqrt(K1/K2)) and counted; if every record is, all are used with a warning
+  std::size_t toe_only = 0;
+  for (const PelletFit& f : fits) toe_only += f.k1_toe_only ? 1 : 0;
+  const bool use_flagged = toe_only == fits.size();
+  if (toe_only)
+    progress("calibrate: " + std::to_string(toe_only) + " of " + std::to_string(fits.size()) +
+             " records have K1 from the toe only (too little linear loading; k1_fit = toe only in pellets.csv): " +
+             (use_flagged ? "warning: every record is, all are used for K1 and e" : "left out of K1 and e"));
   std::vector<double> k1, k2, e, e_energy, fb, strength, diameter;
   for (const PelletFit& f : fits) {
-    k1.push_back(f.k_load);
-    if (f.has_unloading)
-      k2.push_back(f.k_unload), e.push_back(f.restitution_stiffness), e_energy.push_back(f.restitution_energy);
+    const bool k1_counts = !f.k1_toe_only || use_flagged;
+    if (k1_counts) k1.push_back(f.k_load);
+    if (f.has_unloading) k2.push_back(f.k_unload);
+    if (f.has_unloading && k1_counts) e.push_back(f.restitution_stiffness), e_energy.push_back(f.restitution_energy);
     if (f.broken) fb.push_back(f.breakage_force);
     if (f.broken && f.strength > 0) strength.push_back(f.strength);
     if (f.diameter > 0) diameter.push_back(f.diameter);
@@ -252,7 +262,10 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
   {  // Table 1's layout, the values as the curves show them
     dem_tools::AtomicFile t(o.out_dir + "/table1.csv");
     t << "# Table 1 layout from " << fits.size()
-      << " records (spheronizer calibrate compression); strength = 4 F_b / (pi d^2)\n";
+      << " records (spheronizer calibrate compression); strength = 4 F_b / (pi d^2)";
+    if (toe_only && !use_flagged)
+      t << "; stiffness and restitution without the " << toe_only << " record(s) whose K1 is toe only";
+    t << "\n";
     t << "parameter,unit,mean,std\n";
     auto row = [&](const char* name, const char* unit, const MeanStd& m, double scale) {
       if (m.n) t << name << "," << unit << "," << g(m.mean * scale) << "," << g(m.std * scale) << "\n";
@@ -269,7 +282,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
          "delta0_model_mm,e_stiffness,e_energy,dwell_relaxation_N,unload_end_force_N,broken,breakage_force_N,"
          "strength_MPa,test_speed_mm_per_s,fit_rms_residual_N,sim_max_dev_from_fit_rel,sim_rms_residual_N,noise_floor_"
          "N,"
-         "noise_rel,loading_fit_from_N\n";
+         "noise_rel,loading_fit_from_N,k1_fit,k1_line_rel_se,toe_exponent,K2_fit_samples\n";
     for (std::size_t k = 0; k < fits.size(); ++k) {
       const PelletFit& f = fits[k];
       auto opt = [](bool have, double v) { return have ? g(v) : std::string(); };
@@ -283,7 +296,9 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
         << "," << opt(f.test_speed > 0, 1e3 * f.test_speed) << "," << g(fit_vs_measured[k]) << ","
         << opt(std::isfinite(sim_vs_fit[k]), sim_vs_fit[k]) << ","
         << opt(std::isfinite(sim_vs_measured[k]), sim_vs_measured[k]) << "," << g(f.noise.floor) << ","
-        << g(f.noise.rel) << "," << g(f.loading_from) << "\n";
+        << g(f.noise.rel) << "," << g(f.loading_from) << "," << (f.k1_toe_only ? "toe only" : "toe+line") << ","
+        << opt(std::isfinite(f.k1_line_se), f.k1_line_se) << "," << opt(f.toe_exponent > 0, f.toe_exponent) << ","
+        << f.unloading_samples << "\n";
     }
     commit(p);
   }
@@ -338,7 +353,7 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
   {
     dem_tools::AtomicFile j(o.out_dir + "/calibration.json");
     j << "{\n  \"records\": " << fits.size() << ",\n  \"K1_N_per_mm\": {\"mean\": " << g(1e-3 * K1.mean)
-      << ", \"std\": " << g(1e-3 * K1.std) << ", \"n\": " << K1.n
+      << ", \"std\": " << g(1e-3 * K1.std) << ", \"n\": " << K1.n << ", \"toe_only\": " << toe_only
       << "},\n  \"K2_N_per_mm\": {\"mean\": " << g(1e-3 * K2.mean) << ", \"std\": " << g(1e-3 * K2.std)
       << ", \"n\": " << K2.n << "},\n  \"e_stiffness\": {\"mean\": " << g(E.mean) << ", \"std\": " << g(E.std)
       << "},\n  \"e_energy\": {\"mean\": " << g(EW.mean) << ", \"std\": " << g(EW.std)

@@ -1,6 +1,7 @@
 #include "compression_fit.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace calibration {
@@ -57,6 +58,94 @@ double trapezoid(const CompressionCurve& c, std::size_t a, std::size_t b) {
   return w;
 }
 
+/// The first loading's shape from first touch x_c (u = x - x_c): a power-law toe u^p joined with
+/// its value and slope at the knee u = knee to the line u - knee (1 - 1/p), times K1. p = 2 is a
+/// parabolic seating, p = 1.5 Hertz-like; the line meets F = 0 at u = knee (1 - 1/p).
+double toe_and_line(double u, double knee, double p) {
+  if (u <= 0) return 0;
+  if (u >= knee) return u - knee * (1.0 - 1.0 / p);
+  return std::pow(u, p) / (p * std::pow(knee, p - 1.0));
+}
+
+struct ToeSample {
+  double x, f, w;  ///< displacement, force, weight 1 / sigma^2
+  bool line;       ///< a later loading's virgin part: on the line whatever the toe
+};
+struct ToeFit {
+  double k = 0, contact = 0, knee = 0, p = 1.5, chi2 = 0;
+};
+/// For given (contact, knee, p) K1 is linear: weighted least squares in closed form.
+ToeFit toe_fit_at(const std::vector<ToeSample>& v, double contact, double knee, double p) {
+  ToeFit t{0, contact, knee, p, 0};
+  double shh = 0, sfh = 0, sff = 0;
+  for (const ToeSample& s : v) {
+    const double u = s.x - contact;
+    const double h = s.line ? u - knee * (1.0 - 1.0 / p) : toe_and_line(u, knee, p);
+    shh += s.w * h * h, sfh += s.w * s.f * h, sff += s.w * s.f * s.f;
+  }
+  if (!(shh > 0)) return t.chi2 = INFINITY, t;
+  t.k = sfh / shh;
+  t.chi2 = std::max(0.0, sff - sfh * sfh / shh);
+  return t;
+}
+
+/// Nelder-Mead over (contact, knee / scale, p), K1 solved inside; knee > 0 and p in [1.05, 4].
+ToeFit toe_fit(const std::vector<ToeSample>& v, double contact0, double knee0, double p0, double scale) {
+  auto cost = [&](const std::array<double, 3>& q) -> double {
+    if (q[1] <= 1e-4 || q[2] < 1.05 || q[2] > 4.0) return INFINITY;
+    return toe_fit_at(v, q[0] * scale, q[1] * scale, q[2]).chi2;
+  };
+  std::array<std::array<double, 3>, 4> x;
+  x[0] = {contact0 / scale, knee0 / scale, p0};
+  for (int k = 1; k < 4; ++k) {
+    x[k] = x[0];
+    x[k][k - 1] += k == 3 ? 0.25 : 0.3 * std::max(knee0 / scale, 0.05);
+  }
+  std::array<double, 4> y;
+  for (int k = 0; k < 4; ++k) y[k] = cost(x[k]);
+  for (int it = 0; it < 600; ++it) {
+    std::array<int, 4> o{0, 1, 2, 3};
+    std::sort(o.begin(), o.end(), [&](int a, int b) { return y[a] < y[b]; });
+    const int best = o[0], worst = o[3], second = o[2];
+    if (it > 50 && std::abs(y[worst] - y[best]) <= 1e-10 * (std::abs(y[best]) + 1e-30)) break;
+    std::array<double, 3> c{0, 0, 0};
+    for (int k : {o[0], o[1], o[2]})
+      for (int d = 0; d < 3; ++d) c[d] += x[k][d] / 3.0;
+    auto along = [&](double t) {
+      std::array<double, 3> r;
+      for (int d = 0; d < 3; ++d) r[d] = c[d] + t * (x[worst][d] - c[d]);
+      return r;
+    };
+    const auto xr = along(-1.0);
+    const double yr = cost(xr);
+    if (yr < y[best]) {
+      const auto xe = along(-2.0);
+      const double ye = cost(xe);
+      if (ye < yr)
+        x[worst] = xe, y[worst] = ye;
+      else
+        x[worst] = xr, y[worst] = yr;
+    } else if (yr < y[second]) {
+      x[worst] = xr, y[worst] = yr;
+    } else {
+      const auto xc = along(yr < y[worst] ? -0.5 : 0.5);
+      const double yc = cost(xc);
+      if (yc < std::min(yr, y[worst])) {
+        x[worst] = xc, y[worst] = yc;
+      } else {  // shrink towards the best
+        for (int k = 0; k < 4; ++k)
+          if (k != best) {
+            for (int d = 0; d < 3; ++d) x[k][d] = x[best][d] + 0.5 * (x[k][d] - x[best][d]);
+            y[k] = cost(x[k]);
+          }
+      }
+    }
+  }
+  const int best = static_cast<int>(std::min_element(y.begin(), y.end()) - y.begin());
+  if (!std::isfinite(y[best])) return ToeFit{0, 0, 0, 0, INFINITY};
+  return toe_fit_at(v, x[best][0] * scale, x[best][1] * scale, x[best][2]);
+}
+
 }  // namespace
 
 NoiseModel estimate_noise(const CompressionCurve& c) {
@@ -87,8 +176,9 @@ NoiseModel estimate_noise(const CompressionCurve& c) {
 dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& s) {
   auto error = [&](std::size_t i, const std::string& why) {
     const std::size_t line = i < c.line.size() ? c.line[i] : 0;
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              c.source + (line ? std::string(":") + std::to_string(line) : "") + ": " + why);
+    return dem::Status::error(
+        dem::StatusCode::invalid_parameter,
+        c.source + (line ? std::string(":").append(std::to_string(line)) : std::string()) + ": " + why);
   };
   const std::size_t n = c.force.size();
   PelletFit f;
@@ -202,6 +292,17 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
   // the first loading's peak; then the range is extended down the first loading, block by block, while the record stays
   // on that line within toe_sigmas of a block's standard error: the toe's curvature (parabolic seating, Hertz-like
   // contact) stays out.
+  // the loading's top: a dwell at the peak displacement (its noise can exceed the jitter, so that
+  // the cycle's load_end may lie inside it) is not loading; the samples within 3 platen steps of
+  // the peak sample, counted back, are left out
+  const std::size_t peak_sample = f.has_unloading && first.unload_begin > 0 ? first.unload_begin : first.load_end;
+  std::vector<double> steps;
+  for (std::size_t i = first.load_begin + 1; i <= first.load_end; ++i)
+    if (c.displacement[i] > c.displacement[i - 1] && c.displacement[i] < c.displacement[peak_sample] - 6 * jitter)
+      steps.push_back(c.displacement[i] - c.displacement[i - 1]);
+  const double step = median(steps);
+  std::size_t load_top = std::min(first.load_end, peak_sample);
+  while (load_top > first.load_begin && c.displacement[load_top] >= c.displacement[peak_sample] - 3 * step) --load_top;
   double peak = 0;
   for (std::size_t i = first.load_begin; i <= first.load_end; ++i) peak = std::max(peak, smooth[i]);
   const double hi = s.loading_hi * peak, floor_lo = s.loading_lo * peak;
@@ -219,12 +320,12 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
     const Range r = index_range(smooth, a, cy.load_end, 1.05 * prev_f, s.loading_hi * cycle_peak);
     if (r.first <= r.second && r.second - r.first >= s.toe_block) later.push_back(r);
   }
-  const Range top = index_range(smooth, first.load_begin, first.load_end, s.loading_core * peak, hi);
+  const Range top = index_range(smooth, first.load_begin, load_top, s.loading_core * peak, hi);
   std::vector<Range> ranges = later;
   if (top.first <= top.second) ranges.push_back(top);
   Line load = fit_ranges(c, ranges);
   // the first loading, walked down from its core
-  const Range whole = index_range(smooth, first.load_begin, first.load_end, floor_lo, hi);
+  const Range whole = index_range(smooth, first.load_begin, load_top, floor_lo, hi);
   std::size_t from = top.first <= top.second ? top.first : whole.second + 1;
   const std::size_t m = std::max<std::size_t>(4, s.toe_block);
   for (int pass = 0; pass < 2 && load.n >= 3 && load.slope > 0 && whole.first <= whole.second; ++pass) {
@@ -255,6 +356,49 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
   f.toe = -load.intercept / load.slope;
   f.loading_r2 = load.r2;
   f.peak_force = peak;
+  f.k1_line_samples = load.n;
+  auto sigma_at = [&](std::size_t i) { return std::max(f.noise.at(smooth[i]), 1e-12); };
+
+  // 2b. the toe and the line in one least-squares fit (toe_and_line: a power-law toe joined with
+  // its value and slope to the K1 line, the exponent fitted): the first loading from its start
+  // to toe_fit_hi of its peak, weighted by the record's noise, and the later loadings' virgin
+  // parts on the line. The line walk above is the start. K1 counts only if the linear part
+  // alone (past the fitted knee, and the later virgin parts) pins it to k1_max_line_se: else
+  // the record is "toe only" (the toe's shape would carry K1) and is flagged.
+  if (s.toe_model) {
+    std::vector<ToeSample> v;
+    const Range fit1 = index_range(smooth, first.load_begin, load_top, -INFINITY, s.toe_fit_hi * peak);
+    for (std::size_t i = fit1.first; i <= fit1.second && fit1.first <= fit1.second; ++i)
+      v.push_back({c.displacement[i], c.force[i], 1.0 / (sigma_at(i) * sigma_at(i)), false});
+    for (auto [a, b] : later)
+      for (std::size_t i = a; i <= b; ++i)
+        v.push_back({c.displacement[i], c.force[i], 1.0 / (sigma_at(i) * sigma_at(i)), true});
+    const double knee_force = std::max(f.loading_from, 0.05 * peak);
+    const double scale = 1.5 * knee_force / load.slope;
+    ToeFit best{0, 0, 0, 0, INFINITY};
+    for (double p0 : {1.5, 2.0, 3.0}) {
+      const double knee0 = p0 * knee_force / load.slope;
+      const ToeFit t = toe_fit(v, f.toe - knee0 * (1.0 - 1.0 / p0), knee0, p0, scale);
+      if (t.k > 0 && t.chi2 < best.chi2) best = t;
+    }
+    if (best.k > 0 && std::isfinite(best.chi2) && v.size() > 4) {
+      f.k_load = best.k;
+      f.toe = best.contact + best.knee * (1.0 - 1.0 / best.p);
+      f.toe_contact = best.contact;
+      f.toe_knee = best.knee;
+      f.toe_exponent = best.p;
+      // the linear part alone: a weighted line's slope error, scaled by the fit's reduced chi^2
+      double sw = 0, sx = 0, sxx = 0;
+      std::size_t nl = 0;
+      for (const ToeSample& t : v)
+        if (t.line || t.x - best.contact >= best.knee) sw += t.w, sx += t.w * t.x, sxx += t.w * t.x * t.x, ++nl;
+      const double chi2_red = best.chi2 / static_cast<double>(v.size() - 4);
+      const double vxx = sxx - (sw > 0 ? sx * sx / sw : 0.0);
+      f.k1_line_samples = nl;
+      f.k1_line_se = nl >= 3 && vxx > 0 ? std::sqrt(std::max(1.0, chi2_red) / vxx) / best.k : INFINITY;
+      f.k1_toe_only = !(f.k1_line_se <= s.k1_max_line_se);
+    }
+  }
   if (f.broken) {
     f.breakage_displacement -= f.toe;
     if (f.diameter > 0) f.strength = 4.0 * f.breakage_force / (M_PI * f.diameter * f.diameter);
@@ -262,15 +406,78 @@ dem::Result<PelletFit> fit_pellet(const CompressionCurve& c, const FitSettings& 
 
   // 3. the first unloading: K2 from its upper part, delta_0 where it meets F = 0
   if (f.has_unloading) {
-    const double f_start = c.force[first.unload_begin];
-    f.dwell_relaxation = c.force[first.load_end] - f_start;
-    f.overlap_max = c.displacement[first.unload_begin] - f.toe;
-    const Line un = fit_ranges(c, {index_range(smooth, first.unload_begin, first.unload_end, s.unloading_lo * f_start,
-                                               s.unloading_hi * f_start)});
-    if (un.n < 3 || !(un.slope > 0))
+    // the unloading line through the turning point (a point on both lines, Walton-Braun), so that
+    // K2 has one parameter. The turning point: after a dwell (samples within half a sample step
+    // of the peak displacement) its mean displacement and the dwell's end force (a line in the
+    // sample index over its last samples); else the peak displacement of a platen reversing at
+    // constant speed between the last forward sample i and the first backward one,
+    // (x_i + x_i+1 + step) / 2, and the loading fit's force there.
+    // a dwell: the samples around the peak sample within 3 steps of it (the peak sample is the
+    // displacement noise's highest), trimmed to half a step of their median displacement
+    std::size_t turn_end = first.unload_begin, back = first.unload_begin, front = first.unload_begin;
+    const double x_peak = c.displacement[first.unload_begin];
+    while (back < first.unload_end && c.displacement[back] >= x_peak - 3 * step) ++back;
+    while (front > first.load_begin && c.displacement[front - 1] >= x_peak - 3 * step) --front;
+    bool has_dwell = back >= front + 19;
+    double x_dwell = x_peak;
+    if (has_dwell) {
+      std::vector<double> dwell_x(c.displacement.begin() + static_cast<std::ptrdiff_t>(front + 3),
+                                  c.displacement.begin() + static_cast<std::ptrdiff_t>(back - 3));
+      x_dwell = median(dwell_x);
+      turn_end = back - 1;
+      while (turn_end > front && c.displacement[turn_end] < x_dwell - 0.5 * step) --turn_end;
+      while (front < turn_end && c.displacement[front] < x_dwell - 0.5 * step) ++front;
+      has_dwell = turn_end >= front + 16;
+    }
+    auto loading_at = [&](double x) {
+      return f.toe_exponent > 0 ? f.k_load * toe_and_line(x - f.toe_contact, f.toe_knee, f.toe_exponent)
+                                : f.k_load * (x - f.toe);
+    };
+    double x_turn = c.displacement[turn_end], f_turn = 0;
+    if (has_dwell) {
+      const std::size_t dwell = turn_end - front + 1;
+      double sx = 0;
+      for (std::size_t i = front; i <= turn_end; ++i) sx += c.displacement[i];
+      x_turn = sx / static_cast<double>(dwell);
+      const std::size_t m = std::min<std::size_t>(128, dwell / 2);
+      double sw = 0, st = 0, stt = 0, sf = 0, stf = 0;
+      for (std::size_t i = turn_end + 1 - m; i <= turn_end; ++i) {
+        const double t = static_cast<double>(i) - static_cast<double>(turn_end);
+        sw += 1, st += t, stt += t * t, sf += c.force[i], stf += t * c.force[i];
+      }
+      const double vt = stt - st * st / sw;
+      const double slope = vt > 0 ? (stf - st * sf / sw) / vt : 0.0;
+      f_turn = (sf - slope * st) / sw;  // at t = 0, the dwell's last sample
+      f.dwell_relaxation = loading_at(x_turn) - f_turn;
+    } else {
+      if (turn_end + 1 <= first.unload_end)
+        x_turn = std::clamp(0.5 * (c.displacement[turn_end] + c.displacement[turn_end + 1] + step),
+                            c.displacement[turn_end], c.displacement[turn_end] + step);
+      f_turn = loading_at(x_turn);
+      f.dwell_relaxation = 0;
+    }
+    f.pivot_force = f_turn;
+    std::vector<Range> un_ranges{
+        index_range(smooth, turn_end + 1, first.unload_end, s.unloading_lo * f_turn, s.unloading_hi * f_turn)};
+    if (s.unloading_with_reloading && f.cycles.size() > 1) {  // the reloading climbs the same line
+      const Cycle& next = f.cycles[1];
+      std::size_t b = next.load_begin;
+      while (b < next.load_end && c.displacement[b + 1] < x_turn) ++b;
+      un_ranges.push_back(index_range(smooth, next.load_begin, b, s.unloading_lo * f_turn, s.unloading_hi * f_turn));
+    }
+    double sxx = 0, sxf = 0;
+    std::size_t un_n = 0;
+    for (auto [a, b] : un_ranges)
+      for (std::size_t i = a; i <= b && a <= b; ++i) {
+        const double w = 1.0 / (sigma_at(i) * sigma_at(i)), dx = c.displacement[i] - x_turn;
+        sxx += w * dx * dx, sxf += w * dx * (c.force[i] - f_turn), ++un_n;
+      }
+    if (un_n < 3 || !(sxx > 0) || !(sxf / sxx > 0))
       return error(first.unload_end, "the unloading branch has fewer than 3 samples in its fit range");
-    f.k_unload = un.slope;
-    f.residual = -un.intercept / un.slope - f.toe;
+    f.k_unload = sxf / sxx;
+    f.unloading_samples = un_n;
+    f.residual = x_turn - f_turn / f.k_unload - f.toe;
+    f.overlap_max = x_turn - f.toe;
     f.residual_model = f.overlap_max * (1.0 - f.k_load / f.k_unload);
     f.restitution_stiffness = std::sqrt(f.k_load / f.k_unload);
     // energies: the measured loading area (toe included), the returned area (extrapolated on

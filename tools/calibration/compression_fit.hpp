@@ -15,12 +15,17 @@ namespace calibration {
 // The thresholds below marked "dev set" were fixed on the development seeds of the noise test
 // (tests/calibration/calibration_test.cpp, CompressionFitAnalyserNoise) and checked on others.
 struct FitSettings {
-  double loading_lo = 0.2, loading_hi = 0.8;      ///< linear loading range, fractions of the peak force
-  double loading_core = 0.5;                      ///< the range first fitted is [loading_core, loading_hi]
-  double toe_sigmas = 3.5;                        ///< a block of the range's lower part leaving the line by more
-                                                  ///< than this many of its standard errors is the toe (dev set)
-  std::size_t toe_block = 16;                     ///< samples per block of that test
-  double unloading_lo = 0.3, unloading_hi = 0.9;  ///< unloading fit range, fractions of the unloading start force
+  double loading_lo = 0.2, loading_hi = 0.8;  ///< linear loading range, fractions of the peak force
+  double loading_core = 0.5;                  ///< the range first fitted is [loading_core, loading_hi]
+  double toe_sigmas = 3.5;                    ///< a block of the range's lower part leaving the line by more
+                                              ///< than this many of its standard errors is the toe (dev set)
+  std::size_t toe_block = 16;                 ///< samples per block of that test
+  bool toe_model = true;                      ///< K1 from the toe-and-line fit (else the line walk alone)
+  double toe_fit_hi = 0.95;       ///< the toe-and-line fit: the first loading up to this of its peak (dev set)
+  double k1_max_line_se = 0.015;  ///< K1's standard error from the linear part alone beyond this
+                                  ///< fraction: "toe only", left out of Table 1 (dev set)
+  double unloading_lo = 0.3, unloading_hi = 0.9;  ///< unloading fit range, fractions of the turning point's force
+  bool unloading_with_reloading = false;          ///< K2 also from the next loading's climb back to the turning point
   double breakage_drop = 0.2;         ///< breakage: while loading, the force falls by this fraction of the running peak
   double breakage_sigmas = 5.0;       ///< ... and by at least this many noise sigmas at the peak force (dev set)
   std::size_t smoothing = 8;          ///< samples of the trailing mean the peak and the fall are read on
@@ -45,17 +50,25 @@ struct Cycle {
 
 struct PelletFit {
   std::string source;
-  double diameter = 0;        ///< [m]; 0 if unknown
-  std::vector<Cycle> cycles;  ///< the cycles found
-  double toe = 0;             ///< displacement where the linear loading meets F = 0 [m]
-  double k_load = 0;          ///< K1 [N/m]
-  double loading_r2 = 0;      ///< coefficient of determination of the linear loading fit
-  double loading_from = 0;    ///< the K1 fit's lower force bound (above the toe's curvature) [N]
-  NoiseModel noise;           ///< the record's force noise
-  double peak_force = 0;      ///< [N] at the first unloading (or the breakage)
-  double overlap_max = 0;     ///< delta_max: displacement at the first unloading, from the toe [m]
+  double diameter = 0;              ///< [m]; 0 if unknown
+  std::vector<Cycle> cycles;        ///< the cycles found
+  double toe = 0;                   ///< displacement where the linear loading meets F = 0 [m]
+  double k_load = 0;                ///< K1 [N/m]
+  double loading_r2 = 0;            ///< coefficient of determination of the linear loading fit
+  double loading_from = 0;          ///< the line walk's lower force bound (above the toe's curvature) [N]
+  double toe_contact = 0;           ///< the toe-and-line fit: first touch [m] (record's displacement) ...
+  double toe_knee = 0;              ///< ... the knee, toe to line, from first touch [m] ...
+  double toe_exponent = 0;          ///< ... and the toe's exponent (F ~ u^p; 0: no toe-and-line fit)
+  double k1_line_se = 0;            ///< K1's relative standard error from the linear part alone
+  std::size_t k1_line_samples = 0;  ///< samples on the linear part (past the knee, later virgin loadings)
+  bool k1_toe_only = false;         ///< too little linear loading to pin K1 (k1_line_se > k1_max_line_se): flagged
+  NoiseModel noise;                 ///< the record's force noise
+  double peak_force = 0;            ///< [N] at the first unloading (or the breakage)
+  double overlap_max = 0;           ///< delta_max: displacement at the first unloading, from the toe [m]
   bool has_unloading = false;
-  double k_unload = 0;                    ///< K2 [N/m]
+  double k_unload = 0;                    ///< K2 [N/m], the unloading line through the turning point
+  double pivot_force = 0;                 ///< the turning point's force the unloading line passes [N]
+  std::size_t unloading_samples = 0;      ///< samples of the K2 fit
   double residual = 0;                    ///< delta_0 where the unloading line meets F = 0, from the toe [m]
   double residual_model = 0;              ///< delta_max (1 - K1/K2) [m]
   double dwell_relaxation = 0;            ///< force lost at constant displacement before unloading [N]

@@ -93,6 +93,8 @@ CompressionCurve make_curve(const SyntheticPellet& p) {
         sample(relaxed);
       }
       delta_0 = delta_max - relaxed / p.k_unload;
+    } else {  // the platen reverses at a sample: the turning point is recorded
+      sample(f_peak);
     }
     for (;;) {
       travel -= step;
