@@ -1,6 +1,7 @@
 // Binary state of a world: everything a continuation needs for the same bits. Candidate lists
 // are not stored: a continuation rebuilds them, and results do not depend on when that happens.
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <istream>
 #include <ostream>
@@ -63,25 +64,75 @@ struct Writer {
 
 struct Reader {
   std::istream& in;
+  std::uint64_t left;  ///< bytes of the body not yet read: no length may ask for more
   bool ok = true;
   template <class T>
   void pod(T& v) {
+    if (left < sizeof v) ok = false;
+    if (!ok) return;
     in.read(reinterpret_cast<char*>(&v), sizeof v);
+    left -= sizeof v;
     ok = ok && static_cast<bool>(in);
   }
   template <class Column>
   void column(Column& c) {
     std::uint64_t n = 0;
     pod(n);
-    if (!ok || n > (std::uint64_t{1} << 36)) {
+    if (!ok || n > left / sizeof(c[0])) {
       ok = false;
       return;
     }
+    left -= n * sizeof(c[0]);
     c.resize(n);
     in.read(reinterpret_cast<char*>(c.data()), static_cast<std::streamsize>(n * sizeof(c[0])));
     ok = ok && static_cast<bool>(in);
   }
 };
+
+/// A state whose checksum is right can still be inconsistent (written by hand, or by a bug): the
+/// indices a step dereferences are checked before anything is committed.
+Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&rows)[3],
+                         const std::vector<std::int64_t>& index_of_id, std::size_t materials, std::size_t walls,
+                         std::uint32_t next_particle_id) {
+  auto bad = [](const std::string& why) { return Status::error(StatusCode::invalid_parameter, "state: " + why); };
+  const std::size_t n = store.id.size();
+  bool same = true;
+  store.for_each_column([&](const auto& c) { same = same && c.size() == n; });
+  if (!same) return bad("its particle columns have different lengths");
+  if (index_of_id.size() > next_particle_id) return bad("more particle ids than the next id");
+  std::size_t mapped = 0;
+  for (std::int64_t k : index_of_id) {
+    if (k < -1 || k >= static_cast<std::int64_t>(n)) return bad("a particle index out of range");
+    mapped += k >= 0;
+  }
+  if (mapped != n) return bad("its id map does not cover every particle once");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (store.id[i] >= index_of_id.size() || index_of_id[store.id[i]] != static_cast<std::int64_t>(i))
+      return bad("particle " + std::to_string(i) + ": its id " + std::to_string(store.id[i]) + " is not mapped to it");
+    if (store.material[i] >= materials) return bad("particle id " + std::to_string(store.id[i]) + ": no such material");
+    if (!(store.radius[i] > 0.0) || !(store.mass[i] > 0.0) || !std::isfinite(store.radius[i] + store.mass[i]))
+      return bad("particle id " + std::to_string(store.id[i]) + ": radius or mass not positive");
+  }
+  const std::size_t laws = materials * materials;
+  auto id_ok = [&](std::uint64_t id) { return id < index_of_id.size() && index_of_id[id] >= 0; };
+  const char* names[3] = {"pair", "wall", "plate/mesh"};
+  for (int t = 0; t < 3; ++t) {
+    detail::LiveContacts& r = rows[t];
+    const std::size_t m = r.key.size();
+    same = true;
+    r.for_each_column([&](const auto& c) { same = same && c.size() == m; });
+    if (!same) return bad(std::string(names[t]) + " contact columns have different lengths");
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint64_t key = r.key[k];
+      const bool ok = r.a[k] < n && r.law[k] < laws &&
+                      (t == 0 ? r.b[k] < n && id_ok(key >> 32) && id_ok(key & 0xffffffffu)
+                              : id_ok(key >> 32) && ((key >> 24) & 0xffu) < walls && (t == 2 || r.b[k] < walls));
+      if (!ok)
+        return bad(std::string(names[t]) + " contact " + std::to_string(k) + ": a particle, wall or law out of range");
+    }
+  }
+  return Status::success();
+}
 
 }  // namespace
 
@@ -167,8 +218,9 @@ Status World::read_state(std::istream& file) noexcept {
     if (fnv1a(body) != h.checksum)
       return Status::error(StatusCode::invalid_parameter,
                            "state: damaged (its checksum does not match: changed after it was written)");
+    const std::uint64_t body_bytes = body.size();
     std::istringstream in(std::move(body), std::ios::binary);
-    Reader rd{in};
+    Reader rd{in, body_bytes};
     std::uint64_t materials = 0, walls = 0;
     rd.pod(materials);
     rd.pod(walls);
@@ -211,12 +263,18 @@ Status World::read_state(std::istream& file) noexcept {
     rd.column(index_of_id);
     std::uint64_t nlost = 0;
     rd.pod(nlost);
-    std::vector<LostParticle> lost(rd.ok && nlost < (1u << 30) ? nlost : 0);
+    std::vector<LostParticle> lost(rd.ok && nlost <= rd.left / sizeof(LostParticle) ? nlost : 0);
+    if (lost.size() != nlost) rd.ok = false;
     for (auto& l : lost) rd.pod(l);
     OverlapStatistics overlaps;
     rd.pod(overlaps);
     if (!rd.ok) return Status::error(StatusCode::invalid_parameter, "state: truncated or corrupt");
-    // all read: commit
+    if (rd.left != 0)
+      return Status::error(StatusCode::invalid_parameter,
+                           "state: " + std::to_string(rd.left) + " bytes after the end of the state");
+    if (Status s = check_consistency(store, rows, index_of_id, w.materials.size(), w.walls.size(), next_pid); !s.ok())
+      return s;
+    // all read and consistent: commit
     w.step = step;
     w.dt = dt;
     // the skin only decides when lists are rebuilt, never a result: a continuation may choose its own
