@@ -8,24 +8,6 @@
 #include "config.hpp"
 #include "fuzz_util.hpp"
 
-namespace {
-// Known, reported (tests/fuzz/README.md): to_toml writes text values between quotes as they are,
-// so a value with '"', '\\', a control character or bytes that are not UTF-8 (any of them is
-// accepted by --set) gives a config.toml that apply_toml refuses. Until to_toml escapes, the
-// round trip is checked only for printable ASCII text values.
-bool plain_ascii(const std::string& s) {
-  for (unsigned char ch : s)
-    if (ch < 0x20 || ch >= 0x7f || ch == '"' || ch == '\\') return false;
-  return true;
-}
-bool text_values_round_trip(const spheronizer::Config& c) {
-  for (const std::string* s :
-       {&c.contact_model, &c.plate_stl, &c.out_dir, &c.restart_from, &c.initial_state, &c.piv_mode})
-    if (!plain_ascii(*s)) return false;
-  return true;
-}
-}  // namespace
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string input(reinterpret_cast<const char*>(data), size);
   const std::string marker = "#--set\n";
@@ -44,7 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (std::string line; std::getline(sets, line);)
       if (!spheronizer::apply_set(c, line).ok()) return 0;
   }
-  if (!text_values_round_trip(c)) return 0;
   const std::string written = spheronizer::to_toml(c);
   spheronizer::Config again = ref;
   const dem::Status s = spheronizer::apply_toml(again, written, "written.toml");

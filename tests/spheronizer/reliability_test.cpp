@@ -97,6 +97,17 @@ TEST(SpheronizerReliability, TheConfigIsPrintedWithTheShortestRoundTripDecimal) 
   EXPECT_EQ(dem_tools::shortest_decimal(0.1 + 0.2), "0.30000000000000004");  // not rounded away
 }
 
+TEST(SpheronizerReliability, TextValuesAreEscapedSoThePrintedConfigReadsBack) {
+  Config c = ref();
+  ASSERT_TRUE(apply_set(c, "run.out_dir=out \"a\"\\b\tc").ok());
+  Config b;
+  const dem::Status s = apply_toml(b, to_toml(c), "printed");
+  ASSERT_TRUE(s.ok()) << s.message << "\n" << to_toml(c);
+  EXPECT_EQ(b.out_dir, "out \"a\"\\b\tc");
+  EXPECT_NE(apply_set(c, "run.out_dir=\xff\xfe").message.find("not valid UTF-8"), std::string::npos);
+  EXPECT_TRUE(apply_set(c, "run.out_dir=Pr\xc3\xbc" "fung").ok());  // UTF-8 is fine
+}
+
 TEST(SpheronizerReliability, RestartFilesRefuseDamageTruncationAndOtherLayouts) {
   const std::string d = temp_dir("restart");
   const Config c = ref();

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -348,6 +349,37 @@ dem::Status check_config(const Config& c) {
 }
 
 namespace {
+/// TOML's basic string: quotes, backslashes and control characters escaped.
+std::string toml_quoted(const std::string& v) {
+  std::string out = "\"";
+  for (unsigned char ch : v) {
+    if (ch == '"' || ch == '\\') {
+      out += '\\';
+      out += static_cast<char>(ch);
+    } else if (ch < 0x20 || ch == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", ch);
+      out += buf;
+    } else {
+      out += static_cast<char>(ch);
+    }
+  }
+  return out + "\"";
+}
+
+/// Whether `v` is UTF-8 (TOML files are; a --set value must be too, to be written back).
+bool valid_utf8(const std::string& v) {
+  for (std::size_t i = 0; i < v.size();) {
+    const unsigned char c = static_cast<unsigned char>(v[i]);
+    const int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : -1;
+    if (n < 0 || i + n >= v.size() + (n == 0 ? 1 : 0)) return false;
+    for (int k = 1; k <= n; ++k)
+      if ((static_cast<unsigned char>(v[i + k]) >> 6) != 0x2) return false;
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return true;
+}
+
 /// A path named in a file, relative to that file's folder.
 std::string relative_to(const std::string& base_dir, const std::string& path) {
   if (base_dir.empty() || path.empty() || std::filesystem::path(path).is_absolute()) return path;
@@ -442,6 +474,8 @@ dem::Status apply_set(Config& c, const std::string& assignment) {
     const double v = std::strtod(value.c_str(), &end);
     if (value.empty() || *end != '\0') return bad(key, "'" + value + "' is not a number");
     if (dem::Status st = set_number(c, key, it->second, v); !st.ok()) return st;
+  } else if (!valid_utf8(value)) {
+    return bad(key, "the value is not valid UTF-8");
   } else if (dem::Status st = it->second.set_text(c, value); !st.ok()) {
     return st;
   }
@@ -469,7 +503,7 @@ std::string to_toml(const Config& c, bool with_run_environment) {
     } else if (k.get_number)
       out << name << " = " << dem_tools::shortest_decimal(k.get_number(c)) << "\n";
     else
-      out << name << " = \"" << k.get_text(c) << "\"\n";
+      out << name << " = " << toml_quoted(k.get_text(c)) << "\n";
   }
   return out.str();
 }
