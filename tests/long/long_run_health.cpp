@@ -76,6 +76,17 @@ int main(int argc, char** argv) {
       return std::fprintf(stderr, "long run: step %llu: %s\n", (unsigned long long)w.step(), st.status.message.c_str()),
              1;
     series.push_back(sample(w));
+    if (series.size() % 100 == 1) {  // every simulated second: the health figures so far
+      const dem::OverlapStatistics o = w.overlap_statistics();
+      std::printf(
+          "t = %.2f s: pellets %zu (lost %zu), mass %s, kinetic %.5g J, rotational %.5g J, max speed %.4g m/s, "
+          "tunnelled %llu, max overlap/r particle %.3g wall %.3g stud %.3g floor %.3g\n",
+          w.time(), series.back().particles, w.lost_particles().size(),
+          series.back().mass == first.mass ? "unchanged" : "CHANGED", series.back().kinetic, series.back().rotational,
+          series.back().max_speed, (unsigned long long)o.tunnelled_contacts, o.particle.max_overlap_over_radius,
+          o.wall.max_overlap_over_radius, o.plate_stud.max_overlap_over_radius, o.plate_floor.max_overlap_over_radius);
+      std::fflush(stdout);
+    }
     if (series.size() % 50 == 0) {
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "  t = %.2f s, kinetic %.4g J, max speed %.3g m/s, %.0f s wall, ETA %.0f s\n", w.time(),
