@@ -299,7 +299,8 @@ Status World::read_state(std::istream& file) noexcept {
     w.lost = std::move(lost);
     w.overlaps = overlaps;
     w.events.clear();
-    w.tables_dirty = true;  // law table and time-step check
+    w.unchecked_particles.clear();  // the state replaces the spheres added before it, checked or not
+    w.tables_dirty = true;          // law table and time-step check
     w.rebuild_needed = true;
     w.forces_valid = true;  // forces and torques of the last step came with the state
     w.pair_slots = {};

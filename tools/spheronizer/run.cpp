@@ -37,6 +37,10 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   wc.thread_count = c.threads;
   wc.steps_per_quarter_period = c.steps_per_quarter_period;
   wc.time_step = c.time_step;
+  // a loaded state the user runs anyway (run.initial_state_check = "warn") is not refused by the
+  // engine's own check of new spheres either; its findings become warnings
+  wc.allow_initial_overlaps = c.initial_state_check == "warn";
+  wc.max_initial_overlap_fraction = c.initial_state_max_overlap;
   // spun-up REF, 2 threads, ns per particle-step: skin 1 mm 88, 2 mm 80, 3 mm 77, 4 mm 83 (the
   // fast pellets near the plate use up a small skin in a few steps); the skin never changes a result
   wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
