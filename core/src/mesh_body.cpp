@@ -174,21 +174,44 @@ MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[
     for (std::uint32_t i = 0; i < nt; ++i) {
       int a[3], b[3];
       cell_range(i, a, b);
+      const V3 &p0 = v[t[i][0]], &p1 = v[t[i][1]], &p2 = v[t[i][2]];
       const double reach2 = 0.75 * cell_ * cell_ * (1.0 + 1e-9);  // (half the cell diagonal)^2
-      for (int z = a[2]; z <= b[2]; ++z)
-        for (int y = a[1]; y <= b[1]; ++y)
-          for (int x = a[0]; x <= b[0]; ++x) {
-            // long thin triangles (a floor fan) cross few of their bounding box's cells: a cell can
-            // meet the triangle only if its centre lies within half a diagonal of it
-            const V3 centre{lo_[0] + (x + 0.5) * cell_, lo_[1] + (y + 0.5) * cell_, lo_[2] + (z + 0.5) * cell_};
-            const V3 d = sub(centre, closest_on_triangle(centre, v[t[i][0]], v[t[i][1]], v[t[i][2]]));
-            if (dot(d, d) > reach2) continue;
-            const std::size_t c = static_cast<std::size_t>(x) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
-            if (pass == 0)
-              ++bin_start_[c + 1];
-            else
-              bin_tri_[fill[c]++] = i;
+      auto visit = [&](int x, int y, int z) {
+        // long thin triangles (a floor fan) cross few of their bounding box's cells: a cell can
+        // meet the triangle only if its centre lies within half a diagonal of it
+        const V3 centre{lo_[0] + (x + 0.5) * cell_, lo_[1] + (y + 0.5) * cell_, lo_[2] + (z + 0.5) * cell_};
+        const V3 d = sub(centre, closest_on_triangle(centre, p0, p1, p2));
+        if (dot(d, d) > reach2) return;
+        const std::size_t c = static_cast<std::size_t>(x) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+        if (pass == 0)
+          ++bin_start_[c + 1];
+        else
+          bin_tri_[fill[c]++] = i;
+      };
+      // Only the cells whose centre is within the reach of the triangle's plane can pass the test
+      // above: along the axis k the normal points most along, each column of the other two axes
+      // holds a few such cells, so a large tilted triangle costs its projected area, not its
+      // bounding box's volume (which made a few large triangles among tiny ones take minutes).
+      // The test itself decides, so the bins are the same as a sweep of the whole box.
+      const V3 n = cross(sub(p1, p0), sub(p2, p0));
+      const double nn = std::sqrt(dot(n, n));
+      int k = 0;
+      for (int q = 1; q < 3; ++q)
+        if (std::abs(n[q]) > std::abs(n[k])) k = q;
+      const int u = (k + 1) % 3, w = (k + 2) % 3;
+      const double slab = std::sqrt(reach2) * nn / std::max(std::abs(n[k]), 1e-300) + cell_;  // one cell margin
+      int cell[3];
+      for (cell[u] = a[u]; cell[u] <= b[u]; ++cell[u])
+        for (cell[w] = a[w]; cell[w] <= b[w]; ++cell[w]) {
+          int k_lo = a[k], k_hi = b[k];
+          if (nn > 0.0 && std::isfinite(slab)) {
+            const double cu = lo_[u] + (cell[u] + 0.5) * cell_, cw = lo_[w] + (cell[w] + 0.5) * cell_;
+            const double on_plane = p0[k] - (n[u] * (cu - p0[u]) + n[w] * (cw - p0[w])) / n[k];
+            k_lo = std::max(k_lo, static_cast<int>(std::floor((on_plane - slab - lo_[k]) / cell_ - 0.5)));
+            k_hi = std::min(k_hi, static_cast<int>(std::ceil((on_plane + slab - lo_[k]) / cell_ - 0.5)));
           }
+          for (cell[k] = k_lo; cell[k] <= k_hi; ++cell[k]) visit(cell[0], cell[1], cell[2]);
+        }
     }
   }
 }
