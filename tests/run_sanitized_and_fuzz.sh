@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The reliability passes of .ci/run (tests/fuzz/README.md), from the repository root:
 #   tests/run_sanitized_and_fuzz.sh sanitize   # the suite under ASan+UBSan (g++), build-asan/, ctest -LE slow
+#                                              # (and two long end-to-end runs only with DEM_SANITIZE_ALL=1)
 #   tests/run_sanitized_and_fuzz.sh fuzz       # the libFuzzer targets (clang++-14), build-fuzz/, ctest -L fuzz
 #   tests/run_sanitized_and_fuzz.sh            # both
 # Any sanitizer report fails: reports abort the process and are also written to
@@ -37,7 +38,11 @@ if [ "$what" = all ] || [ "$what" = sanitize ]; then
   phase "sanitized suite: ctest -LE slow"
   sanitizer_env "$b/sanitizer-reports"
   status=0
-  ctest --test-dir "$b" -LE slow --output-on-failure -j1 || status=1
+  # Also left out unless DEM_SANITIZE_ALL=1: the two longest end-to-end runs (calibrate 300 s, piv 170 s
+  # under the sanitizers here; both were clean on 2026-12-16), whose passes the unit tests cover.
+  exclude='^(Calibration\.ExampleDataSetToTablesTomlAndFigures|Spheronizer\.PivCameraBothModesAndMeasuredOverlay)$'
+  [ "${DEM_SANITIZE_ALL:-0}" = 1 ] && exclude='^$'
+  ctest --test-dir "$b" -LE slow -E "$exclude" --output-on-failure -j1 || status=1
   check_reports "$b/sanitizer-reports" || status=1
   unset ASAN_OPTIONS UBSAN_OPTIONS
   t2=$(date +%s)
