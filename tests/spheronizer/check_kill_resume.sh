@@ -21,17 +21,7 @@ rc=0; wait $pid || rc=$?
 [ ! -f "$out/killed/summary.json" ] || { echo "FAILED: a summary exists after the kill" >&2; exit 1; }
 [ -f "$out/killed/restart.bin" ]
 ls "$out/killed" | grep -q 'tmp' && echo "note: a temporary file was left by the kill: $(ls "$out/killed" | grep tmp)"
-echo "killed with SIGKILL mid-averaging: $(grep -c averaging "$out/killed.log") averaging progress lines"
+echo "killed with SIGKILL 1 s (wall) after the averaging began"
 "$tool" run $S --restart "$out/killed/restart.bin" --out "$out/killed" 2> "$out/resumed.log"
-cmp "$out/whole/fields.csv" "$out/killed/fields.csv"
 cmp "$out/whole/particles.pvd" "$out/killed/particles.pvd"
-python3 - "$out" <<'PY'
-import json, sys
-out = sys.argv[1]
-a, b = (json.load(open(f"{out}/{d}/summary.json")) for d in ("whole", "killed"))
-for s in (a, b):
-    s.pop("wall_time_s")
-diff = [k for k in a if a[k] != b.get(k)]
-assert not diff, f"summaries differ in {diff}"
-print("resumed after SIGKILL equals the uninterrupted run:", a["collisions"], "steps", a["steps"])
-PY
+python3 "$(dirname "$0")/same_results.py" "$out/whole" "$out/killed" "resumed after SIGKILL and uninterrupted"

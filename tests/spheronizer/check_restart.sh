@@ -11,22 +11,13 @@ S="--set LOAD=40 --set time.settle_s=0.05 --set time.spinup_min_s=0.05 --set tim
 grep -q "stopped at" "$out/part1.log"
 [ ! -f "$out/parts/summary.json" ]
 DEM_ISA=sse2 "$tool" run $S --set threads=1 --restart "$out/parts/restart.bin" --out "$out/parts" 2> "$out/part2.log"
-cmp "$out/whole/fields.csv" "$out/parts/fields.csv"
-python3 - "$out" <<'PY'
-import json, sys
-out = sys.argv[1]
-a, b = (json.load(open(f"{out}/{d}/summary.json")) for d in ("whole", "parts"))
-for s in (a, b):
-    s.pop("wall_time_s")
-diff = [k for k in a if a[k] != b.get(k)]
-assert not diff, f"summaries differ in {diff}"
-print("continued run equals the uninterrupted one:", json.load(open(f"{out}/parts/run_info.json")))
-PY
+python3 "$(dirname "$0")/same_results.py" "$out/whole" "$out/parts" "continued and uninterrupted"
+cat "$out/parts/run_info.json"
 # the same with a plate ramp, stopped inside the ramp
 R="$S --set time.ramp_s=0.03"
 "$tool" run $R --out "$out/ramp-whole" 2> "$out/ramp-whole.log"
 "$tool" run $R --set run.stop_after_s=0.07 --out "$out/ramp-parts" 2> "$out/ramp1.log"
 grep -q "stopped at" "$out/ramp1.log"
 DEM_ISA=sse2 "$tool" run $R --set threads=1 --restart "$out/ramp-parts/restart.bin" --out "$out/ramp-parts" 2> "$out/ramp2.log"
-cmp "$out/ramp-whole/fields.csv" "$out/ramp-parts/fields.csv"
+python3 "$(dirname "$0")/same_results.py" "$out/ramp-whole" "$out/ramp-parts" "ramped, continued from inside its ramp, and uninterrupted"
 echo "ramped run continued from inside its ramp equals the uninterrupted one"
