@@ -53,7 +53,7 @@ if(TARGET dem_spheronizer)
   find_package(tomlplusplus REQUIRED CONFIG)
   if(DEM_BUILD_FUZZERS)  # the TOML parser header-only in the fuzzer, so that it is instrumented too
     dem_fuzz(config SOURCES config_fuzz.cpp ${PROJECT_SOURCE_DIR}/tools/spheronizer/config.cpp
-             LIBS dem::dem tomlplusplus::tomlplusplus INCLUDES ${PROJECT_SOURCE_DIR}/tools/spheronizer)
+             LIBS dem::dem dem_tool_io tomlplusplus::tomlplusplus INCLUDES ${PROJECT_SOURCE_DIR}/tools/spheronizer)
     target_compile_definitions(dem_fuzz_config PRIVATE TOML_HEADER_ONLY=1)
     target_compile_definitions(dem_fuzz_replay_config PRIVATE TOML_HEADER_ONLY=1)
   else()
