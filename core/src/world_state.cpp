@@ -110,8 +110,9 @@ Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&ro
     if (store.id[i] >= index_of_id.size() || index_of_id[store.id[i]] != static_cast<std::int64_t>(i))
       return bad("particle " + std::to_string(i) + ": its id " + std::to_string(store.id[i]) + " is not mapped to it");
     if (store.material[i] >= materials) return bad("particle id " + std::to_string(store.id[i]) + ": no such material");
-    if (!(store.radius[i] > 0.0) || !(store.mass[i] > 0.0) || !std::isfinite(store.radius[i] + store.mass[i]))
-      return bad("particle id " + std::to_string(store.id[i]) + ": radius or mass not positive");
+    // the radius within add_sphere's (0, 1] m: a huge one overflows the plate's stud indices (UB)
+    if (!(store.radius[i] > 0.0 && store.radius[i] <= 1.0) || !(store.mass[i] > 0.0) || !std::isfinite(store.mass[i]))
+      return bad("particle id " + std::to_string(store.id[i]) + ": radius not in (0, 1] m or mass not positive");
   }
   const std::size_t laws = materials * materials;
   auto id_ok = [&](std::uint64_t id) { return id < index_of_id.size() && index_of_id[id] >= 0; };

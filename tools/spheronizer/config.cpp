@@ -373,8 +373,15 @@ bool valid_utf8(const std::string& v) {
     const unsigned char c = static_cast<unsigned char>(v[i]);
     const int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : -1;
     if (n < 0 || i + n >= v.size() + (n == 0 ? 1 : 0)) return false;
-    for (int k = 1; k <= n; ++k)
-      if ((static_cast<unsigned char>(v[i + k]) >> 6) != 0x2) return false;
+    std::uint32_t cp = n == 0 ? c : c & (0x3fu >> n);
+    for (int k = 1; k <= n; ++k) {
+      const unsigned char d = static_cast<unsigned char>(v[i + k]);
+      if ((d >> 6) != 0x2) return false;
+      cp = (cp << 6) | (d & 0x3fu);
+    }
+    // the shortest form, no surrogates, at most U+10FFFF: what a TOML reader accepts
+    static constexpr std::uint32_t kLeast[4] = {0, 0x80, 0x800, 0x10000};
+    if (cp < kLeast[n] || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff) return false;
     i += static_cast<std::size_t>(n) + 1;
   }
   return true;
