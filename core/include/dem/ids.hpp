@@ -1,5 +1,6 @@
 // Strong, opaque ids. Particle ids are stable for the life of the world: they survive re-sorts.
 #pragma once
+#include <compare>
 #include <cstdint>
 
 namespace dem {
