@@ -56,8 +56,7 @@ if [ "$what" = all ] || [ "$what" = fuzz ]; then
   [ -n "$cxx" ] || { echo "no clang++ (bash tools/install_deps.sh installs clang-14)" >&2; exit 1; }
   t0=$(date +%s)
   phase "fuzz build ($cxx, libFuzzer+ASan+UBSan) in $b"
-  # -include compare: core/include/dem/ids.hpp defaults operator<=> without <compare> (g++ accepts it)
-  cmake -S . -B "$b" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_CXX_FLAGS="-include compare" \
+  cmake -S . -B "$b" -DCMAKE_CXX_COMPILER="$cxx" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEM_BUILD_FUZZERS=ON -DDEM_BUILD_TESTS=OFF -DDEM_BUILD_BENCH=OFF \
     -DDEM_BUILD_EXAMPLES=OFF -DDEM_FUZZ_SECONDS="${DEM_FUZZ_SECONDS:-30}" >/dev/null
   cmake --build "$b" -j"$jobs" --target dem_fuzzers
