@@ -1,5 +1,7 @@
 #include "liggghts_dump.hpp"
 
+#include "atomic_file.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -83,21 +85,23 @@ dem::Result<std::vector<DumpFrame>> read_liggghts_dump(const std::string& path) 
 
 dem::Status write_liggghts_dump(const std::string& path, const dem::ParticleView& p, std::uint64_t timestep,
                                 double dz) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) return dem::Status::error(dem::StatusCode::invalid_parameter, "cannot write dump '" + path + "'");
   std::vector<std::size_t> order(p.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
-  std::fprintf(f, "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n",
-               static_cast<unsigned long long>(timestep), p.size());
-  std::fprintf(f, "ITEM: ATOMS id x y z vx vy vz omegax omegay omegaz radius\n");
-  for (std::size_t i : order)
-    std::fprintf(f, "%u %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", p.id[i] + 1, p.pos_x[i],
-                 p.pos_y[i], p.pos_z[i] + dz, p.vel_x[i], p.vel_y[i], p.vel_z[i], p.omega_x[i], p.omega_y[i],
-                 p.omega_z[i], p.radius[i]);
-  return std::fclose(f) == 0
-             ? dem::Status::success()
-             : dem::Status::error(dem::StatusCode::invalid_parameter, "cannot write dump '" + path + "'");
+  std::string text;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "ITEM: TIMESTEP\n%llu\nITEM: NUMBER OF ATOMS\n%zu\nITEM: BOX BOUNDS ff ff ff\n-1 1\n-1 1\n-1 1\n",
+                static_cast<unsigned long long>(timestep), p.size());
+  text += line;
+  text += "ITEM: ATOMS id x y z vx vy vz omegax omegay omegaz radius\n";
+  for (std::size_t i : order) {
+    std::snprintf(line, sizeof line, "%u %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n", p.id[i] + 1,
+                  p.pos_x[i], p.pos_y[i], p.pos_z[i] + dz, p.vel_x[i], p.vel_y[i], p.vel_z[i], p.omega_x[i],
+                  p.omega_y[i], p.omega_z[i], p.radius[i]);
+    text += line;
+  }
+  return dem_tools::write_file_atomically(path, text);  // checked: a failure names the path and the reason
 }
 
 }  // namespace spheronizer
