@@ -93,7 +93,8 @@ struct Reader {
 /// indices a step dereferences are checked before anything is committed.
 Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&rows)[3],
                          const std::vector<std::int64_t>& index_of_id, std::size_t materials, std::size_t walls,
-                         std::uint32_t next_particle_id) {
+                         std::uint32_t next_particle_id, const Vec3& lo, const Vec3& hi) {
+  const double domain_min[3] = {lo.x, lo.y, lo.z}, domain_max[3] = {hi.x, hi.y, hi.z};
   auto bad = [](const std::string& why) { return Status::error(StatusCode::invalid_parameter, "state: " + why); };
   const std::size_t n = store.id.size();
   bool same = true;
@@ -113,6 +114,13 @@ Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&ro
     // the radius within add_sphere's (0, 1] m: a huge one overflows the plate's stud indices (UB)
     if (!(store.radius[i] > 0.0 && store.radius[i] <= 1.0) || !(store.mass[i] > 0.0) || !std::isfinite(store.mass[i]))
       return bad("particle id " + std::to_string(store.id[i]) + ": radius not in (0, 1] m or mass not positive");
+    const double x[3] = {store.pos_x[i], store.pos_y[i], store.pos_z[i]};
+    for (int d = 0; d < 3; ++d)
+      if (!(x[d] >= domain_min[d] && x[d] <= domain_max[d]))  // NaN fails too
+        return bad("particle id " + std::to_string(store.id[i]) + ": position outside the domain");
+    if (!std::isfinite(store.vel_x[i] + store.vel_y[i] + store.vel_z[i] + store.omega_x[i] + store.omega_y[i] +
+                       store.omega_z[i]))
+      return bad("particle id " + std::to_string(store.id[i]) + ": a velocity is not finite");
   }
   const std::size_t laws = materials * materials;
   auto id_ok = [&](std::uint64_t id) { return id < index_of_id.size() && index_of_id[id] >= 0; };
@@ -273,7 +281,9 @@ Status World::read_state(std::istream& file) noexcept {
     if (rd.left != 0)
       return Status::error(StatusCode::invalid_parameter,
                            "state: " + std::to_string(rd.left) + " bytes after the end of the state");
-    if (Status s = check_consistency(store, rows, index_of_id, w.materials.size(), w.walls.size(), next_pid); !s.ok())
+    if (Status s = check_consistency(store, rows, index_of_id, w.materials.size(), w.walls.size(), next_pid,
+                                     w.config.domain_min, w.config.domain_max);
+        !s.ok())
       return s;
     // all read and consistent: commit
     w.step = step;
