@@ -21,6 +21,12 @@ expect_error() {  # name, pattern, command...: the command fails within 60 s and
 # 1. a time step that rounds every phase to zero steps
 expect_error dt_one "at least 3 are required" "$tool" run --set time.dt=1 --out "$out/dt"
 expect_error dt_coarse "time step" "$tool" run --set time.dt=0.7 --out "$out/dt"
+# 8. an explicit dt reports its steps per stiffest quarter-period (it printed 0.0): REF's unloading
+# K2 = K1 / e^2 = 800 / 0.0625 = 12800 N/m, m_eff = m / 2 = 1500 * 4/3 pi (2 mm)^3 / 2 = 2.513e-5 kg,
+# quarter-period pi/2 sqrt(m_eff / K2) = 6.960e-5 s: 13.9 steps of 5 us
+"$tool" run $T --set time.dt=5e-6 --set run.stop_after_s=0.0001 --out "$out/dt5" 2> "$out/dt5.log"
+grep -q "dt = 5e-06 s, 13.9 steps per stiffest quarter-period" "$out/dt5.log" || { cat "$out/dt5.log" >&2; fail "explicit dt: steps per quarter-period not reported"; }
+echo "ok: an explicit dt of 5 us reports 13.9 steps per stiffest quarter-period"
 # 2. results that cannot be written
 mkdir -p "$out/unwritable/summary.json" "$out/unwritable/fields.csv"
 expect_error unwritable "cannot replace '$out/unwritable/fields.csv'" "$tool" run $T --out "$out/unwritable"
