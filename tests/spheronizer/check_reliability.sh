@@ -29,7 +29,12 @@ grep -q "dt = 5e-06 s, 13.9 steps per stiffest quarter-period" "$out/dt5.log" ||
 echo "ok: an explicit dt of 5 us reports 13.9 steps per stiffest quarter-period"
 # 2. results that cannot be written
 mkdir -p "$out/unwritable/summary.json" "$out/unwritable/fields.csv"
+touch "$out/unwritable/config.toml.tmp.999999999"  # a temporary left by a killed run (no such process)
 expect_error unwritable "cannot replace '$out/unwritable/fields.csv'" "$tool" run $T --out "$out/unwritable"
+grep -q "cannot replace '$out/unwritable/summary.json'" "$out/unwritable.log" || fail "unwritable: summary.json not named too"
+[ -f "$out/unwritable/plate_profile.csv" ] && [ -f "$out/unwritable/run_info.json" ] || fail "unwritable: the writable outputs were not written"
+[ ! -e "$out/unwritable/config.toml.tmp.999999999" ] || fail "a dead run's temporary was left"
+echo "ok: every failed output named, the others written, a dead run's temporary removed"
 # 3. restarts
 "$tool" run $T --set run.restart_every_s=0.01 --set run.stop_after_s=0.03 --out "$out/r" 2> "$out/r.log"
 grep -q "stopped at" "$out/r.log" || fail "the restart run did not stop"

@@ -105,7 +105,10 @@ TEST(SpheronizerReliability, TextValuesAreEscapedSoThePrintedConfigReadsBack) {
   ASSERT_TRUE(s.ok()) << s.message << "\n" << to_toml(c);
   EXPECT_EQ(b.out_dir, "out \"a\"\\b\tc");
   EXPECT_NE(apply_set(c, "run.out_dir=\xff\xfe").message.find("not valid UTF-8"), std::string::npos);
-  EXPECT_TRUE(apply_set(c, "run.out_dir=Pr\xc3\xbc" "fung").ok());  // UTF-8 is fine
+  EXPECT_TRUE(apply_set(c,
+                        "run.out_dir=Pr\xc3\xbc"
+                        "fung")
+                  .ok());  // UTF-8 is fine
 }
 
 TEST(SpheronizerReliability, RestartFilesRefuseDamageTruncationAndOtherLayouts) {
@@ -120,6 +123,11 @@ TEST(SpheronizerReliability, RestartFilesRefuseDamageTruncationAndOtherLayouts) 
   ASSERT_TRUE(good.ok()) << good.status().message;
   EXPECT_EQ(good->payload, payload);
   EXPECT_EQ(good->config_toml, to_toml(c, false));
+  EXPECT_EQ(good->dynamics_digest, dynamics_digest(c));
+  EXPECT_TRUE(check_continuation(*good, c, "r.bin").ok());
+  RestartContents other_digest = *good;  // the same keys, another digest: refused
+  other_digest.dynamics_digest ^= 1;
+  EXPECT_NE(check_continuation(other_digest, c, "r.bin").message.find("digest"), std::string::npos);
   std::string flipped = bytes;  // 64 flipped bytes in the middle, as the user did
   for (std::size_t i = 0; i < 64; ++i)
     flipped[bytes.size() / 2 + i] = static_cast<char>(~flipped[bytes.size() / 2 + i]);

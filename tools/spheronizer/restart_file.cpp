@@ -93,6 +93,7 @@ dem::Result<RestartContents> parse_restart_file(std::string_view bytes, const st
   RestartContents out;
   out.config_toml.assign(bytes.substr(sizeof h, h.config_bytes));
   out.payload.assign(bytes.substr(sizeof h + h.config_bytes));
+  out.dynamics_digest = h.digest;
   if (fnv1a64(out.payload, fnv1a64(out.config_toml)) != h.checksum)
     return bad(name, "damaged: its checksum does not match its contents (the file changed after it was written)");
   return out;
@@ -105,6 +106,13 @@ dem::Result<RestartContents> read_restart_file(const std::string& path, std::str
   s << in.rdbuf();
   if (in.bad()) return bad(path, std::string("cannot read: ") + std::strerror(errno));
   return parse_restart_file(s.view(), path, layout);
+}
+
+dem::Status check_continuation(const RestartContents& restart, const Config& now, const std::string& name) {
+  if (dem::Status s = check_continuation(restart.config_toml, now, name); !s.ok()) return s;
+  if (restart.dynamics_digest != dynamics_digest(now))  // the keys agree: only a change in how they print
+    return bad(name, "the digest of its dynamics keys differs from this run's (written by another version?)");
+  return dem::Status::success();
 }
 
 dem::Status check_continuation(const std::string& restart_config_toml, const Config& now, const std::string& name) {

@@ -17,8 +17,9 @@ struct Config;
 inline constexpr std::uint32_t kRestartFormatVersion = 2;
 
 struct RestartContents {
-  std::string config_toml;  ///< to_toml(config, false) of the run that wrote it
-  std::string payload;      ///< the run's state (phase, statistics, the world's state)
+  std::string config_toml;            ///< to_toml(config, false) of the run that wrote it
+  std::string payload;                ///< the run's state (phase, statistics, the world's state)
+  std::uint64_t dynamics_digest = 0;  ///< dynamics_digest() of the configuration that wrote it
 };
 
 /// FNV-1a, 64 bit, over bytes (a checksum against damage, not against an adversary).
@@ -35,8 +36,11 @@ dem::Result<RestartContents> read_restart_file(const std::string& path, std::str
 /// The same from bytes in memory (`name` in messages).
 dem::Result<RestartContents> parse_restart_file(std::string_view bytes, const std::string& name,
                                                 std::string_view layout);
-/// Checks that `now` may continue a run written with `restart_config_toml`: an error lists every
-/// key that differs, with both values, and the keys that may differ.
+/// Checks that `now` may continue the run that wrote `restart`: an error lists every key that
+/// differs, with both values, and the keys that may differ; then the dynamics digests must agree.
+[[nodiscard]] dem::Status check_continuation(const RestartContents& restart, const Config& now,
+                                             const std::string& name);
+/// The key-by-key part alone, on a configuration as to_toml(c, false) wrote it.
 [[nodiscard]] dem::Status check_continuation(const std::string& restart_config_toml, const Config& now,
                                              const std::string& name);
 

@@ -6,6 +6,7 @@
 #include "vtu.hpp"
 
 #include <chrono>
+#include <cstddef>
 #include <cstring>
 #include <cmath>
 #include <cstdio>
@@ -147,7 +148,9 @@ dem::Status check_initial_state(const DumpFrame& f, const Config& c,
   const double tol = c.initial_state_radius_tolerance, depth = c.initial_state_max_overlap;
   const double r_lo = (1.0 - tol) * c.pellet_radius, r_hi = (1.0 + tol) * c.pellet_radius;
   // the plate's lowest surface (the groove floor of a hatched or STL plate) and the lid
-  const double floor_z = c.plate == PlateKind::flat ? 0.0 : -c.groove_depth;
+  const double floor_z = c.plate == PlateKind::flat  ? 0.0
+                         : c.plate == PlateKind::stl ? c.plate_stl_dz  // a file's floor at z = 0, shifted
+                                                     : -c.groove_depth;
   std::vector<std::string> problems;
   std::uint64_t count = 0;
   auto problem = [&](const std::string& text) {
@@ -187,9 +190,10 @@ dem::Status check_initial_state(const DumpFrame& f, const Config& c,
                                          static_cast<std::int64_t>(std::floor(a.position.y / cell)),
                                          static_cast<std::int64_t>(std::floor(a.position.z / cell))};
     };
-    for (std::size_t i = 0; i < f.atoms.size(); ++i)
-      if (std::isfinite(f.atoms[i].position.x + f.atoms[i].position.y + f.atoms[i].position.z))
-        grid[key(f.atoms[i])].push_back(i);
+    for (std::size_t i = 0; i < f.atoms.size(); ++i) {  // atoms far outside are reported above
+      const dem::Vec3& x = f.atoms[i].position;
+      if (std::abs(x.x) < 1e3 && std::abs(x.y) < 1e3 && std::abs(x.z) < 1e3) grid[key(f.atoms[i])].push_back(i);
+    }
     for (const auto& [k, members] : grid)
       for (int dx = -1; dx <= 1; ++dx)
         for (int dy = -1; dy <= 1; ++dy)
@@ -198,7 +202,7 @@ dem::Status check_initial_state(const DumpFrame& f, const Config& c,
             if (other == grid.end()) continue;
             for (std::size_t i : members)
               for (std::size_t j : other->second) {
-                if (j <= i) continue;
+                if (j <= i || count > 100000) continue;  // enough to refuse it (and no N^2 on a pile)
                 const DumpAtom &a = f.atoms[i], &b = f.atoms[j];
                 const double d = std::sqrt((a.position.x - b.position.x) * (a.position.x - b.position.x) +
                                            (a.position.y - b.position.y) * (a.position.y - b.position.y) +
@@ -284,6 +288,14 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(c.out_dir + "/vtu", ec);
+  // temporaries of an earlier run that was killed mid-write (name.tmp.<pid>, that process gone)
+  for (const fs::path& dir : {fs::path(c.out_dir), fs::path(c.out_dir) / "vtu"})
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const auto at = name.rfind(".tmp.");
+      if (at == std::string::npos || name.find_first_not_of("0123456789", at + 5) != std::string::npos) continue;
+      if (!fs::exists("/proc/" + name.substr(at + 5))) fs::remove(e.path(), ec);
+    }
   if (ec)
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               "key 'run.out_dir': cannot create '" + c.out_dir + "': " + ec.message());
@@ -293,9 +305,20 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   } else {  // continue: the vessel is built the same way, the state comes from the file
     auto file = read_restart_file(c.restart_from, kRestartLayout);
     if (!file) return file.status();
-    if (dem::Status s = check_continuation(file->config_toml, c, c.restart_from); !s.ok()) return s;
+    if (dem::Status s = check_continuation(*file, c, c.restart_from); !s.ok()) return s;
     std::istringstream in(std::move(file->payload));
-    in.read(reinterpret_cast<char*>(&st), sizeof st);
+    {  // read as bytes and checked before use (a bool of another value than 0 or 1 is not a bool)
+      unsigned char raw[sizeof st];
+      in.read(reinterpret_cast<char*>(raw), sizeof raw);
+      const unsigned char steady = raw[offsetof(RunState, steady)];
+      int phase = -1, snapshot = -1;
+      std::memcpy(&phase, raw + offsetof(RunState, phase), sizeof phase);
+      std::memcpy(&snapshot, raw + offsetof(RunState, snapshot), sizeof snapshot);
+      if (!in || steady > 1 || phase < 0 || phase > 3 || snapshot < 0)
+        return dem::Status::error(dem::StatusCode::invalid_parameter,
+                                  "restart '" + c.restart_from + "': its run state is not valid");
+      std::memcpy(static_cast<void*>(&st), raw, sizeof st);
+    }
     std::uint64_t nw = 0, ne = 0;
     in.read(reinterpret_cast<char*>(&nw), sizeof nw);
     window_means.resize(in && nw < 1000000 ? nw : 0);
@@ -320,7 +343,13 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       return dem::Status::error(s.code, "restart '" + c.restart_from + "': " + s.message);
   }
   // the time step, the law table and the new spheres are checked here, before any phase loop
-  if (const dem::StepStatus s0 = w.advance_steps(0); !s0.ok()) return s0.status;
+  if (const dem::StepStatus s0 = w.advance_steps(0); !s0.ok()) {
+    if (!c.initial_state.empty() && c.restart_from.empty())  // the engine counts the file's atoms from 0
+      return dem::Status::error(s0.status.code, "run.initial_state '" + c.initial_state + "': " + s0.status.message +
+                                                    " (particle id k is the file's (k+1)-th atom in id order)");
+    return s0.status;
+  }
+  for (const std::string& m : w.warnings()) progress("spheronizer: warning: " + m);  // the engine's own
   const double dt = w.time_step();
   for (const auto& [what, seconds] : std::initializer_list<std::pair<const char*, double>>{
            {"the spin-up's 0.05 s plateau window", 0.05}, {"time.average_s", c.average_s}})
@@ -429,6 +458,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       const dem::StepStatus s = w.advance_steps(next - w.step());
       out.steps += s.steps_done;
       if (!s.ok()) return s.status;
+      if (!vtu_status.ok()) return vtu_status;  // a snapshot could not be written: stop now, the restart stays
       if (restart_every && w.step() % restart_every == 0)
         if (dem::Status r = write_restart(); !r.ok()) return r;
       const auto now = Clock::now();
@@ -523,7 +553,11 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   out.averaging_time_s = w.time() - st.average_t0;
   out.wall_time_s = std::chrono::duration<double>(Clock::now() - wall0).count();
 
-  // 4. outputs
+  // 4. outputs: each is tried; the failures are reported together, naming each path
+  std::string output_errors;
+  auto output_written = [&](const dem::Status& s) {
+    if (!s.ok()) output_errors += (output_errors.empty() ? "" : "\n") + s.message;
+  };
   const std::uint64_t np = w.particles().size();
   const double window = out.averaging_time_s;
   std::vector<double> ncp, ncf, ncw;
@@ -540,7 +574,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
           << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << "," << fields.mean_vtheta(k)
           << "," << collisions.particle_count(k) << "," << rate << "," << collisions.mean_particle_force(k) << "\n";
       }
-    if (dem::Status s = f.commit(); !s.ok()) return s;
+    output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/plate_profile.csv");
@@ -551,7 +585,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       f << 1e3 * (ir + 0.5) * c.cell << "," << collisions.plate_count(ir) << "," << rate << ","
         << collisions.mean_plate_force(ir) << "\n";
     }
-    if (dem::Status s = f.commit(); !s.ok()) return s;
+    output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/wall_profile.csv");
@@ -563,17 +597,17 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       f << 1e3 * (iz + 0.5) * c.cell << "," << collisions.wall_count(iz) << "," << printed << ","
         << printed / (2.0 * M_PI) << "," << collisions.mean_wall_force(iz) << "\n";
     }
-    if (dem::Status s = f.commit(); !s.ok()) return s;
+    output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/collision_distributions.csv");  // per class, log bins
     collisions.write_distributions(f.stream());
-    if (dem::Status s = f.commit(); !s.ok()) return s;
+    output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/config.toml");
     f << to_toml(c);
-    if (dem::Status s = f.commit(); !s.ok()) return s;
+    output_written(f.commit());
   }
   const dem::OverlapStatistics ov = w.overlap_statistics();
   dem_tools::AtomicFile j(c.out_dir + "/summary.json");
@@ -652,13 +686,26 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     dem_tools::AtomicFile ri(c.out_dir + "/run_info.json");
     ri << "{\"kernel_path\": \"" << w.kernel_path_name() << "\", \"threads\": " << c.threads
        << ", \"wall_time_s\": " << out.wall_time_s << ", \"continued_from\": \"" << c.restart_from << "\"}\n";
-    if (dem::Status s = ri.commit(); !s.ok()) return s;
+    output_written(ri.commit());
   }
   std::string cfg = to_toml(c, false);
   std::string esc;
-  for (char ch : cfg) esc += ch == '"' ? std::string("\\\"") : ch == '\n' ? std::string("\\n") : std::string(1, ch);
+  for (unsigned char ch : cfg) {  // a JSON string
+    if (ch == '"' || ch == '\\') {
+      esc += '\\';
+      esc += static_cast<char>(ch);
+    } else if (ch < 0x20) {
+      char u[8];
+      std::snprintf(u, sizeof u, "\\u%04x", ch);
+      esc += u;
+    } else {
+      esc += static_cast<char>(ch);
+    }
+  }
   j << "  \"configuration\": \"" << esc << "\"\n}\n";
-  if (dem::Status s = j.commit(); !s.ok()) return s;
+  output_written(j.commit());
+  if (!output_errors.empty())  // every output was tried: the ones that could be written are there
+    return dem::Status::error(dem::StatusCode::invalid_state, output_errors);
   return out;
 }
 
