@@ -5,6 +5,8 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <unistd.h>
 
 namespace dem_tools {
@@ -59,6 +61,18 @@ dem::Status write_file_atomically(const std::string& path, std::string_view cont
     ::close(dfd);
   }
   return dem::Status::success();
+}
+
+std::string read_whole_file(const std::string& path, std::string& bytes) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return "is a folder, not a file";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::string("cannot open: ") + std::strerror(errno);
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) return std::string("cannot read: ") + std::strerror(errno);
+  bytes = std::move(s).str();
+  return "";
 }
 
 std::string shortest_decimal(double v) {

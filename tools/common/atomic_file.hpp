@@ -32,6 +32,10 @@ class AtomicFile {
   std::ostringstream text_;
 };
 
+/// Reads the whole file at `path` into `bytes`. Returns "" on success, else why not, in words
+/// for a message ("cannot open: No such file or directory", "is a folder, not a file", ...).
+std::string read_whole_file(const std::string& path, std::string& bytes);
+
 /// The shortest decimal that reads back to the same double (0.28, not 0.28000000000000003).
 std::string shortest_decimal(double v);
 

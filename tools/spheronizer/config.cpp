@@ -312,11 +312,15 @@ const std::map<std::string, Key>& keys() {
   return k;
 }
 
+/// A number of `key` in its range, or the error naming both.
+dem::Status in_range(const std::string& key, const Key& k, double v) {
+  if (std::isfinite(v) && v >= k.lo && v <= k.hi) return dem::Status::success();
+  return bad(key, "value " + dem_tools::shortest_decimal(v) + " is outside the allowed range [" +
+                      dem_tools::shortest_decimal(k.lo) + ", " + dem_tools::shortest_decimal(k.hi) + "]");
+}
+
 dem::Status set_number(Config& c, const std::string& key, const Key& k, double v) {
-  if (!std::isfinite(v) || v < k.lo || v > k.hi) {
-    return bad(key, "value " + dem_tools::shortest_decimal(v) + " is outside the allowed range [" +
-                        dem_tools::shortest_decimal(k.lo) + ", " + dem_tools::shortest_decimal(k.hi) + "]");
-  }
+  if (dem::Status s = in_range(key, k, v); !s.ok()) return s;
   if ((key == "run.threads" || key == "run.seed" || key == "analysis.blocks") && v != std::floor(v))
     return bad(key, "must be an integer");
   k.set_number(c, v);
@@ -326,9 +330,7 @@ dem::Status set_number(Config& c, const std::string& key, const Key& k, double v
 dem::Status set_list(Config& c, const std::string& key, const Key& k, const std::vector<double>& v) {
   if (v.empty() || v.size() > 16) return bad(key, "needs 1 to 16 values");
   for (double x : v)
-    if (!std::isfinite(x) || x < k.lo || x > k.hi)
-      return bad(key, "value " + dem_tools::shortest_decimal(x) + " is outside the allowed range [" +
-                          dem_tools::shortest_decimal(k.lo) + ", " + dem_tools::shortest_decimal(k.hi) + "]");
+    if (dem::Status s = in_range(key, k, x); !s.ok()) return s;
   k.set_list(c, v);
   return dem::Status::success();
 }
@@ -387,6 +389,15 @@ bool valid_utf8(const std::string& v) {
   return true;
 }
 
+/// A key's value as TOML writes it: a shortest decimal, a list of them, or an escaped string.
+std::string value_text(const Key& k, const Config& c) {
+  if (k.get_number) return dem_tools::shortest_decimal(k.get_number(c));
+  if (!k.get_list) return toml_quoted(k.get_text(c));
+  std::string out = "[";
+  for (double x : k.get_list(c)) out += (out.size() > 1 ? ", " : "") + dem_tools::shortest_decimal(x);
+  return out + "]";
+}
+
 /// A path named in a file, relative to that file's folder.
 std::string relative_to(const std::string& base_dir, const std::string& path) {
   if (base_dir.empty() || path.empty() || std::filesystem::path(path).is_absolute()) return path;
@@ -438,20 +449,10 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
 }
 
 dem::Status apply_toml_file(Config& c, const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    return dem::Status::error(dem::StatusCode::invalid_parameter, "config '" + path + "' is a folder, not a TOML file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "cannot open config '" + path + "': " + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  if (in.bad())
-    return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "cannot read config '" + path + "': " + std::strerror(errno));
-  return apply_toml(c, text.str(), path, fs::path(path).parent_path().string());
+  std::string text;
+  if (const std::string why = dem_tools::read_whole_file(path, text); !why.empty())
+    return dem::Status::error(dem::StatusCode::invalid_parameter, "config '" + path + "': " + why);
+  return apply_toml(c, text, path, std::filesystem::path(path).parent_path().string());
 }
 
 dem::Status apply_set(Config& c, const std::string& assignment) {
@@ -502,15 +503,7 @@ std::string to_toml(const Config& c, bool with_run_environment) {
       out << "# ST_wall follows ST (give it to set the particle-wall stiffness alone)\n";
       continue;
     }
-    if (k.get_list) {
-      out << name << " = [";
-      const std::vector<double> v = k.get_list(c);
-      for (std::size_t i = 0; i < v.size(); ++i) out << (i ? ", " : "") << dem_tools::shortest_decimal(v[i]);
-      out << "]\n";
-    } else if (k.get_number)
-      out << name << " = " << dem_tools::shortest_decimal(k.get_number(c)) << "\n";
-    else
-      out << name << " = " << toml_quoted(k.get_text(c)) << "\n";
+    out << name << " = " << value_text(k, c) << "\n";
   }
   return out.str();
 }
@@ -527,17 +520,7 @@ std::vector<std::string> differing_keys(const Config& restart, const Config& now
   const auto& free = keys_free_on_continuation();
   for (const auto& [key, k] : keys()) {
     if (std::find(free.begin(), free.end(), key) != free.end()) continue;
-    std::string a, b;
-    if (k.get_list) {
-      for (double x : k.get_list(restart)) a += (a.empty() ? "" : ", ") + dem_tools::shortest_decimal(x);
-      for (double x : k.get_list(now)) b += (b.empty() ? "" : ", ") + dem_tools::shortest_decimal(x);
-    } else if (k.get_number) {
-      a = dem_tools::shortest_decimal(k.get_number(restart));
-      b = dem_tools::shortest_decimal(k.get_number(now));
-    } else {
-      a = std::string("\"") + k.get_text(restart) + "\"";
-      b = std::string("\"") + k.get_text(now) + "\"";
-    }
+    const std::string a = value_text(k, restart), b = value_text(k, now);
     if (a != b) out.push_back(key + ": " + a + " (restart) vs " + b + " (now)");
   }
   return out;

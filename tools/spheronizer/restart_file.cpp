@@ -100,12 +100,9 @@ dem::Result<RestartContents> parse_restart_file(std::string_view bytes, const st
 }
 
 dem::Result<RestartContents> read_restart_file(const std::string& path, std::string_view layout) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return bad(path, std::string("cannot open: ") + std::strerror(errno));
-  std::stringstream s;
-  s << in.rdbuf();
-  if (in.bad()) return bad(path, std::string("cannot read: ") + std::strerror(errno));
-  return parse_restart_file(s.view(), path, layout);
+  std::string bytes;
+  if (const std::string why = dem_tools::read_whole_file(path, bytes); !why.empty()) return bad(path, why);
+  return parse_restart_file(bytes, path, layout);
 }
 
 dem::Status check_continuation(const RestartContents& restart, const Config& now, const std::string& name) {
