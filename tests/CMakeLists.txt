@@ -53,10 +53,18 @@ add_test(NAME HostBuild.FastMathHostGetsTheSameBits
                  $<TARGET_FILE:dem_fp_plain_host>)
 set_tests_properties(HostBuild.FastMathHostGetsTheSameBits PROPERTIES LABELS api)
 
-# The hello example through find_package (after cmake --install) and through add_subdirectory.
-add_test(NAME HostBuild.HelloThroughFindPackageAndAddSubdirectory
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(HostBuild.HelloThroughFindPackageAndAddSubdirectory PROPERTIES LABELS "api;slow" TIMEOUT 600)
+# The hello example through find_package (after cmake --install; reuses the built library) and
+# through add_subdirectory (the host's build compiles the engine: slow). Each compares its result
+# line with the main build's hello_dem; not in the sanitized build (no examples, and a host would
+# need the sanitizer runtime).
+if(DEM_BUILD_EXAMPLES AND NOT DEM_SANITIZE)
+  add_test(NAME HostBuild.HelloThroughFindPackage
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} find_package)
+  set_tests_properties(HostBuild.HelloThroughFindPackage PROPERTIES LABELS api TIMEOUT 300)
+  add_test(NAME HostBuild.HelloThroughAddSubdirectory
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} add_subdirectory)
+  set_tests_properties(HostBuild.HelloThroughAddSubdirectory PROPERTIES LABELS "api;slow" TIMEOUT 600)
+endif()
 
 # The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles.
 add_test(NAME Tools.PlateStlMatchesThePeerDeck
