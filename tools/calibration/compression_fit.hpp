@@ -25,7 +25,7 @@ struct FitSettings {
   double k1_max_line_se = 0.015;  ///< K1's standard error from the linear part alone beyond this
                                   ///< fraction: "toe only", left out of Table 1 (dev set)
   double unloading_lo = 0.3, unloading_hi = 0.9;  ///< unloading fit range, fractions of the turning point's force
-  bool unloading_with_reloading = false;          ///< K2 also from the next loading's climb back to the turning point
+  bool unloading_with_reloading = true;           ///< K2 also from the next loading's climb back to the turning point
   double breakage_drop = 0.2;         ///< breakage: while loading, the force falls by this fraction of the running peak
   double breakage_sigmas = 5.0;       ///< ... and by at least this many noise sigmas at the peak force (dev set)
   std::size_t smoothing = 8;          ///< samples of the trailing mean the peak and the fall are read on
