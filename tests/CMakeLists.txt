@@ -13,11 +13,15 @@ add_executable(dem_tests
   unit/state_test.cpp
   unit/hooke_law_test.cpp
   unit/skin_frame_test.cpp
+  unit/neighbour_search_test.cpp
+  unit/overlap_statistics_test.cpp
   unit/stl_reader_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp
-  api/result_test.cpp)
+  api/result_test.cpp
+  api/observer_test.cpp
+  api/silence_test.cpp)
 target_link_libraries(dem_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
 # white-box fault injection (health_test) sees the private headers
 target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
