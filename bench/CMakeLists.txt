@@ -26,10 +26,13 @@ if(TARGET dem_spheronizer)
 endif()
 
 if(DEM_BUILD_TESTS)
-  # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted).
-  add_test(NAME Bench.StepRunsOnce COMMAND dem_bench_step --benchmark_min_time=0.01 --benchmark_filter=threads:1/isa:0)
-  add_test(NAME Bench.PassesRunOnce COMMAND dem_bench_passes --benchmark_min_time=0.01)
-  add_test(NAME Bench.MachineRunsOnce COMMAND dem_bench_machine --benchmark_min_time=0.01
+  # Each benchmark binary runs once, briefly, so that none can rot (no timing is asserted); the script
+  # fails if a benchmark reports an error or the filter matches nothing (both exit 0 otherwise).
+  set(DEM_RUNS_ONCE bash ${CMAKE_CURRENT_SOURCE_DIR}/check_runs_once.sh)
+  add_test(NAME Bench.StepRunsOnce COMMAND ${DEM_RUNS_ONCE} $<TARGET_FILE:dem_bench_step> --benchmark_min_time=0.01
+                                           --benchmark_filter=threads:1/isa:0)
+  add_test(NAME Bench.PassesRunOnce COMMAND ${DEM_RUNS_ONCE} $<TARGET_FILE:dem_bench_passes> --benchmark_min_time=0.01)
+  add_test(NAME Bench.MachineRunsOnce COMMAND ${DEM_RUNS_ONCE} $<TARGET_FILE:dem_bench_machine> --benchmark_min_time=0.01
                                               --benchmark_filter=Compute|PointerChase/1/)
   set_tests_properties(Bench.StepRunsOnce Bench.PassesRunOnce Bench.MachineRunsOnce PROPERTIES LABELS "bench;slow" TIMEOUT 600)
 endif()

@@ -28,22 +28,18 @@ target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PR
 gtest_discover_tests(dem_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
 # The fast paths against the scalar oracle, and thread-count determinism.
-add_executable(dem_oracle_tests oracle/oracle_test.cpp determinism/thread_count_test.cpp)
+add_executable(dem_oracle_tests oracle/oracle_test.cpp determinism/thread_count_test.cpp oracle/kernel_path_test.cpp)
 target_link_libraries(dem_oracle_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
 target_include_directories(dem_oracle_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
 gtest_discover_tests(dem_oracle_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "oracle;determinism")
 
-# The AVX2 and SSE2 paths on an AVX2-only CPU (qemu-user as Haswell): no AVX-512 code may leak in.
-find_program(QEMU_X86_64 qemu-x86_64)
-if(QEMU_X86_64)
-  add_test(NAME Oracle.NoAvx512LeakUnderQemuHaswell
-           COMMAND ${CMAKE_COMMAND} -E env DEM_ORACLE_PARTICLES=600 DEM_ORACLE_STEPS=150
-                   ${QEMU_X86_64} -cpu Haswell $<TARGET_FILE:dem_oracle_tests> --gtest_filter=EveryIsa/Oracle.*)
-  set_tests_properties(Oracle.NoAvx512LeakUnderQemuHaswell PROPERTIES LABELS "oracle;slow" TIMEOUT 900
-                       FAIL_REGULAR_EXPRESSION "Illegal instruction;FAILED")
-else()
-  message(WARNING "qemu-x86_64 not found: the AVX2-only (Haswell) test is not registered; install qemu-user")
-endif()
+# The AVX2 and SSE2 paths on an AVX2-only CPU (qemu-user as Haswell): no AVX-512 code may leak in,
+# and DEM_ISA / kernel_path avx512 is clamped to avx2. Always registered: without qemu-x86_64 it
+# reports "Skipped" (exit 77) with the reason in its output.
+add_test(NAME Oracle.NoAvx512LeakUnderQemuHaswell
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oracle/run_under_qemu_haswell.sh $<TARGET_FILE:dem_oracle_tests>)
+set_tests_properties(Oracle.NoAvx512LeakUnderQemuHaswell PROPERTIES LABELS "oracle;slow" TIMEOUT 900 SKIP_RETURN_CODE 77
+                     FAIL_REGULAR_EXPRESSION "Illegal instruction;FAILED")
 
 # A host built with -ffast-math gets the same bits.
 add_executable(dem_fp_fast_host host/fp_mode_host.cpp)
@@ -113,6 +109,7 @@ if(TARGET dem_peer_engine)
   add_test(NAME Bench.PeerEngineFromADumpThroughSpinWindowAndFlow
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/host/check_peer_engine.sh $<TARGET_FILE:dem_peer_engine>
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/peer-engine)
+  set_tests_properties(Bench.PeerEngineFromADumpThroughSpinWindowAndFlow PROPERTIES LABELS bench TIMEOUT 300)
   add_test(NAME Bench.SpheronizerBenchmarksAreRegistered
            COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 48")
 endif()

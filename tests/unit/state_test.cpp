@@ -1,6 +1,8 @@
 // A run continued from a written state has the same bits as the uninterrupted one, also when it
-// continues on another kernel path and thread count.
+// continues on another kernel path and thread count: every ordered pair of the paths the CPU runs.
+#include <cstdio>
 #include <sstream>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -20,24 +22,44 @@ World bed(KernelPath path, int threads) {
   return bench::make_dense_bed(spec);
 }
 
-TEST(State, ContinuedRunEqualsTheUninterruptedOneOnAnyPathAndThreadCount) {
+TEST(State, ContinuedRunEqualsTheUninterruptedOneAcrossEveryPairOfKernelPaths) {
+  // every kernel path this CPU runs (a path it lacks is clamped, which kernel_path_name shows):
+  // saved on each, continued on each other one (and on another thread count), the same bits as
+  // the uninterrupted run on the saving path, with the same contacts (their history carried over)
   tbb::global_control allow(tbb::global_control::max_allowed_parallelism, 2);
-  World a = bed(KernelPath::automatic, 2);
-  ASSERT_TRUE(a.advance_steps(400).ok());
-  std::stringstream state;
-  ASSERT_TRUE(a.write_state(state).ok());
-  const std::uint64_t contacts_at_save = a.contacts().size();
-  ASSERT_GT(contacts_at_save, 100u);
-  ASSERT_TRUE(a.advance_steps(400).ok());
-  const std::uint64_t uninterrupted = a.state_hash();
-
-  World b = bed(KernelPath::sse2, 1);
-  ASSERT_TRUE(b.read_state(state).ok());
-  EXPECT_EQ(b.step(), 400u);
-  EXPECT_EQ(b.contacts().size(), contacts_at_save);
-  ASSERT_TRUE(b.advance_steps(400).ok());
-  EXPECT_EQ(b.state_hash(), uninterrupted);
-  EXPECT_EQ(b.contacts().size(), a.contacts().size());
+  std::vector<KernelPath> paths;
+  const std::pair<KernelPath, const char*> all[] = {{KernelPath::reference, "reference"},
+                                                    {KernelPath::sse2, "sse2"},
+                                                    {KernelPath::avx2, "avx2"},
+                                                    {KernelPath::avx512, "avx512"}};
+  for (const auto& [path, name] : all)
+    if (bed(path, 1).kernel_path_name() == name) paths.push_back(path);
+  ASSERT_GE(paths.size(), 2u);  // reference and sse2 run on every x86-64
+  std::printf("[state] %zu kernel paths, %zu ordered pairs\n", paths.size(), paths.size() * (paths.size() - 1));
+  for (std::size_t from = 0; from < paths.size(); ++from) {
+    const int threads = 1 + static_cast<int>(from % 2);
+    World a = bed(paths[from], threads);
+    ASSERT_TRUE(a.advance_steps(400).ok());
+    std::stringstream state;
+    ASSERT_TRUE(a.write_state(state).ok());
+    const std::string saved = state.str();
+    const std::uint64_t contacts_at_save = a.contacts().size();
+    ASSERT_GT(contacts_at_save, 100u);
+    ASSERT_TRUE(a.advance_steps(400).ok());
+    const std::uint64_t uninterrupted = a.state_hash();
+    for (std::size_t to = 0; to < paths.size(); ++to) {
+      if (to == from) continue;
+      World b = bed(paths[to], 3 - threads);
+      std::stringstream in(saved);
+      ASSERT_TRUE(b.read_state(in).ok());
+      EXPECT_EQ(b.step(), 400u);
+      EXPECT_EQ(b.contacts().size(), contacts_at_save);
+      ASSERT_TRUE(b.advance_steps(400).ok());
+      EXPECT_EQ(b.state_hash(), uninterrupted)
+          << "saved on " << a.kernel_path_name() << ", continued on " << b.kernel_path_name();
+      EXPECT_EQ(b.contacts().size(), a.contacts().size());
+    }
+  }
 }
 
 TEST(State, BadStatesAreRefused) {

@@ -11,9 +11,11 @@ namespace dem {
 enum class LogLevel { info, warning };
 
 /// Which implementation of the contact and particle passes runs. `automatic` takes the
-/// environment variable DEM_ISA (reference | sse2 | avx2 | avx512) if set, else the best path
-/// the CPU supports; an explicit choice is clamped to what the CPU supports. `reference` is the
-/// plain scalar oracle; every path gives the same bits.
+/// environment variable DEM_ISA (reference | sse2 | avx2 | avx512) if set and not empty, else the
+/// best path the CPU supports; an explicit choice wins over DEM_ISA; either is clamped to what
+/// the CPU supports (World::kernel_path_name() says which runs). Another DEM_ISA value makes
+/// World::create fail with invalid_parameter naming it. `reference` is the plain scalar oracle;
+/// every path gives the same bits.
 enum class KernelPath { automatic, reference, sse2, avx2, avx512 };
 
 struct WorldConfig {

@@ -63,8 +63,9 @@ struct LostParticle {
   Vec3 velocity{};  ///< [m/s]
 };
 
-/// Contacts that ended, by class, and how deep they went: the fraction whose maximum overlap
-/// exceeded a quarter and a half of the particle radius, and the stud height (plates only).
+/// Contacts that ended, by class, and how deep they went: how many had a maximum overlap beyond a
+/// quarter and a half of the particle radius (for a pair: the radius of the lower id), and beyond
+/// the stud height (plate and mesh studs only), and the largest maximum overlap / radius.
 struct OverlapClass {
   std::uint64_t contacts = 0;
   std::uint64_t above_quarter_radius = 0, above_half_radius = 0, above_stud_height = 0;
@@ -72,7 +73,9 @@ struct OverlapClass {
 };
 struct OverlapStatistics {
   OverlapClass particle, wall, plate_stud, plate_floor;
-  std::uint64_t tunnelled_contacts = 0;  ///< centre past a stud's mid-plane or below a plate's floor
+  /// contacts whose centre went past a stud's mid-plane or below a plate's floor (counted when
+  /// found, live ones included)
+  std::uint64_t tunnelled_contacts = 0;
 };
 
 /// Wall-clock time spent per phase since the world was created [s].

@@ -30,8 +30,12 @@ namespace detail {
 struct WorldTestAccess;  // white-box access for the engine's own tests only
 }
 
-/// Called every `every_n_steps` steps after the step completed; and once per step with that
-/// step's contact begin/end events (sorted by contact kind and stable ids) if any.
+/// on_step is called after each completed step whose number (World::step(), counted from the
+/// world's start across advance calls, not from when the observer was added) is a multiple of
+/// `every_n_steps` (0 counts as 1). on_contact_events is called once after every step that has
+/// contact begin/end events, whatever `every_n_steps` (and at the first advance for the contacts
+/// found at set-up, step 0), with that step's events sorted by contact kind (pairs first), then
+/// particle `a`, then `b` for pairs or wall and feature for wall contacts.
 struct Observer {
   std::uint64_t every_n_steps = 1;
   std::function<void(const World&)> on_step;
@@ -101,7 +105,9 @@ class World {
   Status read_state(std::istream& in) noexcept;
 
   [[nodiscard]] ParticleView particles() const noexcept;
-  /// Live contacts of the last force evaluation, pair contacts first, each sorted by stable ids.
+  /// Live contacts of the last force evaluation: pair contacts sorted by (a, b), then contacts
+  /// with analytic walls sorted by (a, wall), then with hatched plates and meshes sorted by
+  /// (a, wall, feature); a, b are stable particle ids.
   [[nodiscard]] std::vector<ContactView> contacts() const;
   [[nodiscard]] std::span<const LostParticle> lost_particles() const noexcept;
   /// Index of a particle in particles() (memory order), or -1 if it is not in the world.
