@@ -58,9 +58,10 @@ add_test(NAME HostBuild.HelloThroughFindPackageAndAddSubdirectory
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cmake_routes.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(HostBuild.HelloThroughFindPackageAndAddSubdirectory PROPERTIES LABELS "api;slow" TIMEOUT 600)
 
-# The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles.
+# The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles, counted in the
+# files it wrote (binary and ASCII), read back by the test's own parser.
 add_test(NAME Tools.PlateStlMatchesThePeerDeck
-         COMMAND bash -c "python3 ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py hatched $<TARGET_FILE_DIR:dem_tests>/plate_hatched.stl 2>&1 | grep -q '27698 triangles, 2757 studs'")
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_plate_stl.py ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py ${CMAKE_CURRENT_BINARY_DIR}/plate-stl)
 set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 
 # The spheronizer tool's configuration, statistics and filling.
@@ -76,15 +77,21 @@ add_test(NAME Calibration.ExampleDataSetToTablesTomlAndFigures
 
 # A short spun-up run at 1500 rpm (1,989 pellets, 0.25 s): no particle lost or tunnelled, outputs
 # (summary, fields, VTU series, figures) complete and consistent; ParaView (pvpython) reads the VTU
-# series with the right particle count.
+# series with the right particle count (its own test on the same folder, skipped without pvpython).
 add_test(NAME Spheronizer.ShortRunAt1500RpmLosesNoParticle
-         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run && pvpython ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
-set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600)
+         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600 FIXTURES_SETUP short_run)
+find_program(PVPYTHON pvpython)
+add_test(NAME Spheronizer.ShortRunVtuSeriesReadsInParaView
+         COMMAND bash -c "[ -x '${PVPYTHON}' ] || { echo 'pvpython not found (${PVPYTHON}): the ParaView check is skipped; Debian: apt-get install paraview'; exit 77; }; '${PVPYTHON}' ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+set_tests_properties(Spheronizer.ShortRunVtuSeriesReadsInParaView PROPERTIES LABELS "slow" TIMEOUT 300 SKIP_RETURN_CODE 77 FIXTURES_REQUIRED short_run)
 # every example case is a valid configuration
 file(GLOB DEM_SPHERONIZER_CASES ${PROJECT_SOURCE_DIR}/examples/spheronizer/cases/*.toml)
 foreach(case ${DEM_SPHERONIZER_CASES})
   get_filename_component(name ${case} NAME_WE)
-  add_test(NAME Spheronizer.Case.${name} COMMAND $<TARGET_FILE:spheronizer> config --config ${case})
+  # ... and the one used: every key resolves to the case's value, every other to REF's
+  add_test(NAME Spheronizer.Case.${name}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_case_config.py $<TARGET_FILE:spheronizer> ${case})
   set_tests_properties(Spheronizer.Case.${name} PROPERTIES LABELS unit)
 endforeach()
 add_test(NAME Spheronizer.RestartContinuesWithTheSameResults

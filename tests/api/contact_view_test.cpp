@@ -17,10 +17,21 @@ TEST(ContactApi, TwoParticleCollisionGivesOneBeginOneEndAndAConsistentView) {
   const ParticleId b = must(w.add_sphere({{0.0045, 0.001, 0}, kRadius, {-1.0, 0, 0}, {}, mid}));
   std::vector<ContactEvent> events;
   std::vector<ContactView> seen;
+  // a second path to the collision's location: the centres after each step, their overlap and midpoint
+  double deepest = 0;
+  Vec3 midpoint_at_deepest{};
   w.add_observer(
       {1,
        [&](const World& world) {
          for (const auto& c : world.contacts()) seen.push_back(c);
+         const ParticleView p = world.particles();
+         const std::size_t ia = p.id[0] == a.value ? 0 : 1, ib = 1 - ia;
+         const double dx = p.pos_x[ib] - p.pos_x[ia], dy = p.pos_y[ib] - p.pos_y[ia], dz = p.pos_z[ib] - p.pos_z[ia];
+         const double overlap = 2 * kRadius - std::sqrt(dx * dx + dy * dy + dz * dz);
+         if (overlap > deepest) {
+           deepest = overlap;
+           midpoint_at_deepest = {p.pos_x[ia] + 0.5 * dx, p.pos_y[ia] + 0.5 * dy, p.pos_z[ia] + 0.5 * dz};
+         }
        },
        [&](const World&, std::span<const ContactEvent> ev) { events.insert(events.end(), ev.begin(), ev.end()); }});
   must(w.advance(0.003).status);
@@ -57,6 +68,14 @@ TEST(ContactApi, TwoParticleCollisionGivesOneBeginOneEndAndAConsistentView) {
   // lies between the two centres (a at the origin, b near x = 4 mm)
   EXPECT_EQ(end.contact.peak_position.x, at_max.x);
   EXPECT_EQ(end.contact.peak_position.y, at_max.y);
+  // ... and, independently of the engine's contact fields, the midpoint of the two centres (equal
+  // radii: r - delta/2 from each) at the step of the deepest overlap computed from the positions
+  // (zeta = 0: the Walton-Braun force grows with the overlap, so it peaks there); rounding of
+  // coordinates of a few mm: 1e-15 m
+  ASSERT_GT(deepest, 0.0);
+  EXPECT_NEAR(end.contact.peak_position.x, midpoint_at_deepest.x, 1e-15);
+  EXPECT_NEAR(end.contact.peak_position.y, midpoint_at_deepest.y, 1e-15);
+  EXPECT_NEAR(end.contact.peak_position.z, midpoint_at_deepest.z, 1e-15);
   EXPECT_GT(end.contact.peak_position.x, 0.0015);
   EXPECT_LT(end.contact.peak_position.x, 0.0025);
   EXPECT_GT(begin.contact.impact_speed, 0.0);

@@ -1,5 +1,6 @@
 // Poloidal-cut binning and collision statistics on cases with known answers; filling.
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -70,10 +71,11 @@ TEST(SpheronizerCollisions, ElasticBouncesOnThePlateGiveEq6) {
   // 20 periods holds exactly 20 contact ends (the k-th at sqrt(2h/g) + k T + contact time < 20 T)
   EXPECT_TRUE(w.advance(window).ok());
   ASSERT_EQ(stats.count(CollisionClass::plate), static_cast<std::uint64_t>(bounces));
-  const int ir = static_cast<int>(r0 / 0.001);
+  const int ir = 30;  // r0 = 30.5 mm: the annulus 30-31 mm
   EXPECT_EQ(stats.plate_count(ir), static_cast<std::uint64_t>(bounces));
-  // eq. 6: N / (pi (r_i^2 - r_{i-1}^2) dt N_p) = (1 / T) / annulus area, for one particle
-  const double expected = 1.0 / (period * grid.annulus_area(ir));
+  // eq. 6: N / (pi (r_i^2 - r_{i-1}^2) dt N_p) = (1 / T) / annulus area, for one particle; the
+  // annulus by hand: pi (31^2 - 30^2) mm^2 = 61 pi mm^2 (rounding only: 1e-12)
+  const double expected = 1.0 / (period * 61.0 * M_PI * 1e-6);
   EXPECT_NEAR(stats.plate_rate(ir, window, 1) / expected, 1.0, 1e-12);
 }
 
@@ -103,12 +105,20 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
   // loading on K1: F_max = K1 delta_max = v sqrt(m_eff K1)
   const double m_eff = 0.5 * 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
   EXPECT_NEAR(stats.force(CollisionClass::particle).mean / (v * std::sqrt(m_eff * 800.0)), 1.0, 2e-3);
-  // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step; impulse = m_eff (1 + e) v
+  // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step (the force is on from the
+  // first step with an overlap to the last, each end at most a step off); impulse = m_eff (1 + e) v
+  // (2e-3: the discrete loading and unloading, as the peak force)
   const double k2 = 800.0 / (0.25 * 0.25);
   const double duration = 0.5 * M_PI * (std::sqrt(m_eff / 800.0) + std::sqrt(m_eff / k2));
-  EXPECT_NEAR(ended.force_time, duration, 0.03 * duration);
+  const double dt = w.time_step();
+  EXPECT_NEAR(ended.force_time, duration, dt);
   EXPECT_NEAR(ended.impulse / (m_eff * 1.25 * v), 1.0, 2e-3);
-  EXPECT_NEAR(stats.mean_force(CollisionClass::particle).mean, ended.impulse / ended.force_time, 1e-15);
+  // the mean force over the contact from the closed forms: m_eff (1 + e) v / duration, to the sum of
+  // the two relative tolerances above
+  const double mean_force = m_eff * 1.25 * v / duration;
+  EXPECT_NEAR(stats.mean_force(CollisionClass::particle).mean / mean_force, 1.0, 2e-3 + dt / duration);
+  std::printf("force time %.6e s against %.6e s (dt %.3e s), mean force %.6f N against %.6f N\n", ended.force_time,
+              duration, dt, stats.mean_force(CollisionClass::particle).mean, mean_force);
 }
 
 TEST(SpheronizerFilling, RequestedMassWithinOneParticleAndNoOverlaps) {
@@ -169,10 +179,46 @@ TEST(SpheronizerTables, TableMeansFollowTheSummaryConventions) {
   EXPECT_DOUBLE_EQ(m.at("Fcp"), 0.3);
   EXPECT_DOUBLE_EQ(m.at("Fcf"), 0.6);
   EXPECT_DOUBLE_EQ(m.at("Fcw"), 0.0);  // no wall collision
-  // one occupied particle cell (ir = 50): 2 * 2 / (V * 2 s * 10) in 1e-4 /(s mm^3)
-  const int cell = grid.index(0.0505, 0.0105);
-  EXPECT_NEAR(m.at("Ncp"), c.particle_rate(cell, 2.0, 10) * 1e-9 / 1e-4, 1e-12);
-  EXPECT_NEAR(m.at("Ncf"), c.plate_rate(40, 2.0, 10) * 1e-6 / 1e-4, 1e-12);
+  // one occupied particle cell (r 50-51 mm, z 10-11 mm): eq. 5, 2 N / (dz pi (r_i^2 - r_{i-1}^2) dt
+  // N_p) = 2 * 2 / (1 mm * pi (51^2 - 50^2) mm^2 * 2 s * 10) = 4 / (2020 pi) /(s mm^3), in 1e-4 units
+  EXPECT_NEAR(m.at("Ncp"), 4.0 / (2020.0 * M_PI) / 1e-4, 1e-12);
+  // one plate annulus (40-41 mm): eq. 6, 1 / (pi (41^2 - 40^2) mm^2 * 2 s * 10) = 1 / (1620 pi)
+  EXPECT_NEAR(m.at("Ncf"), 1.0 / (1620.0 * M_PI) / 1e-4, 1e-12);
+}
+
+// eq. 5-7 by hand on constructed collisions in several bins (mm and s throughout, the rates in the
+// seed's 1e-4 /(s mm^3) and 1e-4 /(s mm^2)); the Tables 3-4 rate is the mean over the bins with at
+// least one collision. Window 4 s, 25 particles, wall radius r_a = 100 mm, 1 mm cells. Rounding
+// only: 1e-12 relative.
+TEST(SpheronizerCollisions, RatesFollowEq5To7ByHand) {
+  const PoloidalGrid grid(0.001, 0.1, 0.05);
+  CollisionStatistics c(grid, 0.1, 0.28);
+  const double window = 4.0;
+  const std::uint64_t np = 25;
+  for (int k = 0; k < 3; ++k) c.add(CollisionClass::particle, 0.0205, 0.0052, 0.1, 0, 0, 0, 0);  // r 20-21, z 5-6
+  c.add(CollisionClass::particle, 0.0999, 0.0491, 0.1, 0, 0, 0, 0);                              // r 99-100, z 49-50
+  for (int k = 0; k < 5; ++k) c.add(CollisionClass::plate, 0.0003, 0.0, 0.1, 0, 0, 0, 0);        // r 0-1
+  c.add(CollisionClass::plate, 0.0731, 0.0, 0.1, 0, 0, 0, 0);                                     // r 73-74
+  for (int k = 0; k < 7; ++k) c.add(CollisionClass::wall, 0.1, 0.0128, 0.1, 0, 0, 0, 0);         // z 12-13
+  c.add(CollisionClass::wall, 0.1, 0.0004, 0.1, 0, 0, 0, 0);                                      // z 0-1
+  c.add(CollisionClass::lid, 0.05, 0.05, 0.1, 0, 0, 0, 0);                                        // not a rate
+  // eq. 5: 2 N / (1 mm pi (r_i^2 - r_{i-1}^2) 4 s 25)
+  const double ncp_a = 2.0 * 3 / (M_PI * (21 * 21 - 20 * 20) * 4.0 * 25);    // 6 / (4100 pi)
+  const double ncp_b = 2.0 * 1 / (M_PI * (100 * 100 - 99 * 99) * 4.0 * 25);  // 2 / (19900 pi)
+  EXPECT_NEAR(c.particle_rate(5 * 100 + 20, window, np) * 1e-9 / ncp_a, 1.0, 1e-12);
+  EXPECT_NEAR(c.particle_rate(49 * 100 + 99, window, np) * 1e-9 / ncp_b, 1.0, 1e-12);
+  // eq. 6: N / (pi (r_i^2 - r_{i-1}^2) 4 s 25)
+  const double ncf_a = 5.0 / (M_PI * 1 * 4.0 * 25), ncf_b = 1.0 / (M_PI * (74 * 74 - 73 * 73) * 4.0 * 25);
+  EXPECT_NEAR(c.plate_rate(0, window, np) * 1e-6 / ncf_a, 1.0, 1e-12);
+  EXPECT_NEAR(c.plate_rate(73, window, np) * 1e-6 / ncf_b, 1.0, 1e-12);
+  // eq. 7 as printed: N / ((z_i - z_{i-1}) r_a 4 s 25) = N / (1 mm 100 mm 100 s) = N / 10^4
+  EXPECT_NEAR(c.wall_rate_as_printed(12, window, np) * 1e-6 / 7e-4, 1.0, 1e-12);
+  EXPECT_NEAR(c.wall_rate_as_printed(0, window, np) * 1e-6 / 1e-4, 1.0, 1e-12);
+  EXPECT_EQ(c.particle_rate(5 * 100 + 21, window, np), 0.0);
+  const auto m = table_means(PoloidalFields(grid), c, window, np);
+  EXPECT_NEAR(m.at("Ncp") / (0.5 * (ncp_a + ncp_b) / 1e-4), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("Ncf") / (0.5 * (ncf_a + ncf_b) / 1e-4), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("Ncw") / (0.5 * (7e-4 + 1e-4) / 1e-4), 1.0, 1e-12);
 }
 
 }  // namespace
@@ -418,6 +464,63 @@ TEST(SpheronizerCollisions, DistributionsCsvHasEveryBinWithItsCounts) {
   EXPECT_EQ(above[6], "1");
   EXPECT_EQ(std::stod(above[5]), 5e3);
   EXPECT_EQ(by_key.at("plate/max_normal_force/0")[6], "0");
+}
+
+}  // namespace
+}  // namespace spheronizer
+
+namespace spheronizer {
+namespace {
+
+// The steady-state rule (README): the mean toroidal speed at the end of every 0.05 s of spinning;
+// steady at the first window end at or after spinup_min_s where the last three values lie within
+// 3 % of the last, else stopped at spinup_max_s without a plateau. Constructed series, the
+// expected window counted by hand. Returns the window (1, 2, ...) at which the spin-up ends.
+int spin_up_end(const std::vector<double>& series, double min_s, double max_s, bool& steady) {
+  std::vector<double> means;
+  for (double m : series) {
+    means.push_back(m);
+    const SpinUpCheck c = spin_up_check(means, 0.05 * static_cast<double>(means.size()), min_s, max_s);
+    if (c.done) {
+      steady = c.steady;
+      return static_cast<int>(means.size());
+    }
+  }
+  steady = false;
+  return -1;
+}
+
+TEST(SpheronizerSteadyState, PlateauRuleOnConstructedSeries) {
+  bool steady = false;
+  // a ramp 0.1, 0.2, ..., 1.0 (window 10) then flat: windows 10, 11, 12 all 1.0 only at window 12
+  // (window 11: 0.9, 1.0, 1.0, 10 % off); spinup_min 0.2 s is long past
+  std::vector<double> ramp;
+  for (int k = 1; k <= 40; ++k) ramp.push_back(std::min(1.0, 0.1 * k));
+  EXPECT_EQ(spin_up_end(ramp, 0.2, 3.0, steady), 12);
+  EXPECT_TRUE(steady);
+  // flat from the start: a plateau at window 3 (0.15 s), but not before spinup_min_s = 0.8 s:
+  // the spin-up ends at window 16 (0.80 s), the README's "at least 0.8 s"
+  const std::vector<double> flat(40, 1.3);
+  EXPECT_EQ(spin_up_end(flat, 0.8, 3.0, steady), 16);
+  EXPECT_TRUE(steady);
+  // 3 % of the last value: 1.0, 1.029, 1.0 is a plateau (2.9 %), 1.0, 1.031, 1.0 is not (3.1 %);
+  // 1, 1, 0.9705 is not (0.0295 > 0.03 * 0.9705 = 0.0291), 0.9705, 1, 1 is (0.0295 < 0.03)
+  EXPECT_EQ(spin_up_end({1.0, 1.029, 1.0}, 0.0, 3.0, steady), 3);
+  EXPECT_TRUE(steady);
+  EXPECT_EQ(spin_up_end({1.0, 1.031, 1.0, 1.0, 1.0}, 0.0, 3.0, steady), 5);  // windows 3-5
+  EXPECT_EQ(spin_up_end({1.0, 1.0, 0.9705, 0.9705, 0.9705}, 0.0, 3.0, steady), 5);
+  EXPECT_EQ(spin_up_end({0.9705, 1.0, 1.0}, 0.0, 3.0, steady), 3);
+  // a speed that keeps swinging by 10 %: no plateau, stopped at spinup_max_s = 1 s (window 20)
+  std::vector<double> swing;
+  for (int k = 0; k < 40; ++k) swing.push_back(k % 2 ? 1.1 : 1.0);
+  EXPECT_EQ(spin_up_end(swing, 0.8, 1.0, steady), 20);
+  EXPECT_FALSE(steady);
+  // a plateau reached exactly at spinup_max_s counts as steady
+  std::vector<double> late(17, 1.0);
+  for (int k = 0; k < 17; ++k) late[k] = k % 2 ? 1.0 : 1.1;  // window 17: 1.1
+  late.insert(late.end(), {1.0, 1.0, 1.0});  // windows 18-20
+  EXPECT_EQ(spin_up_end(late, 0.8, 1.0, steady), 20);
+  EXPECT_TRUE(steady);
 }
 
 }  // namespace

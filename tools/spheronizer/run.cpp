@@ -142,6 +142,20 @@ void json_pair(std::ostream& o, const char* key, const MeanStd& m) {
 }
 }  // namespace
 
+SpinUpCheck spin_up_check(const std::vector<double>& window_means, double spun_s, double spinup_min_s,
+                          double spinup_max_s) {
+  const std::size_t k = window_means.size();
+  bool plateau = false;
+  if (k >= 3) {
+    const double m = window_means[k - 1];
+    plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) && std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
+  }
+  SpinUpCheck r;
+  r.done = (spun_s >= spinup_min_s && plateau) || spun_s >= spinup_max_s;
+  r.steady = r.done && plateau;
+  return r;
+}
+
 dem::Status check_initial_state(const DumpFrame& f, const Config& c,
                                 const std::function<void(const std::string&)>& warn) {
   const std::string where = "run.initial_state '" + c.initial_state + "'";
@@ -513,14 +527,9 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       if (s.ok() && !stopped(s)) {
         window_means.push_back(mean_toroidal());
         const double t = w.time() - st.spin_start;
-        const std::size_t k = window_means.size();
-        bool plateau = false;
-        if (k >= 3) {
-          const double m = window_means[k - 1];
-          plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) &&
-                    std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
-        }
-        if ((t >= c.spinup_min_s && plateau) || t >= c.spinup_max_s) {
+        const SpinUpCheck check = spin_up_check(window_means, t, c.spinup_min_s, c.spinup_max_s);
+        const bool plateau = check.steady;
+        if (check.done) {
           st.steady = plateau;
           st.steady_time = t;
           progress(std::string(plateau ? "  steady state" : "  no plateau (stopped at spinup_max_s)") +

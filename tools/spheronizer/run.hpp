@@ -51,6 +51,17 @@ struct FrameObserver {
   std::function<void(const dem::World&)> on_frame;
 };
 
+/// The spin-up's steady-state rule: `window_means` holds the mean toroidal speed at the end of
+/// every 0.05 s of spinning (the last one at `spun_s`); it has plateaued when the last three lie
+/// within 3 % of the last one. The spin-up ends (done) at the first plateau at or after
+/// spinup_min_s (steady), or at spinup_max_s without one (not steady).
+struct SpinUpCheck {
+  bool done = false;
+  bool steady = false;
+};
+SpinUpCheck spin_up_check(const std::vector<double>& window_means, double spun_s, double spinup_min_s,
+                          double spinup_max_s);
+
 /// The whole run into c.out_dir; progress lines go to `progress` (stderr in the tool). `frames`
 /// observe the averaging phase; their state is theirs, not in the restart file.
 dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress,
