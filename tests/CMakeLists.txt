@@ -74,6 +74,9 @@ target_link_libraries(dem_calibration_tests PRIVATE dem_calibration GTest::gtest
 gtest_discover_tests(dem_calibration_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 add_test(NAME Calibration.ExampleDataSetToTablesTomlAndFigures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_calibrate.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-run)
+add_test(NAME Calibration.MatchRestitutionByDampingFromTheCommandLine
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_match_damping.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-damping)
+set_tests_properties(Calibration.MatchRestitutionByDampingFromTheCommandLine PROPERTIES LABELS unit)
 
 # A short spun-up run at 1500 rpm (1,989 pellets, 0.25 s): no particle lost or tunnelled, outputs
 # (summary, fields, VTU series, figures) complete and consistent; ParaView (pvpython) reads the VTU

@@ -198,10 +198,10 @@ TEST(SpheronizerCollisions, RatesFollowEq5To7ByHand) {
   for (int k = 0; k < 3; ++k) c.add(CollisionClass::particle, 0.0205, 0.0052, 0.1, 0, 0, 0, 0);  // r 20-21, z 5-6
   c.add(CollisionClass::particle, 0.0999, 0.0491, 0.1, 0, 0, 0, 0);                              // r 99-100, z 49-50
   for (int k = 0; k < 5; ++k) c.add(CollisionClass::plate, 0.0003, 0.0, 0.1, 0, 0, 0, 0);        // r 0-1
-  c.add(CollisionClass::plate, 0.0731, 0.0, 0.1, 0, 0, 0, 0);                                     // r 73-74
+  c.add(CollisionClass::plate, 0.0731, 0.0, 0.1, 0, 0, 0, 0);                                    // r 73-74
   for (int k = 0; k < 7; ++k) c.add(CollisionClass::wall, 0.1, 0.0128, 0.1, 0, 0, 0, 0);         // z 12-13
-  c.add(CollisionClass::wall, 0.1, 0.0004, 0.1, 0, 0, 0, 0);                                      // z 0-1
-  c.add(CollisionClass::lid, 0.05, 0.05, 0.1, 0, 0, 0, 0);                                        // not a rate
+  c.add(CollisionClass::wall, 0.1, 0.0004, 0.1, 0, 0, 0, 0);                                     // z 0-1
+  c.add(CollisionClass::lid, 0.05, 0.05, 0.1, 0, 0, 0, 0);                                       // not a rate
   // eq. 5: 2 N / (1 mm pi (r_i^2 - r_{i-1}^2) 4 s 25)
   const double ncp_a = 2.0 * 3 / (M_PI * (21 * 21 - 20 * 20) * 4.0 * 25);    // 6 / (4100 pi)
   const double ncp_b = 2.0 * 1 / (M_PI * (100 * 100 - 99 * 99) * 4.0 * 25);  // 2 / (19900 pi)
@@ -518,7 +518,7 @@ TEST(SpheronizerSteadyState, PlateauRuleOnConstructedSeries) {
   // a plateau reached exactly at spinup_max_s counts as steady
   std::vector<double> late(17, 1.0);
   for (int k = 0; k < 17; ++k) late[k] = k % 2 ? 1.0 : 1.1;  // window 17: 1.1
-  late.insert(late.end(), {1.0, 1.0, 1.0});  // windows 18-20
+  late.insert(late.end(), {1.0, 1.0, 1.0});                  // windows 18-20
   EXPECT_EQ(spin_up_end(late, 0.8, 1.0, steady), 20);
   EXPECT_TRUE(steady);
 }

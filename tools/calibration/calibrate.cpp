@@ -79,6 +79,8 @@ dem::Result<CalibrateOptions> parse_calibrate_arguments(const std::vector<std::s
     } else if (args[i] == "--sim-speed") {  // mm/s
       s = number("--sim-speed", 1e-6, 1e4, o.sim_speed);
       o.sim_speed *= 1e-3;
+    } else if (args[i] == "--cor") {
+      s = number("--cor", 1e-3, 1.0, o.cor);
     } else if (args[i] == "--match-restitution") {
       if (i + 1 >= args.size()) return bad("--match-restitution needs K2 or damping");
       o.match = args[++i];
@@ -304,7 +306,9 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
   }
   // the contact values and the impact check
   const double d_mean = D.n ? D.mean : 0.002;
-  double e_eff_pair = NAN, e_eff_wall = NAN, cor = E.n ? E.mean : 1.0, damping = o.damping;
+  // the contact's eq. 4 e: the calibrated one, or --cor (then --match-restitution damping can bring
+  // the effective e down to the calibrated one)
+  double e_eff_pair = NAN, e_eff_wall = NAN, cor = E.n ? (o.cor > 0 ? o.cor : E.mean) : 1.0, damping = o.damping;
   if (E.n) {
     dem::ContactLaw pair, wall;
     pair.k_load = K1.mean, wall.k_load = 2.0 * K1.mean;
@@ -315,16 +319,28 @@ dem::Status calibrate_compression(const CalibrateOptions& o, const std::function
     if (!ep || !ew) return !ep ? ep.status() : ew.status();
     e_eff_pair = *ep, e_eff_wall = *ew;
     progress("calibrate: impact at 0.5 m/s with damping " + g(damping, 3) + ": effective e = " + g(e_eff_pair, 4) +
-             " (pair), " + g(e_eff_wall, 4) + " (wall) against sqrt(K1/K2) = " + g(cor, 4));
+             " (pair), " + g(e_eff_wall, 4) + " (wall) with CoR " + g(cor, 4) +
+             " against sqrt(K1/K2) = " + g(E.mean, 4));
     if (!o.match.empty()) {
       auto adjusted =
-          match_restitution(cor, d_mean, o.density, pair, false,
+          match_restitution(E.mean, d_mean, o.density, pair, false,
                             o.match == "K2" ? RestitutionKnob::unloading_stiffness : RestitutionKnob::damping);
-      if (!adjusted) return adjusted.status();
+      if (!adjusted)
+        return o.match == "damping" ? dem::Status::error(adjusted.status().code,
+                                                         adjusted.status().message +
+                                                             "; give the contact a higher eq. 4 e with --cor (above " +
+                                                             g(E.mean, 4) + ")")
+                                    : adjusted.status();
       auto check = simulate_restitution(d_mean, o.density, *adjusted, false);
       if (!check) return check.status();
+      dem::ContactLaw wall_adjusted = *adjusted;  // the wall's law with the matched CoR and damping
+      wall_adjusted.k_load = wall.k_load;
+      auto check_wall = simulate_restitution(d_mean, o.density, wall_adjusted, true);
+      if (!check_wall) return check_wall.status();
+      e_eff_wall = *check_wall;
       progress("calibrate: matched: CoR " + g(cor, 5) + " -> " + g(adjusted->restitution, 5) + ", damping " +
-               g(damping, 4) + " -> " + g(adjusted->normal_damping_ratio, 5) + ": effective e = " + g(*check, 5));
+               g(damping, 4) + " -> " + g(adjusted->normal_damping_ratio, 5) + ": effective e = " + g(*check, 5) +
+               " (pair), " + g(e_eff_wall, 5) + " (wall)");
       cor = adjusted->restitution, damping = adjusted->normal_damping_ratio, e_eff_pair = *check;
     }
   }

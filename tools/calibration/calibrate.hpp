@@ -15,6 +15,7 @@ struct CalibrateOptions {
   std::string out_dir = "out/calibration";
   double density = 1500.0;  ///< pellet density for the simulations [kg/m^3]
   double damping = 0.0;     ///< zeta of the viscous term for the impact check
+  double cor = 0.0;         ///< eq. 4's e of the contact (K2 = K1/e^2); 0: the calibrated e = sqrt(K1/K2)
   std::string match;        ///< "" | "K2" | "damping": adjust so that the effective e meets the calibrated e
   bool simulate = true;     ///< simulate each record's test
   double sim_speed = 0.0;   ///< platen speed of the simulated test [m/s]; 0: the record's test speed

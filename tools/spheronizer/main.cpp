@@ -14,10 +14,11 @@
 #include "sweep.hpp"
 
 namespace {
-const char* kUsage = R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE]
+const char* kUsage =
+    R"(usage: spheronizer run [--config FILE] [--set KEY=VALUE]... [--out DIR] [--restart FILE] [--no-figures]
        spheronizer sweep [--out DIR] [--only CASE,...] [--config FILE] [--set KEY=VALUE]...
        spheronizer piv [--config FILE] [--set KEY=VALUE]... [--out DIR] [--measured CSV]
-       spheronizer calibrate compression FILE... [--out DIR] [--damping Z] [--match-restitution K2|damping]
+       spheronizer calibrate compression FILE... [--out DIR] [--damping Z] [--cor E] [--match-restitution K2|damping]
                          [--density KG_M3] [--sim-speed MM_S] [--no-simulation] [--no-figures]
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
 
@@ -25,9 +26,9 @@ Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2
 1000 rpm on the cross-hatched plate), overridden by FILE (any subset of its keys) and by --set
 (ROT, LOAD, PS, CoR, ST, CoF, average_s, threads, or any section.key). Writes summary.json,
 fields.csv, plate_profile.csv, wall_profile.csv, config.toml, particles.pvd with vtu/ snapshots and
-fig_*.png into DIR (default out/run). Every run.restart_every_s of simulated time it writes
-DIR/restart.bin; `--restart DIR/restart.bin` (with the same configuration) continues a stopped or
-crashed run with the same bits, on any kernel path and thread count.
+fig_*.png (not with --no-figures) into DIR (default out/run). Every run.restart_every_s of simulated
+time it writes DIR/restart.bin; `--restart DIR/restart.bin` (with the same configuration) continues
+a stopped or crashed run with the same bits, on any kernel path and thread count.
 
 `sweep` runs REF and the twelve variations of the seed's Table 2 into DIR/<case>/ (default out/run),
 cheapest first, keeping finished cases, and writes DIR/table3.csv, table4.csv and directions.csv.
@@ -46,7 +47,8 @@ record: toe, K1, K2, delta_0, breakage, strength 4 F_b/(pi d^2), e = sqrt(K1/K2)
 contact.toml (ST, ST_wall = 2 ST by the half-contact picture, CoR, PS: `run --config` takes it),
 calibration.json, curves/*.csv and fig_pellet_*.png: each record beside its fit and its simulated
 test (one DEM sphere between platens at the test speed), and the impact restitution with the
-viscous term (--damping); --match-restitution adjusts K2 (CoR) or the damping to meet the e.
+viscous term (--damping); --match-restitution adjusts K2 (CoR) or the damping to meet the e
+(damping can only lower it: give the contact a higher eq. 4 e with --cor, e.g. for a longer step).
 )";
 }  // namespace
 
@@ -83,6 +85,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   std::string measured;
+  bool figures = true;
   for (std::size_t i = 1; i < args.size(); ++i) {
     auto value = [&](const char* flag) -> const std::string* {
       if (i + 1 >= args.size()) {
@@ -111,6 +114,8 @@ int main(int argc, char** argv) {
       const std::string* f = value("--measured");
       if (!f) return 2;
       measured = *f;
+    } else if (args[i] == "--no-figures" && command == "run") {
+      figures = false;
     } else if (args[i] == "--only" && command == "sweep") {
       if (!value("--only")) return 2;
     } else if (args[i] == "--out") {
@@ -167,6 +172,7 @@ int main(int argc, char** argv) {
   }
   if (!r->finished) return 0;  // stopped by stop_after_s: a restart file is in the out dir
   std::fprintf(stderr, "spheronizer: done in %.1f s wall time, results in %s\n", r->wall_time_s, c.out_dir.c_str());
+  if (!figures) return 0;
   // figures like the seed's Figs 4-10, drawn by Debian's matplotlib
   const std::string plot =
       std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_spheronizer.py '" + c.out_dir + "'";

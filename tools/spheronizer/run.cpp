@@ -148,7 +148,8 @@ SpinUpCheck spin_up_check(const std::vector<double>& window_means, double spun_s
   bool plateau = false;
   if (k >= 3) {
     const double m = window_means[k - 1];
-    plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) && std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
+    plateau = std::abs(window_means[k - 2] - m) < 0.03 * std::abs(m) &&
+              std::abs(window_means[k - 3] - m) < 0.03 * std::abs(m);
   }
   SpinUpCheck r;
   r.done = (spun_s >= spinup_min_s && plateau) || spun_s >= spinup_max_s;
@@ -614,8 +615,13 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     output_written(f.commit());
   }
   {
+    // a relative path from --set is relative to the working directory, one in a file to the file's
+    // folder: written absolute, `run --config DIR/config.toml` reads the same files
+    Config file = c;
+    for (std::string* path : {&file.plate_stl, &file.initial_state})
+      if (!path->empty()) *path = std::filesystem::absolute(*path).lexically_normal().string();
     dem_tools::AtomicFile f(c.out_dir + "/config.toml");
-    f << to_toml(c);
+    f << to_toml(file);
     output_written(f.commit());
   }
   const dem::OverlapStatistics ov = w.overlap_statistics();
