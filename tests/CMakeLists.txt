@@ -88,6 +88,20 @@ find_program(PVPYTHON pvpython)
 add_test(NAME Spheronizer.ShortRunVtuSeriesReadsInParaView
          COMMAND bash -c "[ -x '${PVPYTHON}' ] || { echo 'pvpython not found (${PVPYTHON}): the ParaView check is skipped; Debian: apt-get install paraview'; exit 77; }; '${PVPYTHON}' ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
 set_tests_properties(Spheronizer.ShortRunVtuSeriesReadsInParaView PROPERTIES LABELS "slow" TIMEOUT 300 SKIP_RETURN_CODE 77 FIXTURES_REQUIRED short_run)
+# The plate used is the one asked for: flat, an STL file shifted by plate_stl_dz, the hatched STL
+# (pellets settled on a plate at rest, their heights against the plate's surface).
+add_test(NAME Spheronizer.FlatAndStlPlatesAreTheOnesAsked
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_plates.py $<TARGET_FILE:spheronizer> ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py ${CMAKE_CURRENT_BINARY_DIR}/plates-run)
+set_tests_properties(Spheronizer.FlatAndStlPlatesAreTheOnesAsked PROPERTIES LABELS unit TIMEOUT 120)
+# One tiny run's output folder against README: plate_profile.csv and wall_profile.csv by eq. 6-7
+# by hand, config.toml read back, run_info.json, the steady-state and time-step fields.
+add_test(NAME Spheronizer.TinyRunOutputsHoldWhatTheReadmeSays
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_outputs.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/outputs-run)
+set_tests_properties(Spheronizer.TinyRunOutputsHoldWhatTheReadmeSays PROPERTIES LABELS unit TIMEOUT 120)
+# The sweep runs cheapest first: the costs printed against N/dt by hand, the order they run in.
+add_test(NAME Spheronizer.SweepRunsTheCheapestCaseFirst
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_order.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-order)
+set_tests_properties(Spheronizer.SweepRunsTheCheapestCaseFirst PROPERTIES LABELS unit TIMEOUT 60)
 # every example case is a valid configuration
 file(GLOB DEM_SPHERONIZER_CASES ${PROJECT_SOURCE_DIR}/examples/spheronizer/cases/*.toml)
 foreach(case ${DEM_SPHERONIZER_CASES})
