@@ -74,6 +74,10 @@ target_link_libraries(dem_calibration_tests PRIVATE dem_calibration GTest::gtest
 gtest_discover_tests(dem_calibration_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 add_test(NAME Calibration.ExampleDataSetToTablesTomlAndFigures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_calibrate.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-run)
+# examples/calibration/README.md's recovery figures and Table 1 on its own 12 records
+add_test(NAME Calibration.ExampleDataSetAtTheReadmeFigures
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_example_set.py $<TARGET_FILE:spheronizer> ${PROJECT_SOURCE_DIR}/examples/calibration ${CMAKE_CURRENT_BINARY_DIR}/calibrate-example)
+set_tests_properties(Calibration.ExampleDataSetAtTheReadmeFigures PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME Calibration.MatchRestitutionByDampingFromTheCommandLine
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_match_damping.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-damping)
 set_tests_properties(Calibration.MatchRestitutionByDampingFromTheCommandLine PROPERTIES LABELS unit)

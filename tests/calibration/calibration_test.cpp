@@ -119,8 +119,9 @@ TEST(CompressionFit, SyntheticPelletsReproduceTable1WithinTheSamplingError) {
 }
 
 // The DEM test (one sphere between platens, wall K1 = 2 K, at the test speed through the record's
-// turning points) follows the fitted curve within 2 % of the peak force.
-TEST(CompressionSimulation, ReproducesTheFittedCurveWithin2Percent) {
+// turning points) follows the fitted curve within 0.101 % of the peak force (examples/calibration/
+// README.md: "on every record"; measured here 0.018 %).
+TEST(CompressionSimulation, ReproducesTheFittedCurveWithinATenthOfAPercent) {
   SyntheticPellet p;
   p.cycles = 2;
   p.seed = 3;
@@ -152,7 +153,7 @@ TEST(CompressionSimulation, ReproducesTheFittedCurveWithin2Percent) {
       "simulated test: %llu steps, max |F_sim - F_fit| = %.4f %% of %.3f N; loading time / contact period = %.0f\n",
       static_cast<unsigned long long>(sim->steps), 100 * worst / peak, peak,
       (turning.front() / p.speed) / sim->contact_period);
-  EXPECT_LT(worst / peak, 0.02);
+  EXPECT_LE(worst / peak, 0.00101);
   EXPECT_GT(peak, 0.9 * p.breakage_force);  // it went all the way
 }
 

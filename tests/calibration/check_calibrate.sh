@@ -22,11 +22,15 @@ out = sys.argv[1]
 j = json.load(open(out + "/cal/calibration.json"))
 truth = list(csv.DictReader(open(out + "/data/truth.csv")))
 pellets = list(csv.DictReader(open(out + "/cal/pellets.csv")))
+# the generator's default style, as examples/calibration: its README's worst of 12 records, K1
+# 0.05 %, K2 0.80 %, e 0.41 % (+ half of the last digit), the simulated test within 0.101 % of the
+# fit's peak force (measured here: K1 0.04 %, K2 0.44 %, e 0.22 %)
 for t, p in zip(truth, pellets):
-    for a, b in (("K1_N_per_mm", "K1_N_per_mm"), ("K2_N_per_mm", "K2_N_per_mm"), ("e", "e_stiffness")):
+    for a, b, bound in (("K1_N_per_mm", "K1_N_per_mm", 0.00055), ("K2_N_per_mm", "K2_N_per_mm", 0.00805),
+                        ("e", "e_stiffness", 0.00415)):
         rel = float(p[b]) / float(t[a]) - 1
-        assert abs(rel) < 0.02, (t["file"], a, rel)
-    assert float(p["sim_max_dev_from_fit_rel"]) < 0.02, p
+        assert abs(rel) <= bound, (t["file"], a, rel)
+    assert float(p["sim_max_dev_from_fit_rel"]) <= 0.00101, p
 # the handoff: `spheronizer config --config contact.toml` resolves ST = K, ST_wall = 2 K (the
 # half-contact picture), the matched CoR and the damping
 import tomllib
