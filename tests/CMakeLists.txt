@@ -66,9 +66,10 @@ if(DEM_BUILD_EXAMPLES AND NOT DEM_SANITIZE)
   set_tests_properties(HostBuild.HelloThroughAddSubdirectory PROPERTIES LABELS "api;slow" TIMEOUT 600)
 endif()
 
-# The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles.
+# The plate STL writer gives the peer deck's plate: 2757 studs, 27,698 triangles, counted in the
+# files it wrote (binary and ASCII), read back by the test's own parser.
 add_test(NAME Tools.PlateStlMatchesThePeerDeck
-         COMMAND bash -c "python3 ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py hatched $<TARGET_FILE_DIR:dem_tests>/plate_hatched.stl 2>&1 | grep -q '27698 triangles, 2757 studs'")
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_plate_stl.py ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py ${CMAKE_CURRENT_BINARY_DIR}/plate-stl)
 set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 
 # The spheronizer tool's configuration, statistics and filling.
@@ -81,18 +82,45 @@ target_link_libraries(dem_calibration_tests PRIVATE dem_calibration GTest::gtest
 gtest_discover_tests(dem_calibration_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 add_test(NAME Calibration.ExampleDataSetToTablesTomlAndFigures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_calibrate.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-run)
+# examples/calibration/README.md's recovery figures and Table 1 on its own 12 records
+add_test(NAME Calibration.ExampleDataSetAtTheReadmeFigures
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_example_set.py $<TARGET_FILE:spheronizer> ${PROJECT_SOURCE_DIR}/examples/calibration ${CMAKE_CURRENT_BINARY_DIR}/calibrate-example)
+set_tests_properties(Calibration.ExampleDataSetAtTheReadmeFigures PROPERTIES LABELS unit TIMEOUT 120)
+add_test(NAME Calibration.MatchRestitutionByDampingFromTheCommandLine
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_match_damping.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-damping)
+set_tests_properties(Calibration.MatchRestitutionByDampingFromTheCommandLine PROPERTIES LABELS unit)
 
 # A short spun-up run at 1500 rpm (1,989 pellets, 0.25 s): no particle lost or tunnelled, outputs
 # (summary, fields, VTU series, figures) complete and consistent; ParaView (pvpython) reads the VTU
-# series with the right particle count.
+# series with the right particle count (its own test on the same folder, skipped without pvpython).
 add_test(NAME Spheronizer.ShortRunAt1500RpmLosesNoParticle
-         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run && pvpython ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
-set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600)
+         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --out ${CMAKE_CURRENT_BINARY_DIR}/short-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_short_run.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+set_tests_properties(Spheronizer.ShortRunAt1500RpmLosesNoParticle PROPERTIES LABELS "slow" TIMEOUT 600 FIXTURES_SETUP short_run)
+find_program(PVPYTHON pvpython)
+add_test(NAME Spheronizer.ShortRunVtuSeriesReadsInParaView
+         COMMAND bash -c "[ -x '${PVPYTHON}' ] || { echo 'pvpython not found (${PVPYTHON}): the ParaView check is skipped; Debian: apt-get install paraview'; exit 77; }; '${PVPYTHON}' ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
+set_tests_properties(Spheronizer.ShortRunVtuSeriesReadsInParaView PROPERTIES LABELS "slow" TIMEOUT 300 SKIP_RETURN_CODE 77 FIXTURES_REQUIRED short_run)
+# The plate used is the one asked for: flat, an STL file shifted by plate_stl_dz, the hatched STL
+# (pellets settled on a plate at rest, their heights against the plate's surface).
+add_test(NAME Spheronizer.FlatAndStlPlatesAreTheOnesAsked
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_plates.py $<TARGET_FILE:spheronizer> ${PROJECT_SOURCE_DIR}/tools/make_plate_stl.py ${CMAKE_CURRENT_BINARY_DIR}/plates-run)
+set_tests_properties(Spheronizer.FlatAndStlPlatesAreTheOnesAsked PROPERTIES LABELS unit TIMEOUT 120)
+# One tiny run's output folder against README: plate_profile.csv and wall_profile.csv by eq. 6-7
+# by hand, config.toml read back, run_info.json, the steady-state and time-step fields.
+add_test(NAME Spheronizer.TinyRunOutputsHoldWhatTheReadmeSays
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_outputs.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/outputs-run)
+set_tests_properties(Spheronizer.TinyRunOutputsHoldWhatTheReadmeSays PROPERTIES LABELS unit TIMEOUT 120)
+# The sweep runs cheapest first: the costs printed against N/dt by hand, the order they run in.
+add_test(NAME Spheronizer.SweepRunsTheCheapestCaseFirst
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_order.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-order)
+set_tests_properties(Spheronizer.SweepRunsTheCheapestCaseFirst PROPERTIES LABELS unit TIMEOUT 60)
 # every example case is a valid configuration
 file(GLOB DEM_SPHERONIZER_CASES ${PROJECT_SOURCE_DIR}/examples/spheronizer/cases/*.toml)
 foreach(case ${DEM_SPHERONIZER_CASES})
   get_filename_component(name ${case} NAME_WE)
-  add_test(NAME Spheronizer.Case.${name} COMMAND $<TARGET_FILE:spheronizer> config --config ${case})
+  # ... and the one used: every key resolves to the case's value, every other to REF's
+  add_test(NAME Spheronizer.Case.${name}
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_case_config.py $<TARGET_FILE:spheronizer> ${case})
   set_tests_properties(Spheronizer.Case.${name} PROPERTIES LABELS unit)
 endforeach()
 add_test(NAME Spheronizer.RestartContinuesWithTheSameResults
