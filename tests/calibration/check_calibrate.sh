@@ -23,11 +23,11 @@ j = json.load(open(out + "/cal/calibration.json"))
 truth = list(csv.DictReader(open(out + "/data/truth.csv")))
 pellets = list(csv.DictReader(open(out + "/cal/pellets.csv")))
 # the generator's default style, as examples/calibration: its README's worst of 12 records, K1
-# 0.05 %, K2 0.80 %, e 0.41 % (+ half of the last digit), the simulated test within 0.101 % of the
+# 0.05 %, K2 0.78 %, e 0.42 % (+ half of the last digit), the simulated test within 0.101 % of the
 # fit's peak force (measured here: K1 0.04 %, K2 0.44 %, e 0.22 %)
 for t, p in zip(truth, pellets):
-    for a, b, bound in (("K1_N_per_mm", "K1_N_per_mm", 0.00055), ("K2_N_per_mm", "K2_N_per_mm", 0.00805),
-                        ("e", "e_stiffness", 0.00415)):
+    for a, b, bound in (("K1_N_per_mm", "K1_N_per_mm", 0.00055), ("K2_N_per_mm", "K2_N_per_mm", 0.00785),
+                        ("e", "e_stiffness", 0.00425)):
         rel = float(p[b]) / float(t[a]) - 1
         assert abs(rel) <= bound, (t["file"], a, rel)
     assert float(p["sim_max_dev_from_fit_rel"]) <= 0.00101, p

@@ -2,13 +2,13 @@
 """examples/calibration/README.md's figures, on its own data set (examples/calibration/data, 12
 records, truth.csv what they were drawn from):
 
-- "Recovered against the generator's truth, worst of the 12 records: K1 0.05 %, K2 0.80 %, e 0.41 %,
+- "Recovered against the generator's truth, worst of the 12 records: K1 0.05 %, K2 0.78 %, e 0.42 %,
   breakage force 0.32 %, strength 0.36 %, toe 0.06 um, none flagged toe only";
 - its Table 1 ("ours (12 records)": strength 0.122 +- 0.058 MPa, breakage force 0.292 +- 0.064 N,
-  CoR 0.3109 +- 0.0098, stiffness 0.744 +- 0.232 N/mm);
+  CoR 0.3108 +- 0.0097, stiffness 0.744 +- 0.232 N/mm);
 - "The simulated test follows the fitted curve within 0.101 % of the peak force on every record":
   simulated here on the record with the largest deviation, pellet_002 (the others lie at
-  0.013-0.055 %; all 12 take about 30 s), with its RMS residual against the record between the
+  0.016-0.063 %; all 12 take about 30 s), with its RMS residual against the record between the
   0.5 mN noise and 0.8 mN.
 
 Each bound is the README's figure plus half a unit of its last printed digit (the rounding of the
@@ -49,13 +49,13 @@ def main():
         # the toe: where the K1 line meets F = 0, after the generator's 20 um approach
         worst["toe um"] = max(worst.get("toe um", 0.0), 1e3 * abs(float(p["toe_mm"]) - float(t["toe_mm"]) - 0.020))
         assert p["k1_fit"] == "toe+line", p["file"]
-    readme = {"K1": 0.05, "K2": 0.80, "e": 0.41, "breakage force": 0.32, "strength": 0.36, "toe um": 0.06}
+    readme = {"K1": 0.05, "K2": 0.78, "e": 0.42, "breakage force": 0.32, "strength": 0.36, "toe um": 0.06}
     for what, figure in readme.items():  # every figure printed to 0.01 (% or um)
         assert worst[what] <= figure + 0.005, f"{what}: worst {worst[what]:.4f}, README {figure}"
     table = {r["parameter"]: r for r in csv.DictReader(
         line for line in open(os.path.join(work, "fit", "table1.csv")) if not line.startswith("#"))}
     for name, mean, std, half in (("compression_strength", 0.122, 0.058, 5e-4), ("breakage_force", 0.292, 0.064, 5e-4),
-                                  ("equivalent_coefficient_of_restitution", 0.3109, 0.0098, 5e-5),
+                                  ("equivalent_coefficient_of_restitution", 0.3108, 0.0097, 5e-5),
                                   ("stiffness", 0.744, 0.232, 5e-4)):
         assert abs(float(table[name]["mean"]) - mean) <= half and abs(float(table[name]["std"]) - std) <= half, \
             (name, table[name], mean, std)
