@@ -1,5 +1,6 @@
 // Poloidal-cut binning and collision statistics on cases with known answers; filling.
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -103,10 +104,18 @@ TEST(SpheronizerCollisions, TwoParticleCollisionIsCountedOnceWithItsMaximumForce
   // loading on K1: F_max = K1 delta_max = v sqrt(m_eff K1)
   const double m_eff = 0.5 * 1500.0 * 4.0 / 3.0 * M_PI * 8e-9;
   EXPECT_NEAR(stats.force(CollisionClass::particle).mean / (v * std::sqrt(m_eff * 800.0)), 1.0, 2e-3);
-  // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step; impulse = m_eff (1 + e) v
+  // time with force: pi/2 sqrt(m/K1) + pi/2 sqrt(m/K2), within a step; impulse = m_eff (1 + e) v.
+  // force_time counts the steps whose force evaluation found F > 0, times dt: the number of grid
+  // points inside the discrete contact (duration T') is floor or ceil of T' / dt, so |force_time -
+  // T'| < dt; T' - T is velocity Verlet's O((omega dt)^2) error, < 0.1 dt here (40 steps per K2
+  // quarter-period: dt = pi/2 sqrt(m_eff/K2) / 40, the pair being the stiffest mode as
+  // sqrt(3.5 kt / m_eff) = sqrt(K1 / m_eff) < sqrt(K2 / m_eff)). So: one time step.
   const double k2 = 800.0 / (0.25 * 0.25);
   const double duration = 0.5 * M_PI * (std::sqrt(m_eff / 800.0) + std::sqrt(m_eff / k2));
-  EXPECT_NEAR(ended.force_time, duration, 0.03 * duration);
+  const double dt = 0.5 * M_PI * std::sqrt(m_eff / k2) / 40.0;
+  EXPECT_NEAR(w.time_step() / dt, 1.0, 1e-14);
+  std::printf("[stats] force_time - duration = %+.3f dt\n", (ended.force_time - duration) / dt);
+  EXPECT_NEAR(ended.force_time, duration, dt);
   EXPECT_NEAR(ended.impulse / (m_eff * 1.25 * v), 1.0, 2e-3);
   EXPECT_NEAR(stats.mean_force(CollisionClass::particle).mean, ended.impulse / ended.force_time, 1e-15);
 }
