@@ -14,6 +14,7 @@ add_executable(dem_tests
   unit/hooke_law_test.cpp
   unit/skin_frame_test.cpp
   unit/stl_reader_test.cpp
+  unit/contact_claims_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp

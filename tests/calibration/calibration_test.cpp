@@ -169,7 +169,13 @@ TEST(ImpactRestitution, EqualsEq4WithoutDampingFallsWithItAndIsMatchedOnRequest)
   damped.normal_damping_ratio = 0.1;
   auto ed = simulate_restitution(0.0018, 1500, damped, false);
   ASSERT_TRUE(ed.ok());
-  EXPECT_LT(*ed, 0.29);
+  // closed form (see NormalImpact.DampedRestitutionMatchesTheClosedForm): e exp(-2 zeta acos(zeta) /
+  // sqrt(1 - zeta^2)) = 0.7442 e = 0.2307. Tolerance at the tool's 10 steps per K2 quarter-period
+  // (omega_2 h = pi/20, omega_1 h = e pi/20), mean over 8 entry phases: the dashpot's half-step lag
+  // zeta (omega_1 + omega_2) h plus the kinks' (1 + e^2)(omega_2 h)^2 / 8 = 2.4 %.
+  const double zeta = 0.1, w2h = M_PI / 20.0, w1h = 0.31 * w2h;
+  const double closed = 0.31 * std::exp(-2.0 * zeta * std::acos(zeta) / std::sqrt(1.0 - zeta * zeta));
+  EXPECT_NEAR(*ed / closed, 1.0, zeta * (w1h + w2h) + (1.0 + 0.31 * 0.31) * w2h * w2h / 8.0);
   auto by_k2 = match_restitution(0.31, 0.0018, 1500, damped, false, RestitutionKnob::unloading_stiffness);
   ASSERT_TRUE(by_k2.ok()) << by_k2.status().message;
   EXPECT_GT(by_k2->restitution, 0.31);

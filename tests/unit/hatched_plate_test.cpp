@@ -159,27 +159,66 @@ struct Impact {
   double max_depth_over_radius;
   double final_z;
   double final_vz;
+  Vec3 rebound;  // velocity when the first contact ended
+  int contacts_begun_before_it_ended;
 };
 
-Impact impact(Vec3 at, Vec3 velocity, double k_load) {
-  PlateScene s = plate_scene(kRadius, at, velocity, k_load, 0.5, 0.0, 0.0, {0, 0, 0});
+Impact impact(Vec3 at, Vec3 velocity, double k_load, double radius = kRadius) {
+  PlateScene s = plate_scene(radius, at, velocity, k_load, 0.5, 0.0, 0.0, {0, 0, 0});
+  Impact out{};
+  bool ended = false;
+  s.world.add_observer({1, nullptr, [&](const World& w, std::span<const ContactEvent> ev) {
+                          for (const auto& e : ev) {
+                            if (ended) continue;
+                            if (e.type == ContactEvent::Type::begin) ++out.contacts_begun_before_it_ended;
+                            if (e.type == ContactEvent::Type::end) {
+                              const ParticleView v = w.particles();
+                              out.rebound = {v.vel_x[0], v.vel_y[0], v.vel_z[0]};
+                              ended = true;
+                            }
+                          }
+                        }});
   must(s.world.advance(0.01).status);
   const OverlapStatistics o = s.world.overlap_statistics();
   const ParticleView v = s.world.particles();
-  return {o.tunnelled_contacts, std::max(o.plate_stud.max_overlap_over_radius, o.plate_floor.max_overlap_over_radius),
-          v.pos_z[0], v.vel_z[0]};
+  out.tunnelled = o.tunnelled_contacts;
+  out.max_depth_over_radius = std::max(o.plate_stud.max_overlap_over_radius, o.plate_floor.max_overlap_over_radius);
+  out.final_z = v.pos_z[0];
+  out.final_vz = v.vel_z[0];
+  return out;
 }
 
-TEST(HatchedPlate, RimSpeedImpactsOnStudTopEdgeAndSideDoNotTunnelAtTenTimesRefStiffness) {
-  const double v = 15.7, k = 10.0 * kLoad;  // peak overlap v sqrt(m/K) = 1.24 mm < half a stud
-  for (const auto& [name, at, vel] :
-       {std::tuple{"top", Vec3{0, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}},
-        std::tuple{"edge", Vec3{0.5 * kStud, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}},
-        std::tuple{"side", Vec3{-0.5 * kStud - kGroove + 1e-4, 0, 0.5 * kDepth + kRadius}, Vec3{v, 0, 0}}}) {
-    const Impact i = impact(at, vel, k);
-    std::printf("[plate] %s impact at %.1f m/s, K1 = %.0f N/m: max overlap %.2f r, tunnelled %llu\n", name, v, k,
-                i.max_depth_over_radius, static_cast<unsigned long long>(i.tunnelled));
+// Rim-speed (15.7 m/s) normal impacts at ten times REF's K1, frictional (mu 0.5), zeta = 0: no
+// tunnelling, and the rebound is eq. 4's: speed e v (e = 0.25) straight back along the face's
+// normal. The top and the edge (the centre above the stud's edge line: the closest point stays on
+// the top face's boundary, so the normal is the top's) with the REF pellet; the side with the
+// seed's PS- pellet (r = 0.8 mm, centre at mid-groove height: a 2 mm pellet cannot reach a side
+// face in a 2 mm groove, it meets the top edge). Tolerance: velocity Verlet's kink bound of
+// NormalImpact, (1 + e^2)(omega_2 h)^2 / 8, with omega_2 = sqrt(K2 / m) for the wall contact and h
+// the automatic step (10 steps per K2 quarter-period of the smallest pair, m_eff = m/2):
+// omega_2 h = pi/20/sqrt(2), 0.16 %; the rebound's lateral components are zero (1e-9 v: rounding).
+TEST(HatchedPlate, RimSpeedImpactsOnStudTopEdgeAndSideDoNotTunnelAndReboundAtEq4) {
+  const double v = 15.7, k = 10.0 * kLoad, e = 0.25;  // peak overlap v sqrt(m/K) = 1.24 mm < half a stud
+  const double r_small = 0.0008;
+  for (const auto& [name, at, vel, radius] :
+       {std::tuple{"top", Vec3{0, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}, kRadius},
+        std::tuple{"edge", Vec3{0.5 * kStud, 0, kDepth + kRadius + 1e-4}, Vec3{0, 0, -v}, kRadius},
+        std::tuple{"side", Vec3{-0.5 * kStud - r_small - 1e-4, 0, 0.5 * kDepth + 0.1 * r_small}, Vec3{v, 0, 0},
+                   r_small}}) {
+    const Impact i = impact(at, vel, k, radius);
+    const Vec3 expected{-e * vel.x, -e * vel.y, -e * vel.z};
+    const double w2h = 0.5 * M_PI / 10.0 / std::sqrt(2.0);
+    const double tol = (1 + e * e) * w2h * w2h / 8.0 * e * v;
+    std::printf(
+        "[plate] %s impact at %.1f m/s, K1 = %.0f N/m: max overlap %.2f r, tunnelled %llu, rebound (%.6f, %.6f, "
+        "%.6f) m/s, e = %.5f\n",
+        name, v, k, i.max_depth_over_radius, static_cast<unsigned long long>(i.tunnelled), i.rebound.x, i.rebound.y,
+        i.rebound.z, std::hypot(i.rebound.x, i.rebound.y, i.rebound.z) / v);
     EXPECT_EQ(i.tunnelled, 0u) << name;
+    EXPECT_EQ(i.contacts_begun_before_it_ended, 1) << name;  // one stud, not the floor or a neighbour
+    EXPECT_NEAR(i.rebound.x, expected.x, std::abs(vel.x) > 0 ? tol : 1e-9 * v) << name;
+    EXPECT_NEAR(i.rebound.y, expected.y, 1e-9 * v) << name;
+    EXPECT_NEAR(i.rebound.z, expected.z, std::abs(vel.z) > 0 ? tol : 1e-9 * v) << name;
   }
 }
 
@@ -195,15 +234,38 @@ TEST(HatchedPlate, RimSpeedImpactAtRefStiffnessIsPushedBackFromItsFrozenSide) {
   EXPECT_GT(i.max_depth_over_radius, 0.75);
 }
 
-TEST(HatchedPlate, RotatingPlateDragsARestingSphereAlong) {
-  // a pellet resting on the turning plate picks up the surface speed omega r (rolling slows it a bit)
-  const double omega = 10.0, r0 = 0.05;
-  PlateScene s = plate_scene(kRadius, {r0, 0.0, kDepth + kRadius}, {}, kLoad, 1.0, 0.5, omega, {0, 0, -9.81});
-  must(s.world.advance(0.05).status);
+// A pellet in a groove crossing of the turning plate (resting on four stud corners, sunk 0.586 mm:
+// the nest holds a lateral force up to ~m g, the centripetal m Omega^2 rho = 0.48 m g here) is
+// carried rigidly: v = Omega z x x, the closed form of a body turning with the plate
+// (it was accepted anywhere within 0.2-1.2 Omega r). Started co-moving at the geometric rest
+// height, it settles (zeta 0.5) a few um outward, where the nest's contacts supply the centripetal
+// force, and turns with the plate from there. Tolerance: velocity Verlet's half-step velocity in
+// the contact (the plate's surface velocity seen half a step late, turned by Omega h / 2, see
+// Tangential.SphereOnATurntable...) makes the velocity's relative error <= Omega h / 2 (1.4e-4);
+// its angle about the axis after 0.1 s is Omega t to the same relative figure. (Its spin, held only
+// by the corners' friction, is not checked: 0.9997 Omega after the settling.)
+TEST(HatchedPlate, PelletInAGrooveCrossingTurnsRigidlyWithThePlate) {
+  const double omega = 10.0;
+  const double x0 = 9.5 * kPitch, y0 = 0.5 * kPitch;  // a crossing 47.6 mm out
+  const double z0 = kDepth + std::sqrt(kRadius * kRadius - 2e-6);
+  PlateScene s =
+      plate_scene(kRadius, {x0, y0, z0}, {-omega * y0, omega * x0, 0}, kLoad, 1.0, 0.5, omega, {0, 0, -9.81});
+  must(s.world.set_velocity(s.particle, {-omega * y0, omega * x0, 0}, {0, 0, omega}));
+  must(s.world.advance(0.1).status);
   const ParticleView v = s.world.particles();
-  const double speed = std::hypot(v.vel_x[0], v.vel_y[0]);
-  EXPECT_GT(speed, 0.2 * omega * r0);
-  EXPECT_LT(speed, 1.2 * omega * r0);
+  const double rho = std::hypot(v.pos_x[0], v.pos_y[0]);
+  const double ex = -omega * v.pos_y[0], ey = omega * v.pos_x[0];
+  const double err = std::hypot(v.vel_x[0] - ex, v.vel_y[0] - ey, v.vel_z[0]) / (omega * rho);
+  const double angle = std::atan2(v.pos_y[0], v.pos_x[0]) - std::atan2(y0, x0);
+  const double omega_h = omega * s.world.time_step();
+  std::printf(
+      "[plate] nested pellet after %.3f s: rho %.4f mm (from %.4f), |v - Omega z x x| = %.2e Omega rho (tol "
+      "%.1e), turned %.6f rad (Omega t %.6f), spin %.4f\n",
+      s.world.time(), 1e3 * rho, 1e3 * std::hypot(x0, y0), err, 0.5 * omega_h, angle, omega * s.world.time(),
+      v.omega_z[0]);
+  EXPECT_LT(err, 0.5 * omega_h);
+  EXPECT_NEAR(angle / (omega * s.world.time()), 1.0, 0.5 * omega_h);
+  EXPECT_EQ(plate_contacts(s.world, s.plate).size(), 4u);  // still in its nest
 }
 
 TEST(HatchedPlate, OnlyWholeStudsInsideTheRadius) {
