@@ -15,6 +15,7 @@ add_executable(dem_tests
   unit/skin_frame_test.cpp
   unit/stl_reader_test.cpp
   unit/contact_claims_test.cpp
+  unit/stl_plate_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp
@@ -22,6 +23,7 @@ add_executable(dem_tests
 target_link_libraries(dem_tests PRIVATE dem::dem TBB::tbb GTest::gtest_main)
 # white-box fault injection (health_test) sees the private headers
 target_include_directories(dem_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src ${PROJECT_SOURCE_DIR}/kernels)
+target_compile_definitions(dem_tests PRIVATE DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # stl_plate_test runs tools/make_plate_stl.py
 gtest_discover_tests(dem_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 
 # The fast paths against the scalar oracle, and thread-count determinism.
