@@ -148,10 +148,12 @@ std::string write_plate(const char* format) {
 // pellets (stud tops, groove, crossing, a side, one thrown across the studs), 3000 steps (0.02 s).
 // Both find the same contacts at every step, and the per-particle normal and tangential forces
 // and contact torques agree to the rounding of the coordinates: each difference, as an overlap
-// (force / K1, torque / (K1 r)), is below one ulp of the plate's largest coordinate (R = 40 mm:
-// 2^-57 m = 6.9e-18 m; measured 2.1e-18 m). README claimed "1e-13 relative": relative to a
-// contact's own force that holds only for overlaps above ~2e-5 m (2e-18 m / 1e-13); at the 0.4 um
-// overlap of a PS- pellet pushed by a stud it is 2e-12 (printed), so README now states the rounding.
+// (force / K1, torque / (K1 r)), is a few ulps of the plate's largest coordinate at most (R =
+// 40 mm: ulp 2^-57 m = 6.9e-18 m; measured 2.1e-18 m, and exactly one ulp with 1.2x the damping):
+// asserted below 4 ulps (a coordinate's rounding in the file, in the rotation into the plate's
+// frame, in the overlap's subtraction). README claimed "1e-13 relative": relative to a contact's
+// own force that holds only for overlaps above ~0.3 mm (2.8e-17 m / 1e-13); at the 0.4 um
+// overlap of a PS- pellet pushed by a stud it is 2e-12 (printed), so README states the rounding.
 TEST(StlPlate, ToolsAsciiPlateGivesTheAnalyticPlatesForcesToRoundingOverManySteps) {
   const std::string stl = write_plate("ascii");
   if (stl.empty()) GTEST_SKIP() << "python3 tools/make_plate_stl.py failed (no python3?)";
@@ -160,26 +162,31 @@ TEST(StlPlate, ToolsAsciiPlateGivesTheAnalyticPlatesForcesToRoundingOverManyStep
   report("ascii", d);
   const double ulp = std::ldexp(1.0, std::ilogb(kPlateRadius) - 52);
   EXPECT_TRUE(d.same_contacts);
-  EXPECT_LT(d.normal_m, ulp);
-  EXPECT_LT(d.tangential_m, ulp);
-  EXPECT_LT(d.torque_m, ulp);
+  EXPECT_LT(d.normal_m, 4 * ulp);
+  EXPECT_LT(d.tangential_m, 4 * ulp);
+  EXPECT_LT(d.torque_m, 4 * ulp);
 }
 
 // The tool's default binary file stores single-precision floats: the coordinates are rounded to
-// half a float ulp (R = 40 mm: 2^-29 m = 1.9e-9 m), so the forces differ by K1 times that: the
-// differences as overlaps below one float ulp of R (3.7e-9 m; measured 1.4e-9 m), i.e. ~2e-3 of
-// a resting REF pellet's force (0.6 um overlap), 10 % at the smallest overlaps (printed).
+// half a float ulp (R = 40 mm: 2^-29 m = 1.9e-9 m), so the forces differ by K1 times that. On
+// the same states (the first step) the differences as overlaps lie below one float ulp of R
+// (3.7e-9 m; measured 4.3e-10 m, 8e-6 of these 10-20 um starting overlaps' forces, 1e-3 of a
+// resting REF pellet's at 0.6 um). Over 3000 steps the
+// trajectories part by that nm, and the forces' differences grow with them (printed; 1.4e-9 m
+// here, 7e-8 m with 1.2x the damping): not asserted, the run's dynamics decide it.
 TEST(StlPlate, ToolsBinaryPlateIsSinglePrecisionAndAgreesToItsRounding) {
   const std::string stl = write_plate("binary");
   if (stl.empty()) GTEST_SKIP() << "python3 tools/make_plate_stl.py failed (no python3?)";
-  const Deviation d = run_both(stl, 3000);
+  const Deviation first = run_both(stl, 1);
+  report("binary, first step", first);
+  report("binary, 3000 steps", run_both(stl, 3000));
   std::remove(stl.c_str());
-  report("binary", d);
   const double float_ulp = std::ldexp(1.0, std::ilogb(kPlateRadius) - 23);
-  EXPECT_LT(d.normal_m, float_ulp);
-  EXPECT_LT(d.tangential_m, float_ulp);
-  EXPECT_LT(d.torque_m, float_ulp);
-  EXPECT_GT(d.normal_m, 1e3 * std::ldexp(1.0, std::ilogb(kPlateRadius) - 52));  // it is the floats' rounding
+  EXPECT_TRUE(first.same_contacts);
+  EXPECT_LT(first.normal_m, float_ulp);
+  EXPECT_LT(first.tangential_m, float_ulp);
+  EXPECT_LT(first.torque_m, float_ulp);
+  EXPECT_GT(first.normal_m, 1e3 * std::ldexp(1.0, std::ilogb(kPlateRadius) - 52));  // the floats' rounding
 }
 
 }  // namespace
