@@ -171,9 +171,9 @@ TEST(StlPlate, ToolsAsciiPlateGivesTheAnalyticPlatesForcesToRoundingOverManyStep
 // half a float ulp (R = 40 mm: 2^-29 m = 1.9e-9 m), so the forces differ by K1 times that. On
 // the same states (the first step) the differences as overlaps lie below one float ulp of R
 // (3.7e-9 m; measured 4.3e-10 m, 8e-6 of these 10-20 um starting overlaps' forces, 1e-3 of a
-// resting REF pellet's at 0.6 um). Over 3000 steps the
-// trajectories part by that nm, and the forces' differences grow with them (printed; 1.4e-9 m
-// here, 7e-8 m with 1.2x the damping): not asserted, the run's dynamics decide it.
+// resting REF pellet's at 0.6 um). Over 3000 steps the trajectories part by that nm, and the
+// forces' differences grow with them (printed; 1.4e-9 m here, 7e-8 m with 1.2x the damping): not
+// asserted, the run's dynamics decide it.
 TEST(StlPlate, ToolsBinaryPlateIsSinglePrecisionAndAgreesToItsRounding) {
   const std::string stl = write_plate("binary");
   if (stl.empty()) GTEST_SKIP() << "python3 tools/make_plate_stl.py failed (no python3?)";
