@@ -1,5 +1,9 @@
 find_package(GTest REQUIRED CONFIG)
 include(GoogleTest)
+# Labels: unit, api, oracle, determinism, bench, fuzz_replay; "slow" marks every test that takes
+# more than about 7 s on 2 idle cores (end-to-end runs of the tools, host builds, qemu), so that
+# `ctest -LE slow` is the quick pass (about a minute at -j2); "sanitize" puts a slow test back into
+# the sanitized pass (tests/run_sanitized_and_fuzz.sh); "long" is outside .ci/run.
 
 add_executable(dem_tests
   unit/normal_impact_test.cpp
@@ -85,6 +89,7 @@ target_link_libraries(dem_calibration_tests PRIVATE dem_calibration GTest::gtest
 gtest_discover_tests(dem_calibration_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 add_test(NAME Calibration.ExampleDataSetToTablesTomlAndFigures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_calibrate.sh $<TARGET_FILE:make_compression_curves> $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/calibrate-run)
+set_tests_properties(Calibration.ExampleDataSetToTablesTomlAndFigures PROPERTIES LABELS "slow" TIMEOUT 600)
 # examples/calibration/README.md's recovery figures and Table 1 on its own 12 records
 add_test(NAME Calibration.ExampleDataSetAtTheReadmeFigures
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/calibration/check_example_set.py $<TARGET_FILE:spheronizer> ${PROJECT_SOURCE_DIR}/examples/calibration ${CMAKE_CURRENT_BINARY_DIR}/calibrate-example)
@@ -131,6 +136,7 @@ add_test(NAME Spheronizer.RestartContinuesWithTheSameResults
 set_tests_properties(Spheronizer.RestartContinuesWithTheSameResults PROPERTIES LABELS "slow" TIMEOUT 600)
 add_test(NAME Spheronizer.PivCameraBothModesAndMeasuredOverlay
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_piv.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/piv-run)
+set_tests_properties(Spheronizer.PivCameraBothModesAndMeasuredOverlay PROPERTIES LABELS "slow" TIMEOUT 600)
 add_test(NAME Spheronizer.SweepResumesWithTheSameTables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_sweep_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/sweep-run)
 set_tests_properties(Spheronizer.SweepResumesWithTheSameTables PROPERTIES LABELS "slow" TIMEOUT 600)
@@ -151,11 +157,13 @@ if(TARGET dem_peer_engine)
   set_tests_properties(Bench.PeerEngineFromADumpThroughSpinWindowAndFlow PROPERTIES LABELS bench TIMEOUT 300)
   add_test(NAME Bench.SpheronizerBenchmarksAreRegistered
            COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 48")
+  set_tests_properties(Bench.SpheronizerBenchmarksAreRegistered PROPERTIES LABELS bench)
 endif()
 # Issue 13: the tool's defects as a user met them (hang, lost results, restarts, config folder).
 add_test(NAME Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_reliability.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/reliability-run)
-set_tests_properties(Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts PROPERTIES LABELS unit TIMEOUT 600)
+# slow, and also in the sanitized pass (label sanitize): its error paths are what ASan should see
+set_tests_properties(Spheronizer.ReliabilityNoHangNoLostResultsCheckedRestarts PROPERTIES LABELS "slow;sanitize" TIMEOUT 600)
 # Issue 13: a run killed with SIGKILL mid-averaging resumes from its restart with the same bits.
 add_test(NAME Spheronizer.KilledRunResumesWithTheSameBits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_kill_resume.sh $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/kill-resume-run)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The reliability passes of .ci/run (tests/fuzz/README.md), from the repository root:
-#   tests/run_sanitized_and_fuzz.sh sanitize   # the suite under ASan+UBSan (g++), build-asan/, ctest -LE slow
+#   tests/run_sanitized_and_fuzz.sh sanitize   # the suite under ASan+UBSan (g++), build-asan/, ctest -LE slow and -L sanitize
 #                                              # (and two long end-to-end runs only with DEM_SANITIZE_ALL=1)
 #   tests/run_sanitized_and_fuzz.sh fuzz       # the libFuzzer targets (clang++-14), build-fuzz/, ctest -L fuzz
 #   tests/run_sanitized_and_fuzz.sh            # both
@@ -35,14 +35,18 @@ if [ "$what" = all ] || [ "$what" = sanitize ]; then
   cmake -S . -B "$b" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDEM_SANITIZE=ON -DDEM_BUILD_BENCH=OFF -DDEM_BUILD_EXAMPLES=OFF >/dev/null
   cmake --build "$b" -j"$jobs"
   t1=$(date +%s)
-  phase "sanitized suite: ctest -LE slow"
+  phase "sanitized suite: ctest -LE slow, then -L sanitize"
   sanitizer_env "$b/sanitizer-reports"
   status=0
-  # Also left out unless DEM_SANITIZE_ALL=1: the two longest end-to-end runs (calibrate 300 s, piv 170 s
-  # under the sanitizers here; both were clean on 2026-12-16), whose passes the unit tests cover.
-  exclude='^(Calibration\.ExampleDataSetToTablesTomlAndFigures|Spheronizer\.PivCameraBothModesAndMeasuredOverlay)$'
-  [ "${DEM_SANITIZE_ALL:-0}" = 1 ] && exclude='^$'
-  ctest --test-dir "$b" -LE slow -E "$exclude" --output-on-failure -j1 || status=1
+  # The slow tests are left out (among them the two longest end-to-end runs, calibrate 300 s and
+  # piv 170 s under the sanitizers here, both clean on 2026-12-16, whose passes the unit tests
+  # cover), except those labelled sanitize; DEM_SANITIZE_ALL=1 runs every test.
+  if [ "${DEM_SANITIZE_ALL:-0}" = 1 ]; then
+    ctest --test-dir "$b" --output-on-failure -j1 || status=1
+  else
+    ctest --test-dir "$b" -LE slow --output-on-failure -j1 || status=1
+    ctest --test-dir "$b" -L sanitize --output-on-failure -j1 || status=1
+  fi
   check_reports "$b/sanitizer-reports" || status=1
   unset ASAN_OPTIONS UBSAN_OPTIONS
   t2=$(date +%s)
