@@ -65,6 +65,7 @@ int main(int argc, char** argv) {
   std::vector<Sample> series{first};
   const auto t0 = std::chrono::steady_clock::now();
   bool spinning = false;
+  std::size_t reported_lost = 0;
   while (w.step() < total) {
     if (!spinning && w.step() >= settle) {
       if (dem::Status a = w.set_wall_angular_velocity(v.plate, omega); !a.ok()) return 1;
@@ -76,6 +77,16 @@ int main(int argc, char** argv) {
       return std::fprintf(stderr, "long run: step %llu: %s\n", (unsigned long long)w.step(), st.status.message.c_str()),
              1;
     series.push_back(sample(w));
+    if (w.lost_particles().size() > reported_lost) {  // a lost pellet is named at once
+      for (std::size_t k = reported_lost; k < w.lost_particles().size(); ++k) {
+        const dem::LostParticle& l = w.lost_particles()[k];
+        std::printf("lost: id %llu at step %llu, position (%.6g, %.6g, %.6g) m, velocity (%.4g, %.4g, %.4g) m/s\n",
+                    static_cast<unsigned long long>(l.id.value), static_cast<unsigned long long>(l.step), l.position.x,
+                    l.position.y, l.position.z, l.velocity.x, l.velocity.y, l.velocity.z);
+      }
+      reported_lost = w.lost_particles().size();
+      std::fflush(stdout);
+    }
     if (series.size() % 100 == 1) {  // every simulated second: the health figures so far
       const dem::OverlapStatistics o = w.overlap_statistics();
       std::printf(
@@ -132,6 +143,21 @@ int main(int argc, char** argv) {
   cls("plate stud", ov.plate_stud);
   cls("plate floor", ov.plate_floor);
   std::printf("  mid-plane crossings (tunnelled contacts): %llu\n", (unsigned long long)ov.tunnelled_contacts);
+  // each lost pellet where and when it left: through the wall (r > vessel radius), the plate
+  // (below the groove floor) or the lid
+  for (const dem::LostParticle& l : w.lost_particles()) {
+    const double r = std::hypot(l.position.x, l.position.y);
+    const char* where = r > c.vessel_radius              ? "outside the cylinder wall"
+                        : l.position.z < -c.groove_depth ? "below the plate's groove floor"
+                        : l.position.z > c.lid_height    ? "above the lid"
+                                                         : "inside the vessel (domain edge?)";
+    std::printf(
+        "  LOST id %llu at step %llu (t = %.6f s): position (%.6g, %.6g, %.6g) m, r = %.6g m, velocity (%.4g, %.4g, "
+        "%.4g) m/s: %s\n",
+        static_cast<unsigned long long>(l.id.value), static_cast<unsigned long long>(l.step),
+        static_cast<double>(l.step) * w.time_step(), l.position.x, l.position.y, l.position.z, r, l.velocity.x,
+        l.velocity.y, l.velocity.z, where);
+  }
   int failures = 0;
   auto check = [&](bool ok, const char* what) {
     if (!ok) std::printf("FAILED: %s\n", what), ++failures;
@@ -143,7 +169,7 @@ int main(int argc, char** argv) {
   // reported, not asserted (the issue asks for the figures): REF's soft contacts (K1 0.8 N/mm) at
   // 1500 rpm and 1200 g are squeezed beyond the studs' mid-planes now and then
   if (ov.tunnelled_contacts > 0)
-    std::printf("NOTE: %llu centres went past a stud's mid-plane or below the floor (pushed back out, none lost)\n",
+    std::printf("NOTE: %llu centres went past a stud's mid-plane or below the floor (pushed back out)\n",
                 (unsigned long long)ov.tunnelled_contacts);
   return failures == 0 ? 0 : 1;
 }
