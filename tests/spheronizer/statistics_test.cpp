@@ -1,4 +1,5 @@
 // Poloidal-cut binning and collision statistics on cases with known answers; filling.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -144,6 +145,37 @@ TEST(SpheronizerFilling, RequestedMassWithinOneParticleAndNoOverlaps) {
 
 namespace spheronizer {
 namespace {
+
+// The 10 s long run at 1500 rpm and 1200 g lost a pellet that the soft REF contacts let press into
+// the plate-wall corner until its centre passed the plate's rim (wall overlap 2.3 radii): below the
+// groove floor the wall then ended, and it flew out sideways at 12 m/s. Such a pellet, placed with
+// its centre 1.3 radii past the rim and half a radius under the groove floor, moving out and down
+// as that one did, stays in the vessel: the wall goes on below the plate and turns it back.
+TEST(SpheronizerGeometry, PelletPressedPastThePlateRimInTheCornerStaysInTheVessel) {
+  Config c;
+  ASSERT_TRUE(apply_toml(c, ref_toml(), "REF").ok());
+  ASSERT_TRUE(apply_set(c, "run.initial_state_check=warn").ok());  // a centre outside the wall, on purpose
+  auto v = build_vessel(c);
+  ASSERT_TRUE(v.ok()) << v.status().message;
+  const double R = c.vessel_radius, r = c.pellet_radius, floor_z = -c.groove_depth;
+  ASSERT_TRUE(
+      v->world.add_sphere({{R + 1.3 * r, 0, floor_z - 0.5 * r}, r, {12.0, 0, -2.0}, {}, dem::MaterialId{0}}).ok());
+  double widest = 0.0;
+  for (int k = 0; k < 200; ++k) {  // 0.05 s
+    const dem::StepStatus s = v->world.advance(0.00025);
+    ASSERT_TRUE(s.ok()) << s.status.message;
+    ASSERT_EQ(s.lost_particles, 0u) << "at t = " << v->world.time() << " s";
+    const auto p = v->world.particles();
+    ASSERT_EQ(p.size(), 1u);
+    widest = std::max(widest, std::hypot(p.pos_x[0], p.pos_y[0]));
+  }
+  const auto p = v->world.particles();
+  std::printf("[corner] widest centre radius R + %.3f r; after 0.05 s at R - %.3f r, z = %.3f mm\n", (widest - R) / r,
+              (R - std::hypot(p.pos_x[0], p.pos_y[0])) / r, 1e3 * p.pos_z[0]);
+  // turned back: at the end the centre is inside the wall and above the domain's floor
+  EXPECT_LT(std::hypot(p.pos_x[0], p.pos_y[0]), R);
+  EXPECT_GT(p.pos_z[0], floor_z - 0.01);
+}
 
 TEST(SpheronizerGeometry, PelletFallingThroughThePlateGapIsCountedAsLost) {
   Config c;

@@ -22,6 +22,8 @@ namespace spheronizer {
 namespace {
 using Clock = std::chrono::steady_clock;
 
+constexpr double kBelowPlate = 0.01;  ///< the domain's floor under the groove floor [m]
+
 std::string fmt(const char* f, double a, double b = 0, double c = 0, double d = 0) {
   char buf[256];
   std::snprintf(buf, sizeof buf, f, a, b, c, d);
@@ -33,7 +35,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   dem::WorldConfig wc;
   const double R = c.vessel_radius;
   // pellets that fall through a plate-wall gap leave the domain below the plate: counted as lost
-  wc.domain_min = {-R - 0.01, -R - 0.01, -c.groove_depth - 0.01};
+  wc.domain_min = {-R - 0.01, -R - 0.01, -c.groove_depth - kBelowPlate};
   wc.domain_max = {R + 0.01, R + 0.01, c.lid_height + 0.01};
   wc.thread_count = c.threads;
   wc.steps_per_quarter_period = c.steps_per_quarter_period;
@@ -91,8 +93,14 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   (void)omega;
   if (!plate) return plate.status();
   v.plate = *plate;
-  auto cyl =
-      v.world.add_cylinder_wall({{0, 0, -c.groove_depth}, {0, 0, 1}, R, c.lid_height + c.groove_depth, 0.0, *mw});
+  // the bowl's wall goes on below the plate down to the domain's floor: a pellet pressed into the
+  // plate-wall corner until its centre passes the plate's rim (the REF contacts are soft: 1200 g at
+  // 1500 rpm reaches wall overlaps of 2.3 radii) is still held inside the vessel; one that ends up
+  // under the plate is pushed back up by the groove floor (counted tunnelled), one in a gap falls
+  // out of the domain (counted lost). Ending the wall at the groove floor let such a centre fly out
+  // sideways (the 10 s long run lost a pellet at r = 173 mm, z = -11.5 mm).
+  const double wall_bottom = -c.groove_depth - kBelowPlate;
+  auto cyl = v.world.add_cylinder_wall({{0, 0, wall_bottom}, {0, 0, 1}, R, c.lid_height - wall_bottom, 0.0, *mw});
   if (!cyl) return cyl.status();
   v.cylinder = *cyl;
   auto lid = v.world.add_disk_wall({{0, 0, c.lid_height}, {0, 0, -1}, R, 0.0, {}, *mw});
