@@ -336,31 +336,33 @@ inline void law_rows(const LawArgs& g, Batch batch) {
     batch(g, r, P::load_index(c.a + r), P::load_index(c.b + r), P::scale_index(P::load_index(c.law + r), fields));
   if (r == g.end) return;
   const std::size_t n = g.end - r;
-  // the tail: copy the rows' inputs into W-wide scratch, run, copy the n results back
+  // the tail: copy the rows' columns into W-wide scratch, run, copy the n results back (the
+  // columns the law writes; contact_row_columns.hpp says which)
   alignas(64) std::uint32_t a[W < 4 ? 4 : W], b[W < 4 ? 4 : W], law[W < 4 ? 4 : W];
-  alignas(64) double cols[32][W];
-  double* const src[32] = {c.overlap_max,  c.spring_x, c.spring_y,   c.spring_z,     c.max_normal_force,
-                           c.impact_speed, c.work,     c.force_time, c.impulse,      c.overlap,
-                           c.nx,           c.ny,       c.nz,         c.normal_force, c.fa_x,
-                           c.fa_y,         c.fa_z,     c.ta_x,       c.ta_y,         c.ta_z,
-                           c.tb_x,         c.tb_y,     c.tb_z,       c.vr_x,         c.vr_y,
-                           c.vr_z,         c.peak_x,   c.peak_y,     c.peak_z,       c.uw_x,
-                           c.uw_y,         c.uw_z};
+  alignas(64) double cols[kLawRowColumns][W];
+  double* const src[kLawRowColumns] = {
+#define DEM_ROW_X(name, role, initial, what) c.name,
+      DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+  };
   for (std::size_t l = 0; l < W; ++l) {
     const std::size_t from = r + (l < n ? l : n - 1);
     a[l] = c.a[from];
     b[l] = c.b[from];
     law[l] = c.law[from];
-    for (std::size_t q = 0; q < 32; ++q) cols[q][l] = src[q][from];
+    for (std::size_t q = 0; q < kLawRowColumns; ++q) cols[q][l] = src[q][from];
   }
   LawArgs t = g;
-  t.rows = {a,        b,        law,      cols[0],  cols[1],  cols[2],  cols[3],  cols[4],  cols[5],
-            cols[6],  cols[7],  cols[8],  cols[9],  cols[10], cols[11], cols[12], cols[13], cols[14],
-            cols[15], cols[16], cols[17], cols[18], cols[19], cols[20], cols[21], cols[22], cols[23],
-            cols[24], cols[25], cols[26], cols[27], cols[28], cols[29], cols[30], cols[31]};
+  t.rows.a = a;
+  t.rows.b = b;
+  t.rows.law = law;
+#define DEM_ROW_X(name, role, initial, what) t.rows.name = cols[kRow_##name];
+  DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
   batch(t, 0, P::load_index(a), P::load_index(b), P::scale_index(P::load_index(law), fields));
-  for (std::size_t l = 0; l < n; ++l)
-    for (std::size_t q = 0; q < 29; ++q) src[q][r + l] = cols[q][l];  // outputs; uw_* are inputs
+  for (std::size_t q = 0; q < kLawRowColumns; ++q)
+    if (kLawWritesRowColumn[q])
+      for (std::size_t l = 0; l < n; ++l) src[q][r + l] = cols[q][l];
 }
 
 // The law passes: one instantiation per contact model, chosen once per pass (one model per world).

@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "contact_row_columns.hpp"
+
 namespace dem::kernels {
 
 /// One material pair's contact law, precomputed on the scalar side (sqrt and 1/e^2 done once).
@@ -33,16 +35,12 @@ struct CandidateColumns {
 };
 
 /// Live contacts: one dense row per contact, in no particular order (every row's arithmetic is
-/// independent of the others); history and last outputs (see core/src/contact_slots.hpp).
+/// independent of the others); the law's columns as contact_row_columns.hpp lists them.
 struct ContactColumns {
   const std::uint32_t *a, *b, *law;
-  double *overlap_max, *spring_x, *spring_y, *spring_z;
-  double *max_normal_force, *impact_speed, *work;
-  double *force_time, *impulse;  ///< time with F_n > 0 [s], normal impulse [N s]
-  double *overlap, *nx, *ny, *nz, *normal_force;
-  double *fa_x, *fa_y, *fa_z, *ta_x, *ta_y, *ta_z, *tb_x, *tb_y, *tb_z, *vr_x, *vr_y, *vr_z;
-  double *peak_x, *peak_y, *peak_z;  ///< contact point where the normal force peaked [m]
-  double *uw_x, *uw_y, *uw_z;        ///< surface rows: wall velocity at the contact point (input)
+#define DEM_ROW_X(name, role, initial, what) double* name;
+  DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
 };
 
 /// An analytic wall at the current time, all doubles so that the wide passes gather its fields:

@@ -24,16 +24,13 @@ void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_
   slot.push_back(candidate);
   contact_id.push_back(0);  // assigned after the step, in key order
   start_step.push_back(step);
-  for (auto* col : {&overlap_max, &spring_x, &spring_y,     &spring_z, &max_normal_force,
-                    &force_time,  &impulse,  &work,         &overlap,  &nx,
-                    &ny,          &nz,       &normal_force, &fa_x,     &fa_y,
-                    &fa_z,        &ta_x,     &ta_y,         &ta_z,     &tb_x,
-                    &tb_y,        &tb_z,     &vr_x,         &vr_y,     &vr_z,
-                    &peak_x,      &peak_y,   &peak_z,       &uw_x,     &uw_y,
-                    &uw_z,        &frozen_x, &frozen_y,     &frozen_z})
-    col->push_back(0.0);
+  frozen_x.push_back(0.0);
+  frozen_y.push_back(0.0);
+  frozen_z.push_back(0.0);
   tunnelled.push_back(0);
-  impact_speed.push_back(std::nan(""));  // set by the first law evaluation
+#define DEM_ROW_X(name, role, initial, what) name.push_back(initial);
+  DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
 }
 
 void LiveContacts::sort_by_particles() {
@@ -52,41 +49,14 @@ void LiveContacts::sort_by_particles() {
 }
 
 kernels::ContactColumns LiveContacts::columns() {
-  return {a.data(),
-          b.data(),
-          law.data(),
-          overlap_max.data(),
-          spring_x.data(),
-          spring_y.data(),
-          spring_z.data(),
-          max_normal_force.data(),
-          impact_speed.data(),
-          work.data(),
-          force_time.data(),
-          impulse.data(),
-          overlap.data(),
-          nx.data(),
-          ny.data(),
-          nz.data(),
-          normal_force.data(),
-          fa_x.data(),
-          fa_y.data(),
-          fa_z.data(),
-          ta_x.data(),
-          ta_y.data(),
-          ta_z.data(),
-          tb_x.data(),
-          tb_y.data(),
-          tb_z.data(),
-          vr_x.data(),
-          vr_y.data(),
-          vr_z.data(),
-          peak_x.data(),
-          peak_y.data(),
-          peak_z.data(),
-          uw_x.data(),
-          uw_y.data(),
-          uw_z.data()};
+  kernels::ContactColumns c;
+  c.a = a.data();
+  c.b = b.data();
+  c.law = law.data();
+#define DEM_ROW_X(name, role, initial, what) c.name = name.data();
+  DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+  return c;
 }
 
 }  // namespace dem::detail

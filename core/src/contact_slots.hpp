@@ -25,27 +25,13 @@ struct CandidateSlots {
 };
 
 struct LiveContacts {
-  AlignedVector<std::uint32_t> a, b, law;  ///< as the slot's (memory indices refreshed at rebuilds)
-  AlignedVector<std::uint64_t> key;
-  AlignedVector<std::uint32_t> slot;  ///< its candidate slot
-  AlignedVector<std::uint64_t> contact_id, start_step;
-  AlignedVector<double> overlap_max;                   ///< delta_max [m]
-  AlignedVector<double> spring_x, spring_y, spring_z;  ///< tangential spring [m]
-  AlignedVector<double> max_normal_force;              ///< [N]
-  AlignedVector<double> impact_speed;  ///< approach speed at first touch [m/s] (NaN until the first law)
-  AlignedVector<double> work;          ///< work taken out by the contact force so far [J]
-  AlignedVector<double> force_time;    ///< time with a non-zero normal force so far [s]
-  AlignedVector<double> impulse;       ///< normal impulse so far [N s]
-  AlignedVector<double> overlap, nx, ny, nz, normal_force;  ///< last evaluation: [m], a -> b, [N]
-  AlignedVector<double> fa_x, fa_y, fa_z;                   ///< total contact force on a [N]
-  AlignedVector<double> ta_x, ta_y, ta_z;                   ///< torque on a [N m]
-  AlignedVector<double> tb_x, tb_y, tb_z;                   ///< torque on b (pairs) [N m]
-  AlignedVector<double> vr_x, vr_y, vr_z;                   ///< v_a - v_b at the contact point [m/s]
-  AlignedVector<double> peak_x, peak_y, peak_z;             ///< contact point where F_n peaked so far [m]
-  // multi-feature walls (the hatched plate): geometry found by the plate filter
-  AlignedVector<double> uw_x, uw_y, uw_z;              ///< wall surface velocity at the contact point [m/s]
-  AlignedVector<double> frozen_x, frozen_y, frozen_z;  ///< side frozen at first touch (plate frame)
-  AlignedVector<std::uint8_t> tunnelled;               ///< the centre went past the feature's mid-plane
+  // the columns of contact_row_columns.hpp: the core's, then the law's doubles
+#define DEM_ROW_X(type, name, what) AlignedVector<type> name;
+  DEM_CORE_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+#define DEM_ROW_X(name, role, initial, what) AlignedVector<double> name;
+  DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
 
   [[nodiscard]] std::size_t size() const { return key.size(); }
   /// Appends a fresh contact for slot s of c, starting at `step`.
@@ -73,24 +59,25 @@ struct LiveContacts {
   /// gathers walk the particle columns forward. Row order never changes a result's bits.
   void sort_by_particles();
 
+  /// Every column, in the lists' order (the state file's order).
   template <class F>
   void for_each_column(F&& f) {
-    f(a);
-    f(b);
-    f(law);
-    f(key);
-    f(slot);
-    f(contact_id);
-    f(start_step);
-    f(tunnelled);
-    for (auto* c : {&overlap_max, &spring_x, &spring_y,     &spring_z,     &max_normal_force,
-                    &force_time,  &impulse,  &impact_speed, &work,         &overlap,
-                    &nx,          &ny,       &nz,           &normal_force, &fa_x,
-                    &fa_y,        &fa_z,     &ta_x,         &ta_y,         &ta_z,
-                    &tb_x,        &tb_y,     &tb_z,         &vr_x,         &vr_y,
-                    &vr_z,        &peak_x,   &peak_y,       &peak_z,       &uw_x,
-                    &uw_y,        &uw_z,     &frozen_x,     &frozen_y,     &frozen_z})
-      f(*c);
+#define DEM_ROW_X(type, name, what) f(name);
+    DEM_CORE_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+#define DEM_ROW_X(name, role, initial, what) f(name);
+    DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+  }
+  /// Calls f(name, column) for every column, in for_each_column's order.
+  template <class F>
+  void for_each_named_column(F&& f) {
+#define DEM_ROW_X(type, name, what) f(#name, name);
+    DEM_CORE_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
+#define DEM_ROW_X(name, role, initial, what) f(#name, name);
+    DEM_LAW_ROW_COLUMNS(DEM_ROW_X)
+#undef DEM_ROW_X
   }
 };
 

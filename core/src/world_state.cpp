@@ -1,5 +1,6 @@
 // Binary state of a world: everything a continuation needs for the same bits. Candidate lists
 // are not stored: a continuation rebuilds them, and results do not depend on when that happens.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -7,17 +8,19 @@
 #include <ostream>
 #include <sstream>
 #include <string_view>
+#include <vector>
 
 #include "world_impl.hpp"
 
 namespace dem {
 
 namespace {
-// Format 2: a header (magic, version, layout signature, body length, FNV-1a checksum of the body)
-// before the body that format 1 was. The body is checked whole before anything is committed.
-constexpr char kMagic[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '2'};
-constexpr char kMagicV1[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '1'};
-constexpr std::uint32_t kFormatVersion = 2;
+// Format 3: a header (magic, version, layout signature, body length, FNV-1a checksum of the body)
+// before the body; the body begins with the layout description (the columns by name and size,
+// contact_row_columns.hpp's lists), so that a state of another layout is refused naming where
+// it differs. The body is checked whole before anything is committed.
+constexpr char kMagic[8] = {'D', 'E', 'M', 'S', 'T', 'A', 'T', '3'};
+constexpr std::uint32_t kFormatVersion = 3;
 
 struct StateHeader {
   char magic[8];
@@ -37,16 +40,43 @@ std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = 146959810393466560
   return h;
 }
 
-/// The layout a body of this build has: a reader of another build refuses it before parsing.
-std::uint64_t layout_signature() {
-  std::string d = "particles:";
+/// The layout a body of this build has: each column by name (rows) or position (particles) and
+/// element size, then the record sizes. Entries are separated by ','.
+std::string layout_description() {
+  std::string d;
   detail::ParticleStore store;
-  store.for_each_column([&](const auto& c) { d += std::to_string(sizeof(c[0])) + ","; });
-  d += ";rows:";
+  int k = 0;
+  store.for_each_column(
+      [&](const auto& c) { d += "particle" + std::to_string(k++) + "/" + std::to_string(sizeof(c[0])) + ","; });
   detail::LiveContacts rows;
-  rows.for_each_column([&](const auto& c) { d += std::to_string(sizeof(c[0])) + ","; });
-  d += ";lost:" + std::to_string(sizeof(LostParticle)) + ";overlaps:" + std::to_string(sizeof(OverlapStatistics));
-  return fnv1a(d);
+  rows.for_each_named_column([&](const char* name, const auto& c) {
+    d += std::string("row.") + name + "/" + std::to_string(sizeof(c[0])) + ",";
+  });
+  d += "lost/" + std::to_string(sizeof(LostParticle)) + ",overlaps/" + std::to_string(sizeof(OverlapStatistics));
+  return d;
+}
+
+std::uint64_t layout_signature() { return fnv1a(layout_description()); }
+
+/// Where layout `theirs` differs from `ours`, in words.
+std::string layout_difference(const std::string& theirs, const std::string& ours) {
+  auto split = [](const std::string& s) {
+    std::vector<std::string> v;
+    std::size_t at = 0;
+    while (at <= s.size()) {
+      const std::size_t end = std::min(s.find(',', at), s.size());
+      v.push_back(s.substr(at, end - at));
+      at = end + 1;
+    }
+    return v;
+  };
+  const std::vector<std::string> a = split(theirs), b = split(ours);
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  const std::string there = i < a.size() ? "'" + a[i] + "'" : "nothing",
+                    here = i < b.size() ? "'" + b[i] + "'" : "nothing";
+  return "entry " + std::to_string(i + 1) + " is " + there + " there and " + here + " here (" +
+         std::to_string(a.size()) + " entries there, " + std::to_string(b.size()) + " here; name/bytes)";
 }
 
 struct Writer {
@@ -54,6 +84,10 @@ struct Writer {
   template <class T>
   void pod(const T& v) {
     out.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void text(const std::string& t) {
+    pod(static_cast<std::uint64_t>(t.size()));
+    out.write(t.data(), static_cast<std::streamsize>(t.size()));
   }
   template <class Column>
   void column(const Column& c) {
@@ -72,6 +106,18 @@ struct Reader {
     if (!ok) return;
     in.read(reinterpret_cast<char*>(&v), sizeof v);
     left -= sizeof v;
+    ok = ok && static_cast<bool>(in);
+  }
+  void text(std::string& t, std::uint64_t longest) {
+    std::uint64_t n = 0;
+    pod(n);
+    if (!ok || n > left || n > longest) {
+      ok = false;
+      return;
+    }
+    left -= n;
+    t.resize(n);
+    in.read(t.data(), static_cast<std::streamsize>(n));
     ok = ok && static_cast<bool>(in);
   }
   template <class Column>
@@ -150,6 +196,7 @@ Status World::write_state(std::ostream& file) const noexcept {
     const Impl& w = *impl_;
     std::ostringstream out(std::ios::binary);
     Writer wr{out};
+    wr.text(layout_description());
     wr.pod(static_cast<std::uint64_t>(w.materials.size()));
     wr.pod(static_cast<std::uint64_t>(w.walls.size()));
     wr.pod(w.step);
@@ -199,18 +246,16 @@ Status World::read_state(std::istream& file) noexcept {
     StateHeader h{};
     file.read(reinterpret_cast<char*>(&h), sizeof h);
     const auto got = static_cast<std::size_t>(file.gcount());
-    if (got >= sizeof kMagicV1 && std::memcmp(h.magic, kMagicV1, sizeof kMagicV1) == 0)
+    if (got >= 8 && std::memcmp(h.magic, kMagic, 7) == 0 && h.magic[7] >= '1' && h.magic[7] < kMagic[7])
       return Status::error(StatusCode::invalid_parameter,
-                           "state: written by an older version (state format 1; this build reads format 2)");
+                           std::string("state: written by an older version (state format ") + h.magic[7] +
+                               "; this build reads format 3)");
     if (got < sizeof kMagic || std::memcmp(h.magic, kMagic, sizeof kMagic) != 0)
       return Status::error(StatusCode::invalid_parameter, "state: not a DEM state (bad magic)");
     if (got < sizeof h) return Status::error(StatusCode::invalid_parameter, "state: truncated header");
     if (h.version != kFormatVersion)
       return Status::error(StatusCode::invalid_parameter, "state: format " + std::to_string(h.version) +
                                                               ", this build reads " + std::to_string(kFormatVersion));
-    if (h.layout != layout_signature())
-      return Status::error(StatusCode::invalid_parameter,
-                           "state: its particle and contact columns differ from this build's (another version)");
     // the body, read in pieces so that a corrupt length cannot ask for more memory than the file has
     std::string body;
     for (std::uint64_t left = h.body_bytes; left > 0 && file;) {
@@ -230,6 +275,17 @@ Status World::read_state(std::istream& file) noexcept {
     const std::uint64_t body_bytes = body.size();
     std::istringstream in(std::move(body), std::ios::binary);
     Reader rd{in, body_bytes};
+    std::string layout;
+    rd.text(layout, 1u << 16);
+    const std::string ours = layout_description();
+    if (!rd.ok || layout != ours)
+      return Status::error(StatusCode::invalid_parameter,
+                           "state: its particle and contact columns differ from this build's (another version): " +
+                               (rd.ok ? layout_difference(layout, ours) : std::string("no layout description")));
+    if (h.layout != layout_signature())
+      return Status::error(
+          StatusCode::invalid_parameter,
+          "state: its header's layout signature does not match its layout description (a damaged header)");
     std::uint64_t materials = 0, walls = 0;
     rd.pod(materials);
     rd.pod(walls);

@@ -17,9 +17,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   dem::World& w = vessel->world;
   std::string bytes(reinterpret_cast<const char*>(data), size);
   // a mutated state fails its checksum at once; re-seal length and checksum (the header of state
-  // format 2: magic 8, version 4, reserved 4, layout 8, body length 8, FNV-1a 8) so that the
+  // format 3: magic 8, version 4, reserved 4, layout 8, body length 8, FNV-1a 8) so that the
   // fuzzer reaches the body's own checks; other headers are read as they are
-  if (size >= 40 && bytes.compare(0, 8, "DEMSTAT2") == 0) {
+  if (size >= 40 && bytes.compare(0, 8, "DEMSTAT3") == 0) {
     const std::uint64_t body = size - 40;
     std::uint64_t h = 1469598103934665603ull;
     for (std::size_t i = 40; i < size; ++i) h = (h ^ static_cast<unsigned char>(bytes[i])) * 1099511628211ull;

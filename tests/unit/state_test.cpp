@@ -1,7 +1,9 @@
 // A run continued from a written state has the same bits as the uninterrupted one, also when it
 // continues on another kernel path and thread count: every ordered pair of the paths the CPU runs.
 #include <cstdio>
+#include <cstring>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -84,7 +86,7 @@ TEST(State, DamagedOrOlderStatesAreRefusedAndTheWorldIsLeftAsItWas) {
   std::stringstream full;
   ASSERT_TRUE(w.write_state(full).ok());
   const std::string bytes = full.str();
-  ASSERT_EQ(bytes.substr(0, 8), "DEMSTAT2");  // format 2: versioned, with a checksum
+  ASSERT_EQ(bytes.substr(0, 8), "DEMSTAT3");  // format 3: versioned, with a checksum and its layout by name
   for (std::size_t at :
        {std::size_t{40}, bytes.size() / 2, bytes.size() - 1}) {  // one flipped byte anywhere in the body
     std::string damaged = bytes;
@@ -93,14 +95,68 @@ TEST(State, DamagedOrOlderStatesAreRefusedAndTheWorldIsLeftAsItWas) {
     EXPECT_NE(w.read_state(in).message.find("damaged"), std::string::npos) << "byte " << at;
     EXPECT_EQ(w.state_hash(), before);
   }
-  std::string layout = bytes;  // a header of another build's column layout
+  std::string layout = bytes;  // a header whose layout signature is not its body's
   layout[16] = static_cast<char>(layout[16] ^ 0x01);
   std::stringstream other_layout(layout);
-  EXPECT_NE(w.read_state(other_layout).message.find("columns differ"), std::string::npos);
-  std::string old = bytes;
-  old[7] = '1';
-  std::stringstream older(old);
-  EXPECT_NE(w.read_state(older).message.find("older version"), std::string::npos);
+  EXPECT_NE(w.read_state(other_layout).message.find("layout signature"), std::string::npos);
+  for (const char v : {'1', '2'}) {
+    std::string old = bytes;
+    old[7] = v;
+    std::stringstream older(old);
+    EXPECT_NE(w.read_state(older).message.find(std::string("older version (state format ") + v), std::string::npos);
+  }
+  EXPECT_EQ(w.state_hash(), before);
+  std::stringstream good(bytes);
+  EXPECT_TRUE(w.read_state(good).ok());
+  EXPECT_EQ(w.state_hash(), before);
+}
+
+/// FNV-1a as the state format defines it (64-bit, offset 14695981039346656037, prime 1099511628211).
+std::uint64_t fnv1a_of(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+// A state written by a build whose contact rows have another column (a law part's history added,
+// renamed or resized) is refused before anything is read, naming the first column that differs.
+// The other build's file is made from this one's: the description at the body's start is edited
+// (one column renamed, one removed, one added) and the header re-sealed (signature, length and
+// checksum), so only the layout differs.
+TEST(State, AStateOfAnotherColumnLayoutIsRefusedNamingTheColumn) {
+  World w = bed(KernelPath::automatic, 1);
+  ASSERT_TRUE(w.advance_steps(20).ok());
+  const std::uint64_t before = w.state_hash();
+  std::stringstream full;
+  ASSERT_TRUE(w.write_state(full).ok());
+  const std::string bytes = full.str();
+  std::uint64_t length = 0;
+  std::memcpy(&length, bytes.data() + 40, 8);
+  const std::string description = bytes.substr(48, length);
+  ASSERT_NE(description.find("row.spring_x/8,"), std::string::npos) << description;
+  struct Edit {
+    std::string from, to, expected;
+  };
+  for (const Edit& e :
+       {Edit{"row.spring_x/8,", "row.rolling_x/8,", "'row.rolling_x/8' there and 'row.spring_x/8' here"},
+        Edit{"row.impulse/8,", "", "'row.peak_x/8' there and 'row.impulse/8' here"},
+        Edit{"row.uw_z/8,", "row.uw_z/8,row.bridge_volume/8,", "'row.bridge_volume/8' there"}}) {
+    std::string d = description;
+    d.replace(d.find(e.from), e.from.size(), e.to);
+    std::string body = bytes.substr(40);
+    const std::uint64_t n = d.size();
+    body.replace(0, 8 + length, std::string(reinterpret_cast<const char*>(&n), 8) + d);
+    std::string other = bytes.substr(0, 40) + body;
+    const std::uint64_t signature = fnv1a_of(d), body_bytes = body.size(), checksum = fnv1a_of(body);
+    std::memcpy(other.data() + 16, &signature, 8);
+    std::memcpy(other.data() + 24, &body_bytes, 8);
+    std::memcpy(other.data() + 32, &checksum, 8);
+    std::stringstream in(other);
+    const std::string message = w.read_state(in).message;
+    EXPECT_NE(message.find("columns differ"), std::string::npos) << message;
+    EXPECT_NE(message.find(e.expected), std::string::npos) << message;
+    EXPECT_EQ(w.state_hash(), before);
+  }
   std::stringstream good(bytes);
   EXPECT_TRUE(w.read_state(good).ok());
   EXPECT_EQ(w.state_hash(), before);
