@@ -1,7 +1,7 @@
 // The passes, written once over a lane policy P (ScalarPolicy for the reference oracle,
 // BatchPolicy<Arch> for the wide paths) so every path evaluates the same arithmetic template.
 // Included inside an ISA-named namespace after scalar_ops.inl, simd_ops.inl (wide paths only)
-// and walton_braun_kernel.inl. No std:: function is called here (see pass_args.hpp).
+// and laws/all.inl (the law parts). No std:: function is called here (see pass_args.hpp).
 
 template <class P>
 inline typename P::V gather(const double* base, const typename P::I& idx) {
@@ -140,42 +140,11 @@ void wall_filter(FilterArgs& f) {
   }
 }
 
-/// The law of each lane; `scaled` holds law index * kLawFields.
-template <class P>
-inline LawLanes<typename P::V> gather_law(const LawRecord* laws, const typename P::I& scaled) {
-  const double* base = &laws[0].k_load;
-  return {gather<P>(base + 0, scaled), gather<P>(base + 1, scaled), gather<P>(base + 2, scaled),
-          gather<P>(base + 3, scaled), gather<P>(base + 4, scaled), gather<P>(base + 5, scaled),
-          gather<P>(base + 6, scaled), gather<P>(base + 7, scaled), gather<P>(base + 8, scaled)};
-}
-
-template <class P>
-inline HookeLanes<typename P::V> gather_hooke(const LawRecord* laws, const typename P::I& scaled) {
-  const double* base = &laws[0].k_load;
-  return {gather<P>(base + 9, scaled), gather<P>(base + 10, scaled), gather<P>(base + 11, scaled),
-          gather<P>(base + 8, scaled)};
-}
-
-/// The two contact models as lane functions; r_eff and m_eff only where hooke needs them.
-struct WaltonBraunModel {
-  static constexpr bool needs_radius = false;
-  template <class P>
-  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
-                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
-                                           const typename P::V&, const typename P::V&, const typename P::V& dt, int) {
-    return walton_braun_contact(gather_law<P>(laws, lw), k, h, dt);
-  }
-};
-struct HookeModel {
-  static constexpr bool needs_radius = true;
-  template <class P>
-  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
-                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
-                                           const typename P::V& r_eff, const typename P::V& m_eff,
-                                           const typename P::V& dt, int iterations) {
-    return hooke_contact(gather_hooke<P>(laws, lw), k, h, r_eff, m_eff, dt, iterations);
-  }
-};
+/// The models of kernels/laws/models.hpp as composed laws (their parts' adapters give
+/// `needs_radius` and `evaluate`).
+#define DEM_MODEL_X(name, normal, tangential) using name##_model = ComposedLaw<normal, tangential>;
+DEM_CONTACT_MODELS(DEM_MODEL_X)
+#undef DEM_MODEL_X
 
 template <class P>
 inline ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
@@ -250,15 +219,15 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   k.vy = gather<P>(p.vel_y, ia) - gather<P>(p.vel_y, ib) + (wz * k.nx - wx * k.nz);
   k.vz = gather<P>(p.vel_z, ia) - gather<P>(p.vel_z, ib) + (wx * k.ny - wy * k.nx);
   const V ma = gather<P>(p.mass, ia), mb = gather<P>(p.mass, ib);
-  const V m_eff = ma * mb / (ma + mb);
-  k.sqrt_m_eff = vsqrt(m_eff);
-  V r_eff = P::broadcast(0.0);
+  k.m_eff = ma * mb / (ma + mb);
+  k.sqrt_m_eff = vsqrt(k.m_eff);
+  k.r_eff = P::broadcast(0.0);
   if constexpr (Model::needs_radius) {
     const V ra = gather<P>(p.radius, ia), rb = gather<P>(p.radius, ib);
-    r_eff = ra * rb / (ra + rb);
+    k.r_eff = ra * rb / (ra + rb);
   }
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m_eff, dt, g.hooke_iterations);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
@@ -277,11 +246,11 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   k.vx = gather<P>(p.vel_x, ia) + (wy * k.nz - wz * k.ny) - uwx;
   k.vy = gather<P>(p.vel_y, ia) + (wz * k.nx - wx * k.nz) - uwy;
   k.vz = gather<P>(p.vel_z, ia) + (wx * k.ny - wy * k.nx) - uwz;
-  const V m = gather<P>(p.mass, ia);
-  k.sqrt_m_eff = vsqrt(m);
-  const V r_eff = Model::needs_radius ? gather<P>(p.radius, ia) : P::broadcast(0.0);  // a wall: R_eff = r
+  k.m_eff = gather<P>(p.mass, ia);  // a wall: m_eff = m, R_eff = r
+  k.sqrt_m_eff = vsqrt(k.m_eff);
+  k.r_eff = Model::needs_radius ? gather<P>(p.radius, ia) : P::broadcast(0.0);
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, r_eff, m, dt, g.hooke_iterations);
+  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
@@ -365,6 +334,26 @@ inline void law_rows(const LawArgs& g, Batch batch) {
       for (std::size_t l = 0; l < n; ++l) src[q][r + l] = cols[q][l];
 }
 
+template <class M>
+struct ModelTag {
+  using type = M;
+};
+
+/// Calls f(ModelTag<model>) for the model code (the host checked it: kernels/laws/models.hpp).
+template <class F>
+inline void with_model(std::uint32_t model, F&& f) {
+  switch (model) {
+#define DEM_MODEL_X(name, normal, tangential) \
+  case kModel_##name:                         \
+    f(ModelTag<name##_model>{});              \
+    return;
+    DEM_CONTACT_MODELS(DEM_MODEL_X)
+#undef DEM_MODEL_X
+    default:
+      return;
+  }
+}
+
 // The law passes: one instantiation per contact model, chosen once per pass (one model per world).
 #define DEM_LAW_PASS(name, batch)                                                                        \
   template <class P, class Model>                                                                        \
@@ -374,10 +363,7 @@ inline void law_rows(const LawArgs& g, Batch batch) {
   }                                                                                                      \
   template <class P>                                                                                     \
   void name(const LawArgs& g) {                                                                          \
-    if (g.model == kModelHooke)                                                                          \
-      name##_of<P, HookeModel>(g);                                                                       \
-    else                                                                                                 \
-      name##_of<P, WaltonBraunModel>(g);                                                                 \
+    with_model(g.model, [&](auto tag) { name##_of<P, typename decltype(tag)::type>(g); });               \
   }
 DEM_LAW_PASS(pair_law, pair_law_batch)
 DEM_LAW_PASS(surface_law, surface_law_batch)

@@ -5,11 +5,12 @@
 #include <cstdint>
 
 #include "contact_row_columns.hpp"
+#include "laws/models.hpp"
 
 namespace dem::kernels {
 
-/// One material pair's contact law, precomputed on the scalar side (sqrt and 1/e^2 done once).
-/// Nine doubles, gathered by field in the wide passes.
+/// One material pair's contact law, precomputed on the scalar side (sqrt and 1/e^2 done once);
+/// doubles only, gathered by field name in the wide passes (law_field in kernels/laws/law_lanes.inl).
 struct LawRecord {
   double k_load, k_unload, plastic_fraction;
   double damping_load, damping_unload;
@@ -19,8 +20,7 @@ struct LawRecord {
   // hooke_root_start; gamma = hooke_damping sqrt(m_eff kn)
   double hooke_prefactor, hooke_root_start, hooke_damping;
 };
-inline constexpr std::size_t kLawFields = 12;
-inline constexpr std::uint32_t kModelWaltonBraun = 0, kModelHooke = 1;
+inline constexpr std::size_t kLawFields = sizeof(LawRecord) / sizeof(double);
 
 struct ParticleColumns {
   const double *pos_x, *pos_y, *pos_z, *vel_x, *vel_y, *vel_z, *omega_x, *omega_y, *omega_z;
@@ -79,8 +79,8 @@ struct LawArgs {
   const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
   std::size_t begin, end;
-  std::uint32_t model = kModelWaltonBraun;  ///< one contact model per world
-  int hooke_iterations = 10;                ///< Newton steps of the hooke law's fifth root
+  std::uint32_t model = kModel_walton_braun;  ///< one contact model per world (laws/models.hpp)
+  int hooke_iterations = 10;                  ///< Newton steps of the hooke law's fifth root
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's

@@ -13,8 +13,7 @@ namespace dem::kernels {
 namespace avx512 {
 #include "scalar_ops.inl"
 #include "simd_ops.inl"
-#include "walton_braun_kernel.inl"
-#include "hooke_kernel.inl"
+#include "laws/all.inl"
 #include "contact_passes.inl"
 constexpr KernelTable kTable = make_table<BatchPolicy<xsimd::avx512bw>>("avx512");
 }  // namespace avx512

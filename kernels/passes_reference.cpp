@@ -8,8 +8,7 @@
 namespace dem::kernels {
 namespace reference {
 #include "scalar_ops.inl"
-#include "walton_braun_kernel.inl"
-#include "hooke_kernel.inl"
+#include "laws/all.inl"
 #include "contact_passes.inl"
 constexpr KernelTable kTable = make_table<ScalarPolicy>("reference");
 }  // namespace reference

@@ -17,13 +17,13 @@ jobs=${DEM_MUTATION_JOBS:-2}
 
 # name | file | exact text (must occur once) | replacement | what it breaks
 mutations=(
-  "walton_braun_branch|kernels/walton_braun_kernel.inl|const V f_ep = vmax(vmin(f_load, f_unload), zero);|const V f_ep = vmax(vmin(f_load, f_unload * V(1.02)), zero);|unloading line 2 % stiff (seed eq. 3)"
+  "walton_braun_branch|kernels/laws/normal_walton_braun.inl|const V f_ep = vmax(vmin(f_load, f_unload), zero);|const V f_ep = vmax(vmin(f_load, f_unload * V(1.02)), zero);|unloading line 2 % stiff (seed eq. 3)"
   "restitution_k2|core/src/time_step_check.cpp|r.k_unload = l.k_load / (l.restitution * l.restitution);|r.k_unload = l.k_load / (l.restitution * l.restitution * 1.02);|K2 = K1/e^2 off by 2 % (seed eq. 4)"
-  "coulomb_cap|kernels/walton_braun_kernel.inl|const V limit = p.friction * out.normal;|const V limit = p.friction * out.normal * V(1.02);|Coulomb limit 2 % high"
+  "coulomb_cap|kernels/laws/tangential_cundall_strack.inl|const V limit = p.friction * n.force;|const V limit = p.friction * n.force * V(1.02);|Coulomb limit 2 % high"
   "lever_arm|kernels/contact_passes.inl|const V lever_a = gather<P>(p.radius, ia) - half * k.overlap,|const V lever_a = gather<P>(p.radius, ia),|pair lever arm r_a instead of r_a - delta/2"
   "wall_velocity|kernels/contact_passes.inl|oz = w.angular_velocity * w.az;|oz = V(1.02) * w.angular_velocity * w.az;|turning wall's surface speed 2 % fast"
-  "spring_rotation|kernels/walton_braun_kernel.inl|const V scale = vselect(has_spring, vsqrt(old2 / vselect(has_spring, new2, V(1.0))), zero);|const V scale = vselect(has_spring, V(1.0), zero);|tangential spring projected without keeping its length"
-  "tangential_damping|kernels/walton_braun_kernel.inl|const V gamma_t = p.damping_tangential * k.sqrt_m_eff;|const V gamma_t = p.damping_tangential * k.sqrt_m_eff * V(1.1);|zeta_t 10 % high"
+  "spring_rotation|kernels/laws/tangential_cundall_strack.inl|const V scale = vselect(has_spring, vsqrt(old2 / vselect(has_spring, new2, V(1.0))), zero);|const V scale = vselect(has_spring, V(1.0), zero);|tangential spring projected without keeping its length"
+  "tangential_damping|kernels/laws/tangential_cundall_strack.inl|const V gamma_t = p.damping_tangential * k.sqrt_m_eff;|const V gamma_t = p.damping_tangential * k.sqrt_m_eff * V(1.1);|zeta_t 10 % high"
   "skin_criterion|core/src/world_step.cpp|const double half_skin = 0.5 * skin *|const double half_skin = 1.5 * skin *|neighbour list rebuilt only after 1.5 skins of travel"
   "verlet_kick|core/src/world_step.cpp|const bool non_finite = kick(0.5 * dt, true);|const bool non_finite = kick(0.51 * dt, true);|second half-kick 2 % long"
   "time_step_quarter_period|core/src/time_step_check.cpp|q.unloading = std::min(q.unloading, 0.5 * M_PI * std::sqrt(m_eff / k2));|q.unloading = std::min(q.unloading, 0.55 * M_PI * std::sqrt(m_eff / k2));|quarter-period 10 % long (time step)"

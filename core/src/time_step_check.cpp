@@ -9,6 +9,13 @@
 
 namespace dem {
 
+// ContactModel's values are the model codes of kernels/laws/models.hpp, in its order
+#define DEM_MODEL_X(name, normal, tangential)                                        \
+  static_assert(static_cast<unsigned>(ContactModel::name) == kernels::kModel_##name, \
+                "ContactModel::" #name " is not kernels/laws/models.hpp's code");
+DEM_CONTACT_MODELS(DEM_MODEL_X)
+#undef DEM_MODEL_X
+
 namespace {
 /// LIGGGHTS' hooke stiffness for R_eff, m_eff: 16/15 sqrt(R) Y (15 m v^2 / (16 sqrt(R) Y))^(1/5).
 double hooke_kn(const ContactLaw& l, double r_eff, double m_eff) {
@@ -38,7 +45,7 @@ Status World::Impl::rebuild_law_table() {
       return Status::error(StatusCode::invalid_parameter,
                            "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) +
                                "].model: every material pair of a world uses the same contact model");
-  contact_model = n && pair_laws[0].model == ContactModel::hooke ? kernels::kModelHooke : kernels::kModelWaltonBraun;
+  contact_model = n ? static_cast<std::uint32_t>(pair_laws[0].model) : kernels::kModel_walton_braun;
   for (std::size_t i = 0; i < n * n; ++i) {
     const ContactLaw& l = pair_laws[i];
     if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);

@@ -42,7 +42,7 @@ struct World::Impl {
   std::vector<MaterialDef> materials;
   std::vector<ContactLaw> pair_laws;                         ///< nmat x nmat, symmetric
   std::vector<kernels::LawRecord> law_table;                 ///< same layout, precomputed
-  std::uint32_t contact_model = kernels::kModelWaltonBraun;  ///< of every law (one model per world)
+  std::uint32_t contact_model = kernels::kModel_walton_braun;  ///< of every law (one model per world)
   int hooke_iterations = 1;  ///< Newton steps of the hooke law's fifth root (from the size range)
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time

@@ -145,6 +145,37 @@ TEST_P(Oracle, PairCandidatesAreTheReferenceListAndTheBruteForceSet) {
   EXPECT_GT(all.first.size(), 1000u);  // a dense set: the test sees real candidates
 }
 
+// The laws' bits are those of the build before they were split into parts (commit 872fbdf:
+// walton_braun_kernel.inl and hooke_kernel.inl as single functions), whose reference path gave
+// these state hashes (positions, velocities and spins of every particle after 1,000 steps of 2,000
+// pellets; printed by that build's library, kept here). A law part switched off, a new model in
+// the list or a reorganised pass must leave them; a change to any law's arithmetic moves them. The
+// automatic path is checked too (it equals the reference, as the tests above show per ISA).
+TEST(OracleGolden, TheLawsGiveTheBitsTheyGaveBeforeTheyWereComposedOfParts) {
+  struct Case {
+    const char* name;
+    bool hatched, mesh, hooke;
+    std::uint64_t hash;
+    std::size_t contacts;
+  };
+  for (const Case c : {Case{"flat plate, Walton-Braun", false, false, false, 0xa9579be8b453cffeull, 684},
+                       Case{"hatched plate, Walton-Braun", true, false, false, 0x989820f850b5dab6ull, 642},
+                       Case{"mesh plate, Walton-Braun", false, true, false, 0x290c9cb6ed69a08aull, 642},
+                       Case{"hatched plate, hooke", true, false, true, 0xfe8f25719e58f992ull, 297}})
+    for (const KernelPath path : {KernelPath::reference, KernelPath::automatic}) {
+      bench::DenseBedSpec spec;
+      spec.particles = 2000;
+      spec.path = path;
+      spec.hatched_plate = c.hatched;
+      spec.mesh_plate = c.mesh;
+      spec.hooke = c.hooke;
+      World w = bench::make_dense_bed(spec);
+      ASSERT_TRUE(w.advance_steps(1000).ok());
+      EXPECT_EQ(w.state_hash(), c.hash) << c.name << " on " << w.kernel_path_name();
+      EXPECT_EQ(w.contacts().size(), c.contacts) << c.name << " on " << w.kernel_path_name();
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryIsa, Oracle,
                          ::testing::Values(std::pair{KernelPath::sse2, kernels::Isa::sse2},
                                            std::pair{KernelPath::avx2, kernels::Isa::avx2},

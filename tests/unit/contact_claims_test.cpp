@@ -10,11 +10,27 @@
 #include <gtest/gtest.h>
 
 #include "../support/scenes.hpp"
+#include "pass_args.hpp"
 
 namespace dem::test {
-namespace law {  // the kernel of one contact, as the reference path includes it
+namespace law {  // the law parts of one contact, as the reference path includes them
+using kernels::LawRecord;
 #include "scalar_ops.inl"
-#include "walton_braun_kernel.inl"
+#include "laws/all.inl"
+/// The seed's law as the walton_braun model composes it: the normal part, then the tangential.
+struct LawLanes {
+  WaltonBraunNormalLanes<double> normal;
+  CundallStrackLanes<double> tangential;
+};
+inline ContactForce<double> walton_braun_contact(const LawLanes& p, const ContactKinematics<double>& k,
+                                                 ContactHistory<double>& h, double dt) {
+  const NormalForce<double> n = walton_braun_normal(p.normal, k, h);
+  ContactForce<double> f;
+  f.normal = n.force;
+  f.approach_speed = n.approach_speed;
+  cundall_strack_tangential(p.tangential, k, h, n, dt, f);
+  return f;
+}
 }  // namespace law
 namespace {
 
@@ -140,11 +156,11 @@ TEST(ContactClaims, AutomaticTimeStepIsTheStiffestQuarterPeriodOfTheSmallestPair
 // (the turn's axis) stays; any spring keeps its length and ends normal to n1. By hand, to 1e-14 (a few roundings).
 TEST(ContactClaims, TangentialSpringIsRotatedIntoTheNewContactPlaneAndDampedByZetaT) {
   const double k1 = 800, kt = 2.0 / 7.0 * k1, zeta_t = 0.3, m_eff = 2.5e-5, dt = 1e-6, mu = 0.5;
-  law::LawLanes<double> p{};
-  p.k_load = k1, p.k_unload = k1 / 0.0625, p.plastic_fraction = 1 - 0.0625;
-  p.k_tangential = kt, p.inv_k_tangential = 1 / kt;
-  p.damping_tangential = 2 * zeta_t * std::sqrt(kt);
-  p.friction = mu;
+  law::LawLanes p{};
+  p.normal.k_load = k1, p.normal.k_unload = k1 / 0.0625, p.normal.plastic_fraction = 1 - 0.0625;
+  p.tangential.k_tangential = kt, p.tangential.inv_k_tangential = 1 / kt;
+  p.tangential.damping_tangential = 2 * zeta_t * std::sqrt(kt);
+  p.tangential.friction = mu;
   const double alpha = 0.3, s0 = 1e-7, overlap = 1e-5;  // F_n = 8 mN: mu F_n = 4 mN >> kt s0 = 23 uN
   law::ContactKinematics<double> k{};
   k.overlap = overlap;

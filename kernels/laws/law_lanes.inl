@@ -1,0 +1,67 @@
+// What the parts of a contact law see and give, generic over V (double for the reference oracle,
+// an xsimd batch for the wide paths). No #include here: the law files are included inside an
+// ISA-named namespace (dem::kernels::<isa>) so that every instantiation has its own symbol.
+//
+// Requires in the enclosing namespace, for V and its mask type:
+//   vmax(a, b), vmin(a, b)  written as a > b ? a : b (the vector instructions' semantics)
+//   vselect(mask, a, b), vsqrt(a)
+// Only + - * / sqrt compare and select are used: the result is bitwise identical on every path.
+//
+// A law is composed of parts (normal, tangential, ...; see parts.hpp). Each part is one file
+// holding its equations as one arithmetic template: its lanes (the law record's fields it reads),
+// and a function of the kinematics, its history and what the parts before it produced.
+
+template <class V>
+struct ContactKinematics {
+  V overlap;     // delta > 0 [m]
+  V nx, ny, nz;  // unit normal a -> b
+  V vx, vy, vz;  // v_a - v_b at the contact point [m/s]
+  V sqrt_m_eff;  // sqrt(m_eff) [sqrt(kg)]
+  V m_eff;       // [kg] (parts that need it: the hooke normal)
+  V r_eff;       // [m], r for a wall (parts that need it; 0 where no part of the model does)
+};
+
+template <class V>
+struct ContactHistory {
+  V overlap_max, sx, sy, sz;
+};
+
+/// What a normal part gives the parts after it.
+template <class V>
+struct NormalForce {
+  V force;           // F_n, > 0 repulsive [N]
+  V approach_speed;  // v_n = (v_a - v_b) . n, > 0 approaching [m/s]
+  V stiffness;       // the normal stiffness in use [N/m] (parts that tie theirs to it: LIGGGHTS' kt = kn)
+  V damping;         // the normal dashpot coefficient in use [kg/s] (likewise)
+};
+
+template <class V>
+struct ContactForce {
+  V normal;          // F_n, > 0 repulsive [N]
+  V tx, ty, tz;      // tangential force on a [N]
+  V approach_speed;  // v_n [m/s]
+};
+
+/// One field of each lane's law record; `scaled` holds law index * kLawFields.
+template <class P>
+inline typename P::V law_field(const LawRecord* laws, double LawRecord::*field, const typename P::I& scaled) {
+  return P::gather(&(laws[0].*field), scaled);
+}
+
+/// Composes a normal and a tangential part into the contact force (the parts' adapters give
+/// `needs_radius` and `evaluate`).
+template <class Normal, class Tangential>
+struct ComposedLaw {
+  static constexpr bool needs_radius = Normal::needs_radius;
+  template <class P>
+  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
+                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
+                                           const typename P::V& dt, int iterations) {
+    const NormalForce<typename P::V> n = Normal::template evaluate<P>(laws, lw, k, h, iterations);
+    ContactForce<typename P::V> f;
+    f.normal = n.force;
+    f.approach_speed = n.approach_speed;
+    Tangential::template evaluate<P>(laws, lw, k, h, n, dt, f);
+    return f;
+  }
+};

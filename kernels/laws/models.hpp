@@ -1,0 +1,27 @@
+// The contact models, listed once. A model is composed of parts (kernels/laws/*.inl, each part's
+// equations; core/src/laws/*.cpp, each model's host side: validation, its law record, its stiffest
+// mode for the time step). This list drives the law passes' dispatch (contact_passes.inl), the
+// model codes the core hands over (pass_args.hpp), and the names of ContactModel
+// (core/include/dem/config.hpp, checked against this list) and of the configuration.
+//
+// X(name, normal part, tangential part): the parts are the adapter structs at the end of each
+// part's file.
+#pragma once
+
+#define DEM_CONTACT_MODELS(X)                                 \
+  X(walton_braun, WaltonBraunNormal, CundallStrackTangential) \
+  X(hooke, HookeNormal, HistoryTangential)
+
+namespace dem::kernels {
+enum ModelCode : unsigned {
+#define DEM_MODEL_X(name, normal, tangential) kModel_##name,
+  DEM_CONTACT_MODELS(DEM_MODEL_X)
+#undef DEM_MODEL_X
+      kModels
+};
+inline constexpr const char* kModelNames[kModels] = {
+#define DEM_MODEL_X(name, normal, tangential) #name,
+    DEM_CONTACT_MODELS(DEM_MODEL_X)
+#undef DEM_MODEL_X
+};
+}  // namespace dem::kernels

@@ -1,0 +1,48 @@
+// Tangential part of LIGGGHTS 3.8's `tangential history` (its tangential_model_history.h, default
+// settings), tied to the normal part's stiffness and dashpot:
+//   kt = kn, gamma_t = gamma_n (from the normal part)
+//   s += v_t dt, s -= (s . n) n       projected, not rotated back to full length
+//   F_t = -kt s; |F_t| > mu |F_n|: F_t *= mu |F_n| / |F_t|, s = -F_t / kt (no damping)
+//                otherwise F_t -= gamma_t v_t
+// Host side: core/src/laws/hooke.cpp.
+
+template <class V>
+struct HistoryTangentialLanes {
+  V friction;  // mu
+};
+
+template <class V>
+inline void history_tangential(const HistoryTangentialLanes<V>& p, const ContactKinematics<V>& k, ContactHistory<V>& h,
+                               const NormalForce<V>& n, const V dt, ContactForce<V>& out) {
+  const V zero(0.0);
+  const V vn = n.approach_speed, kn = n.stiffness, gamma = n.damping, fn = n.force;
+  const V vtx = k.vx - vn * k.nx, vty = k.vy - vn * k.ny, vtz = k.vz - vn * k.nz;
+  V sx = h.sx + vtx * dt, sy = h.sy + vty * dt, sz = h.sz + vtz * dt;
+  const V s_n = sx * k.nx + sy * k.ny + sz * k.nz;
+  sx = sx - s_n * k.nx, sy = sy - s_n * k.ny, sz = sz - s_n * k.nz;
+  V tx = zero - kn * sx, ty = zero - kn * sy, tz = zero - kn * sz;
+  const V t2 = tx * tx + ty * ty + tz * tz;
+  const V fn_abs = vmax(fn, zero - fn);
+  const V limit = p.friction * fn_abs;
+  const auto slip = t2 > limit * limit;
+  const V ratio = limit / vsqrt(vselect(slip, t2, V(1.0)));
+  const V inv_kn = V(1.0) / kn;
+  // slipping: scaled to the limit, the spring follows; sticking: the dashpot is added
+  tx = vselect(slip, tx * ratio, tx - gamma * vtx);
+  ty = vselect(slip, ty * ratio, ty - gamma * vty);
+  tz = vselect(slip, tz * ratio, tz - gamma * vtz);
+  h.sx = vselect(slip, zero - tx * inv_kn, sx);
+  h.sy = vselect(slip, zero - ty * inv_kn, sy);
+  h.sz = vselect(slip, zero - tz * inv_kn, sz);
+  out.tx = tx, out.ty = ty, out.tz = tz;
+}
+
+struct HistoryTangential {
+  template <class P>
+  static void evaluate(const LawRecord* laws, const typename P::I& lw, const ContactKinematics<typename P::V>& k,
+                       ContactHistory<typename P::V>& h, const NormalForce<typename P::V>& n, const typename P::V& dt,
+                       ContactForce<typename P::V>& out) {
+    const HistoryTangentialLanes<typename P::V> p{law_field<P>(laws, &LawRecord::friction, lw)};
+    history_tangential(p, k, h, n, dt, out);
+  }
+};
