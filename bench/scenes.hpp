@@ -67,11 +67,12 @@ struct DenseBedSpec {
   double plate_rpm = 300.0;        ///< the disk turns, so the bed keeps moving
   std::uint64_t settle_steps = 0;  ///< steps run before the world is handed out
   std::uint64_t seed = 1;
-  double polydispersity = 0.1;  ///< radii uniform in r (1 +- this)
-  bool hatched_plate = false;   ///< the analytic cross-hatched plate instead of a flat disk
-  bool mesh_plate = false;      ///< the cross-hatched plate as a triangle mesh
-  double skin = -1.0;           ///< WorldConfig::skin (negative: automatic, r_min / 2)
-  bool hooke = false;           ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
+  double polydispersity = 0.1;                ///< radii uniform in r (1 +- this)
+  bool hatched_plate = false;                 ///< the analytic cross-hatched plate instead of a flat disk
+  bool mesh_plate = false;                    ///< the cross-hatched plate as a triangle mesh
+  double skin = -1.0;                         ///< WorldConfig::skin (negative: automatic, r_min / 2)
+  bool hooke = false;                         ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
+  RollingModel rolling = RollingModel::none;  ///< rolling resistance, mu_r 0.1, eta_r 0.3 (epsd)
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -88,6 +89,9 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   MaterialDef pellet;
   pellet.contact.normal_damping_ratio = 0.05;
   if (s.hooke) pellet.contact = liggghts_hooke_law(3242240.2, 0.3, 3242240.2, 0.3, 0.25, 0.5);
+  pellet.contact.rolling = s.rolling;
+  pellet.contact.rolling_friction = 0.1;
+  pellet.contact.rolling_damping = 0.3;
   const MaterialId m = w.add_material(pellet).value();
   if (s.mesh_plate) {
     const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);

@@ -183,6 +183,9 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.ny + r, k.ny);
   P::store(c.nz + r, k.nz);
   P::store(c.normal_force + r, f.normal);
+  P::store(c.elastic_force + r, f.elastic);
+  P::store(c.normal_stiffness + r, f.normal_stiffness);
+  P::store(c.tangential_stiffness + r, f.tangential_stiffness);
   P::store(c.fa_x + r, fx);
   P::store(c.fa_y + r, fy);
   P::store(c.fa_z + r, fz);
@@ -370,6 +373,95 @@ DEM_LAW_PASS(surface_law, surface_law_batch)
 DEM_LAW_PASS(wall_law, wall_law_batch)
 #undef DEM_LAW_PASS
 
+/// Rolling resistance (kernels/laws/rolling.inl) of the rows [r, r + W) the law has evaluated:
+/// the relative spin and R* (pairs, or a particle on a wall), the part's torque T (a gets -T, b +T)
+/// added to the rows' torques and kept in rolling_torque (on a); the part's spring in rolling_*.
+template <class P, class Part, bool Pair>
+inline void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                          const typename P::I& lw) {
+  using V = typename P::V;
+  const ContactColumns& c = g.rows;
+  const ParticleColumns& p = g.particles;
+  RollingInputs<V> in;
+  in.nx = P::load(c.nx + r), in.ny = P::load(c.ny + r), in.nz = P::load(c.nz + r);
+  in.normal_force = P::load(c.normal_force + r);
+  in.elastic_force = P::load(c.elastic_force + r);
+  in.kn = P::load(c.normal_stiffness + r);
+  in.kt = P::load(c.tangential_stiffness + r);
+  const V ra = gather<P>(p.radius, ia), ma = gather<P>(p.mass, ia);
+  const V wax = gather<P>(p.omega_x, ia), way = gather<P>(p.omega_y, ia), waz = gather<P>(p.omega_z, ia);
+  in.inertia = P::broadcast(0.0);
+  if constexpr (Pair) {
+    const V rb = gather<P>(p.radius, ib), mb = gather<P>(p.mass, ib);
+    in.r_eff = ra * rb / (ra + rb);
+    in.wx = wax - gather<P>(p.omega_x, ib), in.wy = way - gather<P>(p.omega_y, ib),
+    in.wz = waz - gather<P>(p.omega_z, ib);
+    if constexpr (Part::needs_inertia) {
+      const V ia2 = ma * ra * ra, ib2 = mb * rb * rb;
+      in.inertia = P::broadcast(1.4) * (ia2 * ib2) / (ia2 + ib2);
+    }
+  } else {
+    const V overlap = P::load(c.overlap + r);
+    const V factor = (ra - P::broadcast(0.5) * overlap) / (ra - overlap);
+    in.r_eff = ra;
+    in.wx = wax * factor, in.wy = way * factor, in.wz = waz * factor;
+    if constexpr (Part::needs_inertia) in.inertia = P::broadcast(1.4) * ma * ra * ra;
+  }
+  V m[3] = {P::load(c.rolling_x + r), P::load(c.rolling_y + r), P::load(c.rolling_z + r)};
+  const RollingTorque<V> t = Part::template evaluate<P>(g.laws, lw, in, m, P::broadcast(g.dt));
+  P::store(c.rolling_x + r, m[0]);
+  P::store(c.rolling_y + r, m[1]);
+  P::store(c.rolling_z + r, m[2]);
+  const V zero = P::broadcast(0.0);
+  P::store(c.rolling_torque_x + r, zero - t.x);
+  P::store(c.rolling_torque_y + r, zero - t.y);
+  P::store(c.rolling_torque_z + r, zero - t.z);
+  P::store(c.ta_x + r, P::load(c.ta_x + r) - t.x);
+  P::store(c.ta_y + r, P::load(c.ta_y + r) - t.y);
+  P::store(c.ta_z + r, P::load(c.ta_z + r) - t.z);
+  if constexpr (Pair) {
+    P::store(c.tb_x + r, P::load(c.tb_x + r) + t.x);
+    P::store(c.tb_y + r, P::load(c.tb_y + r) + t.y);
+    P::store(c.tb_z + r, P::load(c.tb_z + r) + t.z);
+  }
+}
+
+template <class P, bool Pair, class Part>
+void rolling_rows(const LawArgs& g) {
+  law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                    const typename P::I& lw) { rolling_batch<P, Part, Pair>(a, r, ia, ib, lw); });
+}
+
+template <class P, bool Pair>
+inline void rolling_of(const LawArgs&, NoRolling*) {}
+template <class P, bool Pair, class Part>
+inline void rolling_of(const LawArgs& g, Part*) {
+  rolling_rows<P, Pair, Part>(g);
+}
+
+/// The rolling pass of the world's rolling model (kernels/laws/models.hpp); none runs nothing.
+template <class P, bool Pair>
+void rolling_pass(const LawArgs& g) {
+  switch (g.rolling_model) {
+#define DEM_ROLLING_X(name, part) \
+  case kRolling_##name:           \
+    return rolling_of<P, Pair>(g, static_cast<part*>(nullptr));
+    DEM_ROLLING_MODELS(DEM_ROLLING_X)
+#undef DEM_ROLLING_X
+    default:
+      return;
+  }
+}
+
+template <class P>
+void pair_rolling(const LawArgs& g) {
+  rolling_pass<P, true>(g);
+}
+template <class P>
+void wall_rolling(const LawArgs& g) {
+  rolling_pass<P, false>(g);
+}
+
 /// v += dt/2 F/m, w += dt/2 T/I for one batch at i; the mask flags a non-finite velocity.
 template <class L>
 inline typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
@@ -542,6 +634,6 @@ std::size_t pair_candidates(const PairCandidateArgs& a) {
 
 template <class P>
 constexpr KernelTable make_table(const char* name) {
-  return {name,     &pair_filter<P>, &pair_law<P>,        &wall_filter<P>, &wall_law<P>,
-          &kick<P>, &drift<P>,       &wall_candidates<P>, &surface_law<P>, &pair_candidates<P>};
+  return {name,      &pair_filter<P>,     &pair_law<P>,    &wall_filter<P>,     &wall_law<P>,     &kick<P>,
+          &drift<P>, &wall_candidates<P>, &surface_law<P>, &pair_candidates<P>, &pair_rolling<P>, &wall_rolling<P>};
 }

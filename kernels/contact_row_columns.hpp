@@ -44,6 +44,15 @@
   X(vr_x,             output, 0.0, "v_a - v_b at the contact point [m/s]")                        \
   X(vr_y,             output, 0.0, "")                                                            \
   X(vr_z,             output, 0.0, "")                                                            \
+  X(elastic_force,    output, 0.0, "normal force without the dashpot [N] (the rolling load of cdt)") \
+  X(normal_stiffness, output, 0.0, "kn in use [N/m] (Walton-Braun: K1)")                      \
+  X(tangential_stiffness, output, 0.0, "kt in use [N/m]")                                     \
+  X(rolling_x,        state,  0.0, "rolling resistance: spring torque M of epsd, epsd2 [N m]") \
+  X(rolling_y,        state,  0.0, "")                                                            \
+  X(rolling_z,        state,  0.0, "")                                                            \
+  X(rolling_torque_x, state,  0.0, "rolling resistance torque on a [N m] (the rolling pass's output)") \
+  X(rolling_torque_y, state,  0.0, "")                                                            \
+  X(rolling_torque_z, state,  0.0, "")                                                            \
   X(uw_x,             input,  0.0, "feature walls: wall surface velocity at the contact point [m/s]") \
   X(uw_y,             input,  0.0, "")                                                            \
   X(uw_z,             input,  0.0, "")

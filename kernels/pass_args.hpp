@@ -19,6 +19,8 @@ struct LawRecord {
   // model hooke: kn = hooke_prefactor (R_eff^2 m_eff)^(1/5), the fifth root by Newton from
   // hooke_root_start; gamma = hooke_damping sqrt(m_eff kn)
   double hooke_prefactor, hooke_root_start, hooke_damping;
+  // rolling resistance (kernels/laws/rolling.inl): mu_r [-], eta_r [-] (epsd's dashpot)
+  double rolling_friction, rolling_damping;
 };
 inline constexpr std::size_t kLawFields = sizeof(LawRecord) / sizeof(double);
 
@@ -79,8 +81,9 @@ struct LawArgs {
   const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
   std::size_t begin, end;
-  std::uint32_t model = kModel_walton_braun;  ///< one contact model per world (laws/models.hpp)
-  int hooke_iterations = 10;                  ///< Newton steps of the hooke law's fifth root
+  std::uint32_t model = kModel_walton_braun;    ///< one contact model per world (laws/models.hpp)
+  int hooke_iterations = 10;                    ///< Newton steps of the hooke law's fifth root
+  std::uint32_t rolling_model = kRolling_none;  ///< one rolling model per world (laws/models.hpp)
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's
@@ -148,6 +151,10 @@ struct KernelTable {
   /// Contact law of surface rows whose geometry (overlap, normal, surface velocity) is given.
   void (*surface_law)(const LawArgs&);
   std::size_t (*pair_candidates)(const PairCandidateArgs&);
+  /// Rolling resistance of rows the law has evaluated (LawArgs::rolling_model): adds its torque
+  /// to the rows' torques. Pairs, and particle-wall rows (analytic walls and surfaces alike).
+  void (*pair_rolling)(const LawArgs&);
+  void (*wall_rolling)(const LawArgs&);
 };
 
 /// Signed overlap of a sphere with a wall (> 0 touching) and the unit normal particle -> wall;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "laws/rolling.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
 
@@ -46,6 +47,7 @@ Status World::Impl::rebuild_law_table() {
                            "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) +
                                "].model: every material pair of a world uses the same contact model");
   contact_model = n ? static_cast<std::uint32_t>(pair_laws[0].model) : kernels::kModel_walton_braun;
+  if (Status s = detail::world_rolling_model(pair_laws, n, rolling_model); !s.ok()) return s;
   for (std::size_t i = 0; i < n * n; ++i) {
     const ContactLaw& l = pair_laws[i];
     if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);
@@ -61,6 +63,7 @@ Status World::Impl::rebuild_law_table() {
     r.inv_k_tangential = 1.0 / r.k_tangential;
     r.damping_tangential = 2.0 * l.tangential_damping_ratio * std::sqrt(r.k_tangential);
     r.friction = l.friction;
+    detail::fill_rolling(l, r);
     if (l.model == ContactModel::hooke) {
       const double v = l.characteristic_velocity, y = l.young_modulus;
       r.hooke_prefactor = 16.0 / 15.0 * std::pow(y, 0.8) * std::pow(15.0 * v * v / 16.0, 0.2);
@@ -100,7 +103,7 @@ Status World::Impl::rebuild_law_table() {
 
 namespace {
 struct QuarterPeriods {
-  double unloading = INFINITY, tangential = INFINITY;
+  double unloading = INFINITY, tangential = INFINITY, rolling = INFINITY;
 };
 
 QuarterPeriods quarter_periods(const World::Impl& w) {
@@ -129,6 +132,10 @@ QuarterPeriods quarter_periods(const World::Impl& w) {
       }
       q.unloading = std::min(q.unloading, 0.5 * M_PI * std::sqrt(m_eff / k2));
       q.tangential = std::min(q.tangential, 0.5 * M_PI / std::sqrt(3.5 * kt / m_eff));
+      double r_min = INFINITY;
+      for (std::size_t i = 0; i < w.store.size(); ++i) r_min = std::min(r_min, w.store.radius[i]);
+      q.rolling = std::min(q.rolling, detail::rolling_quarter_period(l, l.model == ContactModel::hooke ? k2 : l.k_load,
+                                                                     kt, m_min, r_min));
     }
   }
   return q;
@@ -137,7 +144,7 @@ QuarterPeriods quarter_periods(const World::Impl& w) {
 
 double World::Impl::quarter_period_min() const {
   const QuarterPeriods q = quarter_periods(*this);
-  return std::min(q.unloading, q.tangential);
+  return std::min({q.unloading, q.tangential, q.rolling});
 }
 
 double World::Impl::time_step_now() const {
@@ -149,13 +156,15 @@ double World::Impl::time_step_now() const {
 
 Status World::Impl::check_time_step() {
   const QuarterPeriods q = quarter_periods(*this);
-  const double steps = std::min(q.unloading, q.tangential) / dt;
+  const double steps = std::min({q.unloading, q.tangential, q.rolling}) / dt;
   if (!std::isfinite(steps)) return Status::success();
   std::ostringstream m;
   m.precision(4);
   m << "time step " << dt << " s gives " << steps << " steps per stiffest quarter-period (unloading K2: " << q.unloading
     << " s = " << q.unloading / dt << " steps; tangential-rotational: " << q.tangential << " s = " << q.tangential / dt
-    << " steps)";
+    << " steps";
+  if (std::isfinite(q.rolling)) m << "; rolling spring: " << q.rolling << " s = " << q.rolling / dt << " steps";
+  m << ")";
   if (steps < 3.0 && !config.allow_coarse_time_step)
     return Status::error(StatusCode::time_step_too_large,
                          m.str() + "; at least 3 are required (set config.allow_coarse_time_step to override)");

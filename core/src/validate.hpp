@@ -1,5 +1,6 @@
 // Parameter validation: every rejected value is named with its value and its allowed range.
 #pragma once
+#include <string>
 #include <string_view>
 
 #include "dem/config.hpp"
@@ -18,5 +19,7 @@ Status check_direction(std::string_view name, const Vec3& v);
 Status validate(const WorldConfig& c);
 Status validate(std::string_view prefix, const ContactLaw& law);
 Status validate(const MaterialDef& m);
+/// The rolling part's parameters (core/src/laws/rolling.cpp).
+Status validate_rolling(const std::string& prefix, const ContactLaw& law);
 
 }  // namespace dem::detail

@@ -97,15 +97,23 @@ Result<WallId> push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<de
 
 ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   auto mean = [](double x, double y) { return 0.5 * (x + y); };
-  return {mean(a.k_load, b.k_load),
-          mean(a.restitution, b.restitution),
-          mean(a.friction, b.friction),
-          mean(a.tangential_stiffness_ratio, b.tangential_stiffness_ratio),
-          mean(a.normal_damping_ratio, b.normal_damping_ratio),
-          mean(a.tangential_damping_ratio, b.tangential_damping_ratio),
-          a.model,  // the same model (mixed models are refused at the first advance)
-          mean(a.young_modulus, b.young_modulus),
-          mean(a.characteristic_velocity, b.characteristic_velocity)};
+  ContactLaw m;
+  m.k_load = mean(a.k_load, b.k_load);
+  m.restitution = mean(a.restitution, b.restitution);
+  m.friction = mean(a.friction, b.friction);
+  m.tangential_stiffness_ratio = mean(a.tangential_stiffness_ratio, b.tangential_stiffness_ratio);
+  m.normal_damping_ratio = mean(a.normal_damping_ratio, b.normal_damping_ratio);
+  m.tangential_damping_ratio = mean(a.tangential_damping_ratio, b.tangential_damping_ratio);
+  m.model = a.model;  // the same model (mixed models are refused at the first advance)
+  m.young_modulus = mean(a.young_modulus, b.young_modulus);
+  m.characteristic_velocity = mean(a.characteristic_velocity, b.characteristic_velocity);
+  // rolling: the model of the one that has one (mixed ones are refused at the first advance), the
+  // coefficients' mean with `none` counting as 0
+  m.rolling = a.rolling != RollingModel::none ? a.rolling : b.rolling;
+  auto coefficient = [](const ContactLaw& l, double v) { return l.rolling == RollingModel::none ? 0.0 : v; };
+  m.rolling_friction = mean(coefficient(a, a.rolling_friction), coefficient(b, b.rolling_friction));
+  m.rolling_damping = mean(coefficient(a, a.rolling_damping), coefficient(b, b.rolling_damping));
+  return m;
 }
 }  // namespace
 

@@ -63,6 +63,7 @@ ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, b
   v.tangential_force = {c.fa_x[r] + c.normal_force[r] * c.nx[r], c.fa_y[r] + c.normal_force[r] * c.ny[r],
                         c.fa_z[r] + c.normal_force[r] * c.nz[r]};
   v.relative_velocity = {c.vr_x[r], c.vr_y[r], c.vr_z[r]};
+  v.rolling_torque = {c.rolling_torque_x[r], c.rolling_torque_y[r], c.rolling_torque_z[r]};
   v.start_step = c.start_step[r];
   v.max_normal_force = c.max_normal_force[r];
   v.peak_position = {c.peak_x[r], c.peak_y[r], c.peak_z[r]};

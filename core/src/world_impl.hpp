@@ -40,9 +40,10 @@ struct World::Impl {
   std::uint64_t step = 0;
 
   std::vector<MaterialDef> materials;
-  std::vector<ContactLaw> pair_laws;                         ///< nmat x nmat, symmetric
-  std::vector<kernels::LawRecord> law_table;                 ///< same layout, precomputed
+  std::vector<ContactLaw> pair_laws;                           ///< nmat x nmat, symmetric
+  std::vector<kernels::LawRecord> law_table;                   ///< same layout, precomputed
   std::uint32_t contact_model = kernels::kModel_walton_braun;  ///< of every law (one model per world)
+  std::uint32_t rolling_model = kernels::kRolling_none;        ///< of every law (one rolling model per world)
   int hooke_iterations = 1;  ///< Newton steps of the hooke law's fifth root (from the size range)
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time
@@ -108,6 +109,7 @@ struct World::Impl {
   PhaseTimes phase;
 
   bool forces_valid = false;
+  bool setting_up = false;  ///< inside the set-up force evaluation (no time passes)
   bool rebuild_needed = true;
   bool tables_dirty = true;
   std::uint64_t rebuild_step = 0;  ///< step of the last neighbour rebuild

@@ -76,7 +76,9 @@ Status World::Impl::prepare() {
     phase.neighbour_upkeep += seconds_since(t0);
     if (!unchecked_particles.empty())  // once per batch of new spheres, never per step
       if (Status s = check_new_particles(); !s.ok()) return s;
+    setting_up = true;  // no time passes at this evaluation: no spring or statistic advances
     evaluate_forces();
+    setting_up = false;
     // F = contact + m g, as the kick forms it
     detail::ParticleStore& p = store;
     const Vec3 g = config.gravity;
@@ -212,16 +214,25 @@ void World::Impl::evaluate_forces() {
   update_feature_rows();
   const auto t3 = Clock::now();
   // 3. the contact law over the dense live rows
-  auto law = [&](detail::LiveContacts& rows, auto pass) {
+  //    (then the rolling part, if the world has one, on the same block: a torque of its own)
+  const bool rolling = rolling_model != kernels::kRolling_none;
+  auto law = [&](detail::LiveContacts& rows, auto pass, auto rolling_pass) {
     const kernels::ContactColumns c = rows.columns();
     for_blocks(rows.size(), kRowBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
-      pass({columns, c, law_table.data(), walls_now.data(), dt, begin, end, contact_model, hooke_iterations});
+      // no time passes at the set-up evaluation (before the first step, and again after spheres,
+      // walls or laws were added): the springs (tangential, rolling) keep their stretch and the
+      // statistics their sums, as LIGGGHTS' setup pass writes no history
+      const double step = setting_up ? 0.0 : dt;
+      const kernels::LawArgs args{columns, c,   law_table.data(), walls_now.data(), step,
+                                  begin,   end, contact_model,    hooke_iterations, rolling_model};
+      pass(args);
+      if (rolling) rolling_pass(args);
     });
   };
-  law(pair_rows, kernels->pair_law);
+  law(pair_rows, kernels->pair_law, kernels->pair_rolling);
   const auto t4 = Clock::now();
-  law(wall_rows, kernels->wall_law);
-  law(feature_rows, kernels->surface_law);
+  law(wall_rows, kernels->wall_law, kernels->wall_rolling);
+  law(feature_rows, kernels->surface_law, kernels->wall_rolling);
   const auto t5 = Clock::now();
   using std::chrono::duration;
   phase.pair_contacts += duration<double>(t1 - t0).count() + duration<double>(t4 - t3).count();

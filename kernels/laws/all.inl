@@ -4,3 +4,4 @@
 #include "normal_hooke.inl"
 #include "tangential_cundall_strack.inl"
 #include "tangential_history.inl"
+#include "rolling.inl"

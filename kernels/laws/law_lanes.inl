@@ -30,16 +30,19 @@ struct ContactHistory {
 template <class V>
 struct NormalForce {
   V force;           // F_n, > 0 repulsive [N]
+  V elastic;         // F_n without the dashpot [N] (LIGGGHTS' kn delta: cdt's rolling load)
   V approach_speed;  // v_n = (v_a - v_b) . n, > 0 approaching [m/s]
-  V stiffness;       // the normal stiffness in use [N/m] (parts that tie theirs to it: LIGGGHTS' kt = kn)
+  V stiffness;       // kn [N/m] (parts that tie theirs to it: LIGGGHTS' kt = kn, the rolling stiffness)
   V damping;         // the normal dashpot coefficient in use [kg/s] (likewise)
 };
 
 template <class V>
 struct ContactForce {
-  V normal;          // F_n, > 0 repulsive [N]
-  V tx, ty, tz;      // tangential force on a [N]
-  V approach_speed;  // v_n [m/s]
+  V normal;                                  // F_n, > 0 repulsive [N]
+  V tx, ty, tz;                              // tangential force on a [N]
+  V approach_speed;                          // v_n [m/s]
+  V elastic;                                 // F_n without the dashpot [N]
+  V normal_stiffness, tangential_stiffness;  // kn, kt in use [N/m] (the rolling parts read them)
 };
 
 /// One field of each lane's law record; `scaled` holds law index * kLawFields.
@@ -61,6 +64,8 @@ struct ComposedLaw {
     ContactForce<typename P::V> f;
     f.normal = n.force;
     f.approach_speed = n.approach_speed;
+    f.elastic = n.elastic;
+    f.normal_stiffness = n.stiffness;
     Tangential::template evaluate<P>(laws, lw, k, h, n, dt, f);
     return f;
   }

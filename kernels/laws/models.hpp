@@ -12,7 +12,27 @@
   X(walton_braun, WaltonBraunNormal, CundallStrackTangential) \
   X(hooke, HookeNormal, HistoryTangential)
 
+// The rolling-resistance models (a pass after the law, kernels/laws/rolling.inl), X(name, part);
+// `none` runs no pass. RollingModel in config.hpp follows this list.
+#define DEM_ROLLING_MODELS(X) \
+  X(none, NoRolling)          \
+  X(cdt, CdtRolling)          \
+  X(epsd, EpsdRolling)        \
+  X(epsd2, Epsd2Rolling)
+
 namespace dem::kernels {
+enum RollingCode : unsigned {
+#define DEM_ROLLING_X(name, part) kRolling_##name,
+  DEM_ROLLING_MODELS(DEM_ROLLING_X)
+#undef DEM_ROLLING_X
+      kRollingModels
+};
+inline constexpr const char* kRollingNames[kRollingModels] = {
+#define DEM_ROLLING_X(name, part) #name,
+    DEM_ROLLING_MODELS(DEM_ROLLING_X)
+#undef DEM_ROLLING_X
+};
+
 enum ModelCode : unsigned {
 #define DEM_MODEL_X(name, normal, tangential) kModel_##name,
   DEM_CONTACT_MODELS(DEM_MODEL_X)

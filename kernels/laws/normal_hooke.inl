@@ -31,7 +31,8 @@ inline NormalForce<V> hooke_normal(const HookeNormalLanes<V>& p, const ContactKi
   out.approach_speed = vn;
   const V kn = p.prefactor * fifth_root(k.r_eff * k.r_eff * k.m_eff, p.root_start, iterations);
   const V gamma = p.damping * vsqrt(k.m_eff * kn);
-  out.force = kn * k.overlap + gamma * vn;
+  out.elastic = kn * k.overlap;
+  out.force = out.elastic + gamma * vn;
   out.stiffness = kn;
   out.damping = gamma;
   h.overlap_max = vmax(h.overlap_max, k.overlap);  // kept for the statistics

@@ -34,7 +34,8 @@ inline NormalForce<V> walton_braun_normal(const WaltonBraunNormalLanes<V>& p, co
   const V fn_total = vmax(f_ep + damping * vn, zero);
   const auto pushing = f_ep > zero;
   out.force = vselect(pushing, fn_total, zero);
-  out.stiffness = vselect(on_loading_line, p.k_load, p.k_unload);
+  out.elastic = f_ep;
+  out.stiffness = p.k_load;  // K1 where a part asks for LIGGGHTS' kn (the rolling stiffness of epsd)
   out.damping = damping;
   return out;
 }

@@ -45,6 +45,7 @@ inline void cundall_strack_tangential(const CundallStrackLanes<V>& p, const Cont
   out.tx = tx;
   out.ty = ty;
   out.tz = tz;
+  out.tangential_stiffness = p.k_tangential;
 }
 
 struct CundallStrackTangential {

@@ -35,6 +35,7 @@ inline void history_tangential(const HistoryTangentialLanes<V>& p, const Contact
   h.sy = vselect(slip, zero - ty * inv_kn, sy);
   h.sz = vselect(slip, zero - tz * inv_kn, sz);
   out.tx = tx, out.ty = ty, out.tz = tz;
+  out.tangential_stiffness = kn;
 }
 
 struct HistoryTangential {

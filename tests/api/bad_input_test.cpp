@@ -108,6 +108,37 @@ TEST(BadInput, MixedContactModelsAreRefusedNamingThePair) {
       << s.status.message;
 }
 
+TEST(BadInput, RollingResistanceOutOfRangeOrTwoModelsAreRefusedNamingThem) {
+  World w = must(World::create({}));
+  const MaterialId a = must(w.add_material({}));
+  ContactLaw l;
+  l.rolling = RollingModel::epsd;
+  l.rolling_friction = 11;
+  expect_rejected(w.set_contact_law(a, a, l), "contact_law.rolling_friction");
+  l.rolling_friction = 0.1;
+  l.rolling_damping = -0.5;
+  expect_rejected(w.set_contact_law(a, a, l), "contact_law.rolling_damping");
+  l.rolling_damping = 0.3;
+  l.rolling = static_cast<RollingModel>(9);
+  expect_rejected(w.set_contact_law(a, a, l), "contact_law.rolling");
+  // one rolling model per world: pairs without say none
+  const MaterialId b = must(w.add_material({}));
+  ContactLaw cdt, epsd;
+  cdt.rolling = RollingModel::cdt;
+  epsd.rolling = RollingModel::epsd;
+  ASSERT_TRUE(w.set_contact_law(a, a, cdt).ok());
+  ASSERT_TRUE(w.set_contact_law(b, b, epsd).ok());
+  must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
+  const StepStatus s = w.advance_steps(1);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.status.message.find("a world has one rolling model"), std::string::npos) << s.status.message;
+  EXPECT_NE(s.status.message.find("cdt"), std::string::npos) << s.status.message;
+  ContactLaw none;
+  ASSERT_TRUE(w.set_contact_law(b, b, none).ok());
+  ASSERT_TRUE(w.set_contact_law(a, b, none).ok());
+  EXPECT_TRUE(w.advance_steps(1).ok());
+}
+
 TEST(TimeStep, CoarseStepWarnsNamingBothNumbersAndVeryCoarseStepIsRefused) {
   std::vector<std::string> logged;
   WorldConfig cfg;

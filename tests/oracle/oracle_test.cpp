@@ -1,6 +1,7 @@
 // Every compiled ISA the CPU has gives the reference path's bits: same state hash after 1,000
 // steps of a dense random packing of 5,000 pellets with walls (a rotating plate, the cylinder,
 // a lid), and the same contacts.
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 #include <cstdio>
@@ -87,6 +88,36 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithTheHookeLaw) {
   EXPECT_GT(ref.contacts, oracle_particles() / 40);
   EXPECT_EQ(wide.contacts, ref.contacts);
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference with the hooke law";
+}
+
+// Rolling resistance on (each model, the seed's law and hooke's, pairs, walls and the hatched
+// plate's surface rows): every path gives the reference bits, and so do 2 threads.
+TEST_P(Oracle, WidePathGivesTheReferenceBitsWithRollingResistance) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  for (const RollingModel rolling : {RollingModel::cdt, RollingModel::epsd, RollingModel::epsd2})
+    for (const bool hooke : {false, true}) {
+      auto run_with = [&](KernelPath p, int threads) {
+        bench::DenseBedSpec spec;
+        spec.particles = oracle_particles() / 4;
+        spec.path = p;
+        spec.threads = threads;
+        spec.hatched_plate = true;
+        spec.hooke = hooke;
+        spec.rolling = rolling;
+        World w = bench::make_dense_bed(spec);
+        EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
+        double torque = 0.0;
+        for (const ContactView& c : w.contacts()) torque += std::abs(c.rolling_torque.x) + std::abs(c.rolling_torque.y);
+        return std::pair{w.state_hash(), torque};
+      };
+      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
+      EXPECT_GT(ref.second, 0.0) << "the rolling part acted";
+      EXPECT_EQ(wide.first, ref.first) << kernels::isa_name(isa) << ", rolling model " << static_cast<int>(rolling)
+                                       << (hooke ? ", hooke" : ", Walton-Braun");
+      EXPECT_EQ(threads.first, ref.first) << "2 threads, rolling model " << static_cast<int>(rolling);
+    }
 }
 
 TEST_P(Oracle, PairCandidatesAreTheReferenceListAndTheBruteForceSet) {

@@ -67,6 +67,9 @@ TEST(SpheronizerConfig, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_NE(error("[piv]\ndelta_r = [0.0]\n").find("piv.delta_r"), std::string::npos);
   EXPECT_NE(error("[piv]\nmode = \"ptv\"\n").find("particles, piv"), std::string::npos);
   EXPECT_NE(error("[piv]\nsector_centre_deg = 170.0\n").find("piv.sector_width_deg"), std::string::npos);
+  EXPECT_NE(error("[material]\nrolling = \"spin\"\n").find("none, cdt, epsd, epsd2"), std::string::npos);
+  EXPECT_NE(error("[material]\nrolling_friction = 11\n").find("material.rolling_friction"), std::string::npos);
+  EXPECT_NE(error("[material]\nrolling_damping = -1\n").find("[0, 10]"), std::string::npos);
 }
 
 TEST(SpheronizerConfig, CameraListsRoundTripInMillimetres) {

@@ -35,6 +35,10 @@ young_particle = 3242240.2    # hooke: Young's modulus of the pellets [Pa]
 young_wall = 1371746.4        # hooke: of the walls [Pa]
 poisson = 0.3                 # hooke
 characteristic_velocity = 1.0 # hooke: LIGGGHTS' v_c [m/s]
+rolling = "none"              # rolling resistance as LIGGGHTS' rolling_friction: none | cdt | epsd | epsd2
+rolling_friction = 0.0        # mu_r of pellet pairs (LIGGGHTS' coefficientRollingFriction)
+rolling_friction_wall = 0.0   # mu_r of pellets on the wall, lid and plate
+rolling_damping = 0.0         # eta_r, epsd's dashpot (LIGGGHTS' coefficientRollingViscousDamping)
 
 [geometry]
 vessel_diameter = 300.0  # [mm]
@@ -170,6 +174,20 @@ const std::map<std::string, Key>& keys() {
     num("material.young_wall", 1.0, 1e12, 1.0, &Config::young_wall);
     num("material.poisson", 0.0, 0.4999, 1.0, &Config::poisson);
     num("material.characteristic_velocity", 1e-6, 1e3, 1.0, &Config::characteristic_velocity);
+    num("material.rolling_friction", 0.0, 10.0, 1.0, &Config::rolling_friction);
+    num("material.rolling_friction_wall", 0.0, 10.0, 1.0, &Config::rolling_friction_wall);
+    num("material.rolling_damping", 0.0, 10.0, 1.0, &Config::rolling_damping);
+    m["material.rolling"] = {0,
+                             0,
+                             nullptr,
+                             nullptr,
+                             [](Config& c, const std::string& v) -> dem::Status {
+                               if (v != "none" && v != "cdt" && v != "epsd" && v != "epsd2")
+                                 return bad("material.rolling", "'" + v + "' is not one of none, cdt, epsd, epsd2");
+                               c.rolling_model = v;
+                               return dem::Status::success();
+                             },
+                             [](const Config& c) { return c.rolling_model; }};
     num("run.initial_state_dz", -1e3, 1e3, 1e-3, &Config::initial_state_dz);
     num("run.initial_state_radius_tolerance", 0.0, 0.99, 1.0, &Config::initial_state_radius_tolerance);
     num("run.initial_state_max_overlap", 0.0, 1.0, 1.0, &Config::initial_state_max_overlap);

@@ -30,6 +30,10 @@ struct Config {
   double young_wall = 1371746.4;         ///< hooke [Pa]
   double poisson = 0.3;                  ///< hooke
   double characteristic_velocity = 1.0;  ///< hooke, LIGGGHTS' v_c [m/s]
+  /// rolling resistance (LIGGGHTS' rolling_friction): none | cdt | epsd | epsd2, mu_r of the
+  /// pellet pairs and of the pellets on the walls and plate, eta_r (epsd's dashpot)
+  std::string rolling_model = "none";
+  double rolling_friction = 0.0, rolling_friction_wall = 0.0, rolling_damping = 0.0;
   // geometry
   double vessel_radius = 0.150;  ///< [m]
   double lid_height = 0.240;     ///< above the stud tops [m]

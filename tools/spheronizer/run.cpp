@@ -53,7 +53,12 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   Vessel v{std::move(w).value(), {}, {}, {}, 0, 0};
   dem::MaterialDef pellet;
   pellet.density = c.density;
-  pellet.contact = {c.stiffness, c.restitution, c.friction, 2.0 / 7.0, c.damping_ratio, 0.0};
+  pellet.contact.k_load = c.stiffness;
+  pellet.contact.restitution = c.restitution;
+  pellet.contact.friction = c.friction;
+  pellet.contact.tangential_stiffness_ratio = 2.0 / 7.0;
+  pellet.contact.normal_damping_ratio = c.damping_ratio;
+  pellet.contact.tangential_damping_ratio = 0.0;
   dem::ContactLaw wall_law = pellet.contact;
   wall_law.k_load = c.stiffness_wall;
   if (c.contact_model == "hooke") {  // LIGGGHTS' law: Y_eff per pair, as the peer deck
@@ -62,6 +67,16 @@ dem::Result<Vessel> build_vessel(const Config& c) {
     wall_law = dem::liggghts_hooke_law(c.young_particle, c.poisson, c.young_wall, c.poisson, c.restitution, c.friction,
                                        c.characteristic_velocity);
   }
+  const dem::RollingModel rolling = c.rolling_model == "cdt"     ? dem::RollingModel::cdt
+                                    : c.rolling_model == "epsd"  ? dem::RollingModel::epsd
+                                    : c.rolling_model == "epsd2" ? dem::RollingModel::epsd2
+                                                                 : dem::RollingModel::none;
+  for (dem::ContactLaw* l : {&pellet.contact, &wall_law}) {
+    l->rolling = rolling;
+    l->rolling_damping = c.rolling_damping;
+  }
+  pellet.contact.rolling_friction = c.rolling_friction;
+  wall_law.rolling_friction = c.rolling_friction_wall;
   auto mp = v.world.add_material(pellet);
   if (!mp) return mp.status();
   dem::MaterialDef steel = pellet;  // the walls' own law is set per pair below

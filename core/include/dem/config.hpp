@@ -73,6 +73,23 @@ enum class ContactModel : std::uint8_t {
   hooke
 };
 
+/// Rolling resistance of a contact, as LIGGGHTS 3.8 defines it (`rolling_friction` cdt, epsd,
+/// epsd2; kernels/laws/rolling.inl has the equations). A torque of its own against the relative
+/// spin w_r = w_a - w_b (a wall: w_a (r - delta/2)/(r - delta), the wall's spin not subtracted),
+/// limited by mu_r R* |F_n|, R* = r_a r_b/(r_a + r_b) (a wall: r). One rolling model per world;
+/// pairs with `none` in a world of another get mu_r = 0.
+enum class RollingModel : std::uint8_t {
+  none,
+  /// constant directional torque mu_r F_el R* w_r/|w_r| (F_el: F_n without its dashpot); no
+  /// history; it does not vanish at rest (a resting sphere chatters at ~1e-3 rad/s, as in LIGGGHTS)
+  cdt,
+  /// elastic-plastic spring-dashpot (Ai et al. 2011): spring kr = 2.25 kn mu_r^2 R*^2 on the
+  /// rolling angle, capped at mu_r R* |F_n|, dashpot C_r = eta_r 2 sqrt(I_r kr) while below the cap
+  epsd,
+  /// as epsd with kr = kt R*^2 and no dashpot (Iwashita & Oda)
+  epsd2
+};
+
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
 /// viscous term, a Cundall-Strack tangential spring and Coulomb friction (or, with
 /// model = hooke, LIGGGHTS' linear spring-dashpot: k_load, the stiffness ratio and the damping
@@ -94,6 +111,11 @@ struct ContactLaw {
   double young_modulus = 0.0;
   /// hooke: LIGGGHTS' characteristicVelocity v_c [m/s] (a constant of its stiffness formula); (0, 1e3]
   double characteristic_velocity = 1.0;
+  RollingModel rolling = RollingModel::none;
+  /// mu_r, LIGGGHTS' coefficientRollingFriction [-]; [0, 10]
+  double rolling_friction = 0.0;
+  /// eta_r, LIGGGHTS' coefficientRollingViscousDamping (epsd only) [-]; [0, 10]
+  double rolling_damping = 0.0;
 };
 
 /// LIGGGHTS' hooke law between materials i and j (Young's moduli [Pa], Poisson ratios), with

@@ -38,6 +38,7 @@ struct ContactView {
   double normal_force = 0;    ///< F_n >= 0 [N] (repulsive)
   Vec3 tangential_force{};    ///< on a [N]
   Vec3 relative_velocity{};   ///< v_a - v_b at the contact point [m/s]
+  Vec3 rolling_torque{};      ///< rolling resistance torque on a [N m] (b gets its opposite); 0 without
   std::uint64_t start_step = 0;
   double max_normal_force = 0;  ///< [N]
   Vec3 peak_position{};         ///< contact point where the normal force peaked [m]
