@@ -67,12 +67,13 @@ struct DenseBedSpec {
   double plate_rpm = 300.0;        ///< the disk turns, so the bed keeps moving
   std::uint64_t settle_steps = 0;  ///< steps run before the world is handed out
   std::uint64_t seed = 1;
-  double polydispersity = 0.1;                ///< radii uniform in r (1 +- this)
-  bool hatched_plate = false;                 ///< the analytic cross-hatched plate instead of a flat disk
-  bool mesh_plate = false;                    ///< the cross-hatched plate as a triangle mesh
-  double skin = -1.0;                         ///< WorldConfig::skin (negative: automatic, r_min / 2)
-  bool hooke = false;                         ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
-  RollingModel rolling = RollingModel::none;  ///< rolling resistance, mu_r 0.1, eta_r 0.3 (epsd)
+  double polydispersity = 0.1;                   ///< radii uniform in r (1 +- this)
+  bool hatched_plate = false;                    ///< the analytic cross-hatched plate instead of a flat disk
+  bool mesh_plate = false;                       ///< the cross-hatched plate as a triangle mesh
+  double skin = -1.0;                            ///< WorldConfig::skin (negative: automatic, r_min / 2)
+  bool hooke = false;                            ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
+  RollingModel rolling = RollingModel::none;     ///< rolling resistance, mu_r 0.1, eta_r 0.3 (epsd)
+  CohesionModel cohesion = CohesionModel::none;  ///< cohesion, k 2e4 J/m^3
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -92,6 +93,8 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   pellet.contact.rolling = s.rolling;
   pellet.contact.rolling_friction = 0.1;
   pellet.contact.rolling_damping = 0.3;
+  pellet.contact.cohesion = s.cohesion;
+  pellet.contact.cohesion_energy_density = 2e4;
   const MaterialId m = w.add_material(pellet).value();
   if (s.mesh_plate) {
     const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);

@@ -14,6 +14,7 @@ add_library(dem_core STATIC
   src/initial_check.cpp
   src/time_step_check.cpp
   src/laws/rolling.cpp
+  src/laws/cohesion.cpp
   src/build_info.cpp)
 target_include_directories(dem_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

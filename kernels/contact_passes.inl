@@ -142,7 +142,12 @@ void wall_filter(FilterArgs& f) {
 
 /// The models of kernels/laws/models.hpp as composed laws (their parts' adapters give
 /// `needs_radius` and `evaluate`).
-#define DEM_MODEL_X(name, normal, tangential) using name##_model = ComposedLaw<normal, tangential>;
+template <class Normal, class Tangential>
+struct ModelParts {
+  template <class Cohesion>
+  using with = ComposedLaw<Normal, Tangential, Cohesion>;
+};
+#define DEM_MODEL_X(name, normal, tangential) using name##_model = ModelParts<normal, tangential>;
 DEM_CONTACT_MODELS(DEM_MODEL_X)
 #undef DEM_MODEL_X
 
@@ -186,6 +191,7 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.elastic_force + r, f.elastic);
   P::store(c.normal_stiffness + r, f.normal_stiffness);
   P::store(c.tangential_stiffness + r, f.tangential_stiffness);
+  P::store(c.cohesion_force + r, f.cohesion);
   P::store(c.fa_x + r, fx);
   P::store(c.fa_y + r, fy);
   P::store(c.fa_z + r, fz);
@@ -229,8 +235,9 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
     const V ra = gather<P>(p.radius, ia), rb = gather<P>(p.radius, ib);
     k.r_eff = ra * rb / (ra + rb);
   }
+  if constexpr (Model::needs_radii) k.ra = gather<P>(p.radius, ia), k.rb = gather<P>(p.radius, ib);
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, dt, g.hooke_iterations);
+  const ContactForce<V> f = Model::template force<P, true>(g.laws, lw, k, h, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
@@ -252,8 +259,9 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   k.m_eff = gather<P>(p.mass, ia);  // a wall: m_eff = m, R_eff = r
   k.sqrt_m_eff = vsqrt(k.m_eff);
   k.r_eff = Model::needs_radius ? gather<P>(p.radius, ia) : P::broadcast(0.0);
+  if constexpr (Model::needs_radii) k.ra = gather<P>(p.radius, ia), k.rb = k.ra;
   ContactHistory<V> h = load_history<P>(g.rows, r);
-  const ContactForce<V> f = Model::template force<P>(g.laws, lw, k, h, dt, g.hooke_iterations);
+  const ContactForce<V> f = Model::template force<P, false>(g.laws, lw, k, h, dt, g.hooke_iterations);
   finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
                  gather<P>(p.pos_z, ia));
 }
@@ -342,13 +350,27 @@ struct ModelTag {
   using type = M;
 };
 
-/// Calls f(ModelTag<model>) for the model code (the host checked it: kernels/laws/models.hpp).
+/// Calls f(ModelTag<composed law>) for the model and cohesion codes (the host checked them:
+/// kernels/laws/models.hpp).
+template <class Parts, class F>
+inline void with_cohesion(std::uint32_t cohesion, F&& f) {
+  switch (cohesion) {
+#define DEM_COHESION_X(name, part)                      \
+  case kCohesion_##name:                                \
+    f(ModelTag<typename Parts::template with<part>>{}); \
+    return;
+    DEM_COHESION_MODELS(DEM_COHESION_X)
+#undef DEM_COHESION_X
+    default:
+      return;
+  }
+}
 template <class F>
-inline void with_model(std::uint32_t model, F&& f) {
+inline void with_model(std::uint32_t model, std::uint32_t cohesion, F&& f) {
   switch (model) {
 #define DEM_MODEL_X(name, normal, tangential) \
   case kModel_##name:                         \
-    f(ModelTag<name##_model>{});              \
+    with_cohesion<name##_model>(cohesion, f); \
     return;
     DEM_CONTACT_MODELS(DEM_MODEL_X)
 #undef DEM_MODEL_X
@@ -358,15 +380,15 @@ inline void with_model(std::uint32_t model, F&& f) {
 }
 
 // The law passes: one instantiation per contact model, chosen once per pass (one model per world).
-#define DEM_LAW_PASS(name, batch)                                                                        \
-  template <class P, class Model>                                                                        \
-  void name##_of(const LawArgs& g) {                                                                     \
-    law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib, \
-                      const typename P::I& lw) { batch<P, Model>(a, r, ia, ib, lw); });                  \
-  }                                                                                                      \
-  template <class P>                                                                                     \
-  void name(const LawArgs& g) {                                                                          \
-    with_model(g.model, [&](auto tag) { name##_of<P, typename decltype(tag)::type>(g); });               \
+#define DEM_LAW_PASS(name, batch)                                                                            \
+  template <class P, class Model>                                                                            \
+  void name##_of(const LawArgs& g) {                                                                         \
+    law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,     \
+                      const typename P::I& lw) { batch<P, Model>(a, r, ia, ib, lw); });                      \
+  }                                                                                                          \
+  template <class P>                                                                                         \
+  void name(const LawArgs& g) {                                                                              \
+    with_model(g.model, g.cohesion_model, [&](auto tag) { name##_of<P, typename decltype(tag)::type>(g); }); \
   }
 DEM_LAW_PASS(pair_law, pair_law_batch)
 DEM_LAW_PASS(surface_law, surface_law_batch)
@@ -384,7 +406,7 @@ inline void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& 
   const ParticleColumns& p = g.particles;
   RollingInputs<V> in;
   in.nx = P::load(c.nx + r), in.ny = P::load(c.ny + r), in.nz = P::load(c.nz + r);
-  in.normal_force = P::load(c.normal_force + r);
+  in.normal_force = P::load(c.normal_force + r) - P::load(c.cohesion_force + r);  // the normal part's alone
   in.elastic_force = P::load(c.elastic_force + r);
   in.kn = P::load(c.normal_stiffness + r);
   in.kt = P::load(c.tangential_stiffness + r);

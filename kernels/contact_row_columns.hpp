@@ -47,6 +47,7 @@
   X(elastic_force,    output, 0.0, "normal force without the dashpot [N] (the rolling load of cdt)") \
   X(normal_stiffness, output, 0.0, "kn in use [N/m] (Walton-Braun: K1)")                      \
   X(tangential_stiffness, output, 0.0, "kt in use [N/m]")                                     \
+  X(cohesion_force,   output, 0.0, "cohesion's part of the normal force [N] (<= 0: attractive)") \
   X(rolling_x,        state,  0.0, "rolling resistance: spring torque M of epsd, epsd2 [N m]") \
   X(rolling_y,        state,  0.0, "")                                                            \
   X(rolling_z,        state,  0.0, "")                                                            \

@@ -21,6 +21,8 @@ struct LawRecord {
   double hooke_prefactor, hooke_root_start, hooke_damping;
   // rolling resistance (kernels/laws/rolling.inl): mu_r [-], eta_r [-] (epsd's dashpot)
   double rolling_friction, rolling_damping;
+  // cohesion (kernels/laws/cohesion.inl): k [J/m^3]
+  double cohesion_energy_density;
 };
 inline constexpr std::size_t kLawFields = sizeof(LawRecord) / sizeof(double);
 
@@ -81,9 +83,10 @@ struct LawArgs {
   const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
   std::size_t begin, end;
-  std::uint32_t model = kModel_walton_braun;    ///< one contact model per world (laws/models.hpp)
-  int hooke_iterations = 10;                    ///< Newton steps of the hooke law's fifth root
-  std::uint32_t rolling_model = kRolling_none;  ///< one rolling model per world (laws/models.hpp)
+  std::uint32_t model = kModel_walton_braun;      ///< one contact model per world (laws/models.hpp)
+  int hooke_iterations = 10;                      ///< Newton steps of the hooke law's fifth root
+  std::uint32_t rolling_model = kRolling_none;    ///< one rolling model per world (laws/models.hpp)
+  std::uint32_t cohesion_model = kCohesion_none;  ///< one cohesion model per world (laws/models.hpp)
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's

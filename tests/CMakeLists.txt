@@ -23,6 +23,7 @@ add_executable(dem_tests
   unit/contact_claims_test.cpp
   unit/stl_plate_test.cpp
   unit/rolling_resistance_test.cpp
+  unit/cohesion_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp

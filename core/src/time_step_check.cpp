@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "laws/cohesion.hpp"
 #include "laws/rolling.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
@@ -48,6 +49,7 @@ Status World::Impl::rebuild_law_table() {
                                "].model: every material pair of a world uses the same contact model");
   contact_model = n ? static_cast<std::uint32_t>(pair_laws[0].model) : kernels::kModel_walton_braun;
   if (Status s = detail::world_rolling_model(pair_laws, n, rolling_model); !s.ok()) return s;
+  if (Status s = detail::world_cohesion_model(pair_laws, n, cohesion_model); !s.ok()) return s;
   for (std::size_t i = 0; i < n * n; ++i) {
     const ContactLaw& l = pair_laws[i];
     if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);
@@ -64,6 +66,7 @@ Status World::Impl::rebuild_law_table() {
     r.damping_tangential = 2.0 * l.tangential_damping_ratio * std::sqrt(r.k_tangential);
     r.friction = l.friction;
     detail::fill_rolling(l, r);
+    detail::fill_cohesion(l, r);
     if (l.model == ContactModel::hooke) {
       const double v = l.characteristic_velocity, y = l.young_modulus;
       r.hooke_prefactor = 16.0 / 15.0 * std::pow(y, 0.8) * std::pow(15.0 * v * v / 16.0, 0.2);

@@ -70,6 +70,7 @@ Status validate(std::string_view prefix, const ContactLaw& law) {
   if (law.model != ContactModel::walton_braun && law.model != ContactModel::hooke)
     return Status::error(StatusCode::invalid_parameter, p + ".model: not walton_braun or hooke");
   if (Status s = validate_rolling(p, law); !s.ok()) return s;
+  if (Status s = validate_cohesion(p, law); !s.ok()) return s;
   if (law.model == ContactModel::hooke) {
     Status s = check_range(p + ".young_modulus", law.young_modulus, 0.0, Bound::open, 1e12, Bound::closed);
     if (s.ok()) s = check_range(p + ".restitution", law.restitution, 0.0, Bound::open, 1.0, Bound::closed);

@@ -21,5 +21,7 @@ Status validate(std::string_view prefix, const ContactLaw& law);
 Status validate(const MaterialDef& m);
 /// The rolling part's parameters (core/src/laws/rolling.cpp).
 Status validate_rolling(const std::string& prefix, const ContactLaw& law);
+/// The cohesion part's parameters (core/src/laws/cohesion.cpp).
+Status validate_cohesion(const std::string& prefix, const ContactLaw& law);
 
 }  // namespace dem::detail

@@ -113,6 +113,10 @@ ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   auto coefficient = [](const ContactLaw& l, double v) { return l.rolling == RollingModel::none ? 0.0 : v; };
   m.rolling_friction = mean(coefficient(a, a.rolling_friction), coefficient(b, b.rolling_friction));
   m.rolling_damping = mean(coefficient(a, a.rolling_damping), coefficient(b, b.rolling_damping));
+  // cohesion likewise
+  m.cohesion = a.cohesion != CohesionModel::none ? a.cohesion : b.cohesion;
+  auto energy = [](const ContactLaw& l) { return l.cohesion == CohesionModel::none ? 0.0 : l.cohesion_energy_density; };
+  m.cohesion_energy_density = mean(energy(a), energy(b));
   return m;
 }
 }  // namespace

@@ -60,6 +60,7 @@ ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, b
   v.overlap_max = c.overlap_max[r];
   v.normal = {c.nx[r], c.ny[r], c.nz[r]};
   v.normal_force = c.normal_force[r];
+  v.cohesion_force = c.cohesion_force[r];
   v.tangential_force = {c.fa_x[r] + c.normal_force[r] * c.nx[r], c.fa_y[r] + c.normal_force[r] * c.ny[r],
                         c.fa_z[r] + c.normal_force[r] * c.nz[r]};
   v.relative_velocity = {c.vr_x[r], c.vr_y[r], c.vr_z[r]};

@@ -223,8 +223,9 @@ void World::Impl::evaluate_forces() {
       // walls or laws were added): the springs (tangential, rolling) keep their stretch and the
       // statistics their sums, as LIGGGHTS' setup pass writes no history
       const double step = setting_up ? 0.0 : dt;
-      const kernels::LawArgs args{columns, c,   law_table.data(), walls_now.data(), step,
-                                  begin,   end, contact_model,    hooke_iterations, rolling_model};
+      const kernels::LawArgs args{columns,       c,   law_table.data(), walls_now.data(), step,
+                                  begin,         end, contact_model,    hooke_iterations, rolling_model,
+                                  cohesion_model};
       pass(args);
       if (rolling) rolling_pass(args);
     });

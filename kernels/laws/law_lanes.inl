@@ -19,6 +19,7 @@ struct ContactKinematics {
   V sqrt_m_eff;  // sqrt(m_eff) [sqrt(kg)]
   V m_eff;       // [kg] (parts that need it: the hooke normal)
   V r_eff;       // [m], r for a wall (parts that need it; 0 where no part of the model does)
+  V ra, rb;      // the radii [m] (parts that need them: cohesion; a wall: rb = ra, unused)
 };
 
 template <class V>
@@ -43,6 +44,7 @@ struct ContactForce {
   V approach_speed;                          // v_n [m/s]
   V elastic;                                 // F_n without the dashpot [N]
   V normal_stiffness, tangential_stiffness;  // kn, kt in use [N/m] (the rolling parts read them)
+  V cohesion;                                // F_coh, part of `normal` [N] (<= 0)
 };
 
 /// One field of each lane's law record; `scaled` holds law index * kLawFields.
@@ -51,12 +53,13 @@ inline typename P::V law_field(const LawRecord* laws, double LawRecord::*field, 
   return P::gather(&(laws[0].*field), scaled);
 }
 
-/// Composes a normal and a tangential part into the contact force (the parts' adapters give
-/// `needs_radius` and `evaluate`).
-template <class Normal, class Tangential>
+/// Composes a normal, a tangential and a cohesion part into the contact force (the parts'
+/// adapters give `needs_radius`, `acts` and `evaluate` / `force`). Pair: a pair, else a wall.
+template <class Normal, class Tangential, class Cohesion>
 struct ComposedLaw {
   static constexpr bool needs_radius = Normal::needs_radius;
-  template <class P>
+  static constexpr bool needs_radii = Cohesion::acts;
+  template <class P, bool Pair>
   static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
                                            const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
                                            const typename P::V& dt, int iterations) {
@@ -67,6 +70,8 @@ struct ComposedLaw {
     f.elastic = n.elastic;
     f.normal_stiffness = n.stiffness;
     Tangential::template evaluate<P>(laws, lw, k, h, n, dt, f);
+    f.cohesion = Cohesion::template force<P, Pair>(laws, lw, k);
+    if constexpr (Cohesion::acts) f.normal = f.normal + f.cohesion;  // after the tangential limit
     return f;
   }
 };

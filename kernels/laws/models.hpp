@@ -20,7 +20,26 @@
   X(epsd, EpsdRolling)        \
   X(epsd2, Epsd2Rolling)
 
+// The cohesion models (a part of the law after the tangential one, kernels/laws/cohesion.inl),
+// X(name, part); each contact model is instantiated with each. CohesionModel in config.hpp
+// follows this list.
+#define DEM_COHESION_MODELS(X) \
+  X(none, NoCohesion)          \
+  X(sjkr, SjkrCohesion)        \
+  X(sjkr2, Sjkr2Cohesion)
+
 namespace dem::kernels {
+enum CohesionCode : unsigned {
+#define DEM_COHESION_X(name, part) kCohesion_##name,
+  DEM_COHESION_MODELS(DEM_COHESION_X)
+#undef DEM_COHESION_X
+      kCohesionModels
+};
+inline constexpr const char* kCohesionNames[kCohesionModels] = {
+#define DEM_COHESION_X(name, part) #name,
+    DEM_COHESION_MODELS(DEM_COHESION_X)
+#undef DEM_COHESION_X
+};
 enum RollingCode : unsigned {
 #define DEM_ROLLING_X(name, part) kRolling_##name,
   DEM_ROLLING_MODELS(DEM_ROLLING_X)

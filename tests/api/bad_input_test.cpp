@@ -139,6 +139,28 @@ TEST(BadInput, RollingResistanceOutOfRangeOrTwoModelsAreRefusedNamingThem) {
   EXPECT_TRUE(w.advance_steps(1).ok());
 }
 
+TEST(BadInput, CohesionOutOfRangeOrTwoModelsAreRefusedNamingThem) {
+  World w = must(World::create({}));
+  const MaterialId a = must(w.add_material({}));
+  ContactLaw l;
+  l.cohesion = CohesionModel::sjkr;
+  l.cohesion_energy_density = -1;
+  expect_rejected(w.set_contact_law(a, a, l), "contact_law.cohesion_energy_density");
+  l.cohesion_energy_density = 1e4;
+  l.cohesion = static_cast<CohesionModel>(7);
+  expect_rejected(w.set_contact_law(a, a, l), "contact_law.cohesion");
+  const MaterialId b = must(w.add_material({}));
+  ContactLaw one, two;
+  one.cohesion = CohesionModel::sjkr;
+  two.cohesion = CohesionModel::sjkr2;
+  ASSERT_TRUE(w.set_contact_law(a, a, one).ok());
+  ASSERT_TRUE(w.set_contact_law(b, b, two).ok());
+  must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
+  const StepStatus s = w.advance_steps(1);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.status.message.find("a world has one cohesion model"), std::string::npos) << s.status.message;
+}
+
 TEST(TimeStep, CoarseStepWarnsNamingBothNumbersAndVeryCoarseStepIsRefused) {
   std::vector<std::string> logged;
   WorldConfig cfg;

@@ -120,6 +120,37 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithRollingResistance) {
     }
 }
 
+// Cohesion on (each model, with and without rolling resistance, the seed's law and hooke's): every
+// path gives the reference bits, and so do 2 threads.
+TEST_P(Oracle, WidePathGivesTheReferenceBitsWithCohesion) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  for (const CohesionModel cohesion : {CohesionModel::sjkr, CohesionModel::sjkr2})
+    for (const bool hooke : {false, true}) {
+      auto run_with = [&](KernelPath p, int threads) {
+        bench::DenseBedSpec spec;
+        spec.particles = oracle_particles() / 4;
+        spec.path = p;
+        spec.threads = threads;
+        spec.hatched_plate = true;
+        spec.hooke = hooke;
+        spec.cohesion = cohesion;
+        spec.rolling = hooke ? RollingModel::epsd : RollingModel::none;
+        World w = bench::make_dense_bed(spec);
+        EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
+        double pull = 0.0;
+        for (const ContactView& c : w.contacts()) pull += c.cohesion_force;
+        return std::pair{w.state_hash(), pull};
+      };
+      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
+      EXPECT_LT(ref.second, 0.0) << "the cohesion part acted";
+      EXPECT_EQ(wide.first, ref.first) << kernels::isa_name(isa) << ", cohesion model " << static_cast<int>(cohesion)
+                                       << (hooke ? ", hooke with epsd" : ", Walton-Braun");
+      EXPECT_EQ(threads.first, ref.first) << "2 threads, cohesion model " << static_cast<int>(cohesion);
+    }
+}
+
 TEST_P(Oracle, PairCandidatesAreTheReferenceListAndTheBruteForceSet) {
   // the neighbour search's pass: 600 spheres (r 1-3 mm) in a 30 mm box, every range shape the
   // search uses (a range with itself, two ranges, ranges shorter than a batch), against the

@@ -39,6 +39,9 @@ rolling = "none"              # rolling resistance as LIGGGHTS' rolling_friction
 rolling_friction = 0.0        # mu_r of pellet pairs (LIGGGHTS' coefficientRollingFriction)
 rolling_friction_wall = 0.0   # mu_r of pellets on the wall, lid and plate
 rolling_damping = 0.0         # eta_r, epsd's dashpot (LIGGGHTS' coefficientRollingViscousDamping)
+cohesion = "none"             # cohesion as LIGGGHTS' cohesion (tangential_reduce off): none | sjkr | sjkr2
+cohesion_energy_density = 0.0      # k of pellet pairs [J/m^3] (LIGGGHTS' cohesionEnergyDensity)
+cohesion_energy_density_wall = 0.0 # k of pellets on the wall, lid and plate [J/m^3]
 
 [geometry]
 vessel_diameter = 300.0  # [mm]
@@ -177,6 +180,19 @@ const std::map<std::string, Key>& keys() {
     num("material.rolling_friction", 0.0, 10.0, 1.0, &Config::rolling_friction);
     num("material.rolling_friction_wall", 0.0, 10.0, 1.0, &Config::rolling_friction_wall);
     num("material.rolling_damping", 0.0, 10.0, 1.0, &Config::rolling_damping);
+    num("material.cohesion_energy_density", 0.0, 1e12, 1.0, &Config::cohesion_energy_density);
+    num("material.cohesion_energy_density_wall", 0.0, 1e12, 1.0, &Config::cohesion_energy_density_wall);
+    m["material.cohesion"] = {0,
+                              0,
+                              nullptr,
+                              nullptr,
+                              [](Config& c, const std::string& v) -> dem::Status {
+                                if (v != "none" && v != "sjkr" && v != "sjkr2")
+                                  return bad("material.cohesion", "'" + v + "' is not one of none, sjkr, sjkr2");
+                                c.cohesion_model = v;
+                                return dem::Status::success();
+                              },
+                              [](const Config& c) { return c.cohesion_model; }};
     m["material.rolling"] = {0,
                              0,
                              nullptr,

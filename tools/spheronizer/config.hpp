@@ -34,6 +34,10 @@ struct Config {
   /// pellet pairs and of the pellets on the walls and plate, eta_r (epsd's dashpot)
   std::string rolling_model = "none";
   double rolling_friction = 0.0, rolling_friction_wall = 0.0, rolling_damping = 0.0;
+  /// cohesion (LIGGGHTS' cohesion): none | sjkr | sjkr2, k of the pellet pairs and of the pellets
+  /// on the walls and plate [J/m^3]
+  std::string cohesion_model = "none";
+  double cohesion_energy_density = 0.0, cohesion_energy_density_wall = 0.0;
   // geometry
   double vessel_radius = 0.150;  ///< [m]
   double lid_height = 0.240;     ///< above the stud tops [m]

@@ -77,6 +77,12 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   }
   pellet.contact.rolling_friction = c.rolling_friction;
   wall_law.rolling_friction = c.rolling_friction_wall;
+  const dem::CohesionModel cohesion = c.cohesion_model == "sjkr"    ? dem::CohesionModel::sjkr
+                                      : c.cohesion_model == "sjkr2" ? dem::CohesionModel::sjkr2
+                                                                    : dem::CohesionModel::none;
+  pellet.contact.cohesion = wall_law.cohesion = cohesion;
+  pellet.contact.cohesion_energy_density = c.cohesion_energy_density;
+  wall_law.cohesion_energy_density = c.cohesion_energy_density_wall;
   auto mp = v.world.add_material(pellet);
   if (!mp) return mp.status();
   dem::MaterialDef steel = pellet;  // the walls' own law is set per pair below

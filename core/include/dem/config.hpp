@@ -90,6 +90,19 @@ enum class RollingModel : std::uint8_t {
   epsd2
 };
 
+/// Cohesion of a contact, as LIGGGHTS 3.8 defines it (`cohesion` sjkr, sjkr2 with tangential_reduce
+/// off; kernels/laws/cohesion.inl has the equations): an attractive normal force -k A while the
+/// spheres overlap, k the cohesion energy density, A a contact area from the overlap; the
+/// Coulomb and rolling limits do not see it. The normal force may then be negative (views,
+/// statistics). One cohesion model per world; pairs with `none` in a world of another get k = 0.
+enum class CohesionModel : std::uint8_t {
+  none,
+  /// A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta - delta^2))
+  sjkr,
+  /// A = 4 pi R* delta (a wall: 2 pi r delta, as LIGGGHTS')
+  sjkr2
+};
+
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
 /// viscous term, a Cundall-Strack tangential spring and Coulomb friction (or, with
 /// model = hooke, LIGGGHTS' linear spring-dashpot: k_load, the stiffness ratio and the damping
@@ -116,6 +129,9 @@ struct ContactLaw {
   double rolling_friction = 0.0;
   /// eta_r, LIGGGHTS' coefficientRollingViscousDamping (epsd only) [-]; [0, 10]
   double rolling_damping = 0.0;
+  CohesionModel cohesion = CohesionModel::none;
+  /// k, LIGGGHTS' cohesionEnergyDensity [J/m^3]; [0, 1e12]
+  double cohesion_energy_density = 0.0;
 };
 
 /// LIGGGHTS' hooke law between materials i and j (Young's moduli [Pa], Poisson ratios), with

@@ -35,7 +35,8 @@ struct ContactView {
   double overlap = 0;         ///< delta [m]
   double overlap_max = 0;     ///< delta_max of this contact so far [m]
   Vec3 normal{};              ///< unit normal a -> b
-  double normal_force = 0;    ///< F_n >= 0 [N] (repulsive)
+  double normal_force = 0;    ///< F_n [N], > 0 repulsive (< 0 where cohesion or hooke's dashpot pulls)
+  double cohesion_force = 0;  ///< cohesion's part of normal_force [N] (<= 0; 0 without)
   Vec3 tangential_force{};    ///< on a [N]
   Vec3 relative_velocity{};   ///< v_a - v_b at the contact point [m/s]
   Vec3 rolling_torque{};      ///< rolling resistance torque on a [N m] (b gets its opposite); 0 without

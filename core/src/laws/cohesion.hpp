@@ -1,0 +1,19 @@
+// Host side of the cohesion parts (kernels/laws/cohesion.inl).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dem/config.hpp"
+#include "dem/status.hpp"
+#include "pass_args.hpp"
+
+namespace dem::detail {
+
+Status validate_cohesion(const std::string& prefix, const ContactLaw& law);
+/// The record's cohesion field (k = 0 for `none`).
+void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r);
+/// The one cohesion model of the world's laws (n x n), or an error naming the two pairs that differ.
+Status world_cohesion_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model);
+
+}  // namespace dem::detail
