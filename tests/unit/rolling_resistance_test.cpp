@@ -181,3 +181,50 @@ TEST(RollingResistance, PairTorquesAreTheFormulasAndOppositeAsLiggghts) {
 
 }  // namespace
 }  // namespace dem::test
+
+namespace dem::test {
+namespace {
+
+// Friction per material pair: two pellets sliding (v0 = 0.1 m/s, no spin) on two planes of two
+// wall materials in one world, mu = 0.2 and 0.6 (set_contact_law), while the pellets' own law keeps
+// mu = 1 (two disks side by side). Each slides until it rolls: t* = 2 v0 / (7 mu g), v = 5/7 v0 (Coulomb sliding on a
+// plane); the slip ends within 1 % of t* (seen 0.07 % and 0.4 %: the tangential spring's elastic stage is a few steps,
+// a larger part of the shorter slide).
+TEST(PerPairLaws, EachPelletSlidesUntilItsOwnWallsFrictionLetsItRoll) {
+  WorldConfig c;
+  c.domain_min = {-0.5, -0.5, -0.5};
+  c.domain_max = {0.5, 0.5, 0.5};
+  World w = must(World::create(c));
+  MaterialDef pellet;
+  pellet.contact.friction = 1.0;
+  const MaterialId p = must(w.add_material(pellet));
+  const MaterialId slippery = must(w.add_material({}));
+  const MaterialId rough = must(w.add_material({}));
+  ContactLaw low, high;
+  low.friction = 0.2;
+  high.friction = 0.6;
+  must(w.set_contact_law(p, slippery, low));
+  must(w.set_contact_law(p, rough, high));
+  must(w.add_disk_wall({{0, 0, 0}, {0, 0, 1}, 0.05, 0.0, {}, slippery}));  // under the first pellet
+  must(w.add_disk_wall({{0.2, 0, 0}, {0, 0, 1}, 0.05, 0.0, {}, rough}));   // beside it, under the second
+  const double r = kRadius, v0 = 0.1, g = 9.81, rest = pellet_mass() * g / kLoad;
+  must(w.add_sphere({{0, 0, r - rest}, r, {v0, 0, 0}, {}, p}));
+  must(w.add_sphere({{0.2, 0, r - rest}, r, {v0, 0, 0}, {}, p}));
+  double rolled[2] = {0, 0};
+  while (w.time() < 0.05) {
+    must(w.advance_steps(1).status);
+    const ParticleView q = w.particles();
+    for (std::size_t i = 0; i < 2; ++i) {
+      const std::size_t k = static_cast<std::size_t>(w.index_of(ParticleId{static_cast<std::uint32_t>(i)}));
+      if (rolled[i] == 0 && q.vel_x[k] - q.omega_y[k] * r < 1e-4 * v0) rolled[i] = w.time();
+    }
+  }
+  for (int i = 0; i < 2; ++i) {
+    const double mu = i == 0 ? 0.2 : 0.6, expected = 2 * v0 / (7 * mu * g);
+    std::printf("[per pair] mu %.1f: rolling from %.5f s (2 v0 / (7 mu g) = %.5f s)\n", mu, rolled[i], expected);
+    EXPECT_NEAR(rolled[i] / expected, 1.0, 0.01) << "mu " << mu;
+  }
+}
+
+}  // namespace
+}  // namespace dem::test
