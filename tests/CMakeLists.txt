@@ -24,6 +24,7 @@ add_executable(dem_tests
   unit/stl_plate_test.cpp
   unit/rolling_resistance_test.cpp
   unit/cohesion_test.cpp
+  unit/law_fixtures_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp
@@ -180,3 +181,8 @@ if(DEM_LONG_TESTS)
            COMMAND dem_long_run_health ${CMAKE_CURRENT_BINARY_DIR}/long_run_health.csv)
   set_tests_properties(Long.TenSecondsAt1500RpmAnd1200gKeepEveryPellet PROPERTIES LABELS "slow;long" TIMEOUT 10800)
 endif()
+
+# The law fixtures are what tools/law_fixture_oracle.py writes (no expected value edited by hand)
+add_test(NAME LawFixtures.AreTheOraclesOutput
+         COMMAND sh -c "d=$(mktemp -d) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/law_fixture_oracle.py $d/laws > /dev/null && diff -r $d/laws ${PROJECT_SOURCE_DIR}/tests/fixtures/laws; r=$?; rm -rf $d; exit $r")
+set_tests_properties(LawFixtures.AreTheOraclesOutput PROPERTIES LABELS unit)
