@@ -73,7 +73,7 @@ struct DenseBedSpec {
   double skin = -1.0;                            ///< WorldConfig::skin (negative: automatic, r_min / 2)
   bool hooke = false;                            ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
   RollingModel rolling = RollingModel::none;     ///< rolling resistance, mu_r 0.1, eta_r 0.3 (epsd)
-  CohesionModel cohesion = CohesionModel::none;  ///< cohesion, k 2e4 J/m^3
+  CohesionModel cohesion = CohesionModel::none;  ///< cohesion, k 2e4 J/m^3 (bridges: 10 nL of water)
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -95,6 +95,8 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   pellet.contact.rolling_damping = 0.3;
   pellet.contact.cohesion = s.cohesion;
   pellet.contact.cohesion_energy_density = 2e4;
+  pellet.contact.bridge_volume = 1e-11;  // liquid_bridge: water, 10 nL
+  pellet.contact.liquid_viscosity = 1e-3;
   const MaterialId m = w.add_material(pellet).value();
   if (s.mesh_plate) {
     const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);

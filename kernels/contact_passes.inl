@@ -38,6 +38,31 @@ inline void classify_batch(FilterArgs& f, std::size_t i, std::size_t n, const ty
   for (std::size_t l = 0; l < n; ++l) classify(f, i + l, t[l] != 0.0);
 }
 
+/// As classify_batch where contacts outlive the touch: a slot touching without a row begins one;
+/// a row ends where the slot no longer holds (gap > its law's bridge_rupture).
+template <class P>
+inline void classify_batch_bridging(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch,
+                                    const typename P::M& hold) {
+  bool any_live = false;
+  for (std::size_t l = 0; l < n; ++l) any_live = any_live || f.slots.row[i + l] >= 0;
+  if (!P::any(touch) && !any_live) return;
+  alignas(64) double t[P::width], h[P::width];
+  P::mask_lanes(touch, t);
+  P::mask_lanes(hold, h);
+  for (std::size_t l = 0; l < n; ++l) {
+    const std::int32_t row = f.slots.row[i + l];
+    if (t[l] != 0.0 && row < 0) f.began[f.n_began++] = static_cast<std::uint32_t>(i + l);
+    if (h[l] == 0.0 && row >= 0) f.ended[f.n_ended++] = static_cast<std::uint32_t>(row);
+  }
+}
+
+/// Each lane's bridge rupture gap (liquid bridges), from the slots' laws.
+template <class P>
+inline typename P::V rupture_lanes(const FilterArgs& f, std::size_t i, std::size_t n) {
+  const typename P::I lw = P::scale_index(lane_indices<P>(f.slots.law + i, n), static_cast<std::uint32_t>(kLawFields));
+  return P::gather(&f.bridging_laws[0].bridge_rupture, lw);
+}
+
 /// Pair geometry: a -> b, overlap = r_a + r_b - |x_b - x_a|.
 template <class P>
 struct PairGeometry {
@@ -59,7 +84,12 @@ void pair_filter(FilterArgs& f) {
   for (std::size_t i = f.begin; i < f.end; i += W) {
     const std::size_t n = f.end - i < W ? f.end - i : W;
     const PairGeometry<P> g(f.particles, lane_indices<P>(f.slots.a + i, n), lane_indices<P>(f.slots.b + i, n));
-    classify_batch<P>(f, i, n, g.touching());
+    if (f.bridging_laws == nullptr) {
+      classify_batch<P>(f, i, n, g.touching());
+    } else {
+      const typename P::V reach = g.rsum + rupture_lanes<P>(f, i, n);
+      classify_batch_bridging<P>(f, i, n, g.touching(), (g.d2 < reach * reach) & (g.d2 > P::broadcast(0.0)));
+    }
   }
 }
 
@@ -136,7 +166,11 @@ void wall_filter(FilterArgs& f) {
     const WallTouchLanes<typename P::V> t =
         wall_touch<P>(w, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia), gather<P>(p.pos_z, ia),
                       gather<P>(p.radius, ia), P::broadcast(0.0));
-    classify_batch<P>(f, i, n, t.overlap > P::broadcast(0.0));
+    if (f.bridging_laws == nullptr)
+      classify_batch<P>(f, i, n, t.overlap > P::broadcast(0.0));
+    else  // a gap below the rupture holds; outside a finite wall's extent (overlap -1 m) it does not
+      classify_batch_bridging<P>(f, i, n, t.overlap > P::broadcast(0.0),
+                                 t.overlap > P::broadcast(0.0) - rupture_lanes<P>(f, i, n));
   }
 }
 
@@ -430,7 +464,12 @@ inline void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& 
     if constexpr (Part::needs_inertia) in.inertia = P::broadcast(1.4) * ma * ra * ra;
   }
   V m[3] = {P::load(c.rolling_x + r), P::load(c.rolling_y + r), P::load(c.rolling_z + r)};
-  const RollingTorque<V> t = Part::template evaluate<P>(g.laws, lw, in, m, P::broadcast(g.dt));
+  RollingTorque<V> t = Part::template evaluate<P>(g.laws, lw, in, m, P::broadcast(g.dt));
+  // across a gap (a liquid bridge's contact outlives the touch): no rolling torque, no spring
+  const typename P::M touching = P::load(c.overlap + r) > P::broadcast(0.0);
+  t.x = vselect(touching, t.x, P::broadcast(0.0)), t.y = vselect(touching, t.y, P::broadcast(0.0));
+  t.z = vselect(touching, t.z, P::broadcast(0.0));
+  for (int d = 0; d < 3; ++d) m[d] = vselect(touching, m[d], P::broadcast(0.0));
   P::store(c.rolling_x + r, m[0]);
   P::store(c.rolling_y + r, m[1]);
   P::store(c.rolling_z + r, m[2]);

@@ -23,6 +23,9 @@ struct LawRecord {
   double rolling_friction, rolling_damping;
   // cohesion (kernels/laws/cohesion.inl): k [J/m^3]
   double cohesion_energy_density;
+  // liquid bridge (kernels/laws/liquid_bridge.inl): the rupture gap S_c [m] (0: none), 4 pi gamma
+  // cos(theta) [N/m], 1/V [1/m^3], 6 pi eta [Pa s], the smallest gap of the viscous term [m]
+  double bridge_rupture, bridge_tension, bridge_inv_volume, bridge_viscous, bridge_min_gap;
 };
 inline constexpr std::size_t kLawFields = sizeof(LawRecord) / sizeof(double);
 
@@ -36,6 +39,7 @@ struct ParticleColumns {
 struct CandidateColumns {
   const std::uint32_t *a, *b;  ///< particle indices; for wall slots b is the wall index
   std::int32_t* row;
+  const std::uint32_t* law;  ///< index into the law table
 };
 
 /// Live contacts: one dense row per contact, in no particular order (every row's arithmetic is
@@ -73,6 +77,9 @@ struct FilterArgs {
   std::size_t n_began;
   std::uint32_t* ended;  ///< rows
   std::size_t n_ended;
+  /// Laws whose contacts outlive the touch (liquid bridges): a live contact then ends only where
+  /// the gap exceeds its law's bridge_rupture; null when no law of the world has one.
+  const LawRecord* bridging_laws = nullptr;
 };
 
 /// Contact law over live rows [begin, end).

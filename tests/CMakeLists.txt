@@ -25,6 +25,7 @@ add_executable(dem_tests
   unit/rolling_resistance_test.cpp
   unit/cohesion_test.cpp
   unit/law_fixtures_test.cpp
+  unit/liquid_bridge_test.cpp
   api/contact_view_test.cpp
   api/bad_input_test.cpp
   api/initial_state_test.cpp

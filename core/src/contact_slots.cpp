@@ -13,7 +13,7 @@ void CandidateSlots::resize(std::size_t n) {
   row.assign(n, -1);
 }
 
-kernels::CandidateColumns CandidateSlots::columns() { return {a.data(), b.data(), row.data()}; }
+kernels::CandidateColumns CandidateSlots::columns() { return {a.data(), b.data(), row.data(), law.data()}; }
 
 void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_law, std::uint64_t contact_key,
                          std::uint32_t candidate, std::uint64_t step) {

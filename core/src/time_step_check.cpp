@@ -100,6 +100,10 @@ Status World::Impl::rebuild_law_table() {
       r.hooke_prefactor = r.hooke_root_start = r.hooke_damping = 0.0;
     }
   }
+  // liquid bridges reach beyond touching: the candidate search must cover it (a rebuild if it grew)
+  const double reach = detail::bridge_reach(law_table);
+  if (reach > bridge_range) rebuild_needed = true;
+  bridge_range = reach;
   tables_dirty = false;
   return Status::success();
 }

@@ -139,7 +139,7 @@ void World::Impl::rebuild() {
   for (double r : p.radius) r_max = std::max(r_max, r);
   const double lo[3] = {config.domain_min.x, config.domain_min.y, config.domain_min.z};
   const double hi[3] = {config.domain_max.x, config.domain_max.y, config.domain_max.z};
-  const double extra = config.interaction_range + skin;
+  const double extra = std::max(config.interaction_range, bridge_range) + skin;
   detail::configure_grid(grid, lo, hi, std::max(2.0 * r_max + extra, 1e-9));
   const std::vector<std::uint32_t> order = detail::sorted_order(grid, p, index_of_id);
   p.for_each_column([&](auto& c) { scratch(c, order); });

@@ -43,8 +43,9 @@ struct World::Impl {
   std::vector<ContactLaw> pair_laws;                           ///< nmat x nmat, symmetric
   std::vector<kernels::LawRecord> law_table;                   ///< same layout, precomputed
   std::uint32_t contact_model = kernels::kModel_walton_braun;  ///< of every law (one model per world)
-  std::uint32_t cohesion_model = kernels::kCohesion_none;      ///< of every law (one cohesion model per world)
-  std::uint32_t rolling_model = kernels::kRolling_none;        ///< of every law (one rolling model per world)
+  double bridge_range = 0.0;  ///< the liquid bridges' largest rupture gap [m]: searched beyond touching
+  std::uint32_t cohesion_model = kernels::kCohesion_none;  ///< of every law (one cohesion model per world)
+  std::uint32_t rolling_model = kernels::kRolling_none;    ///< of every law (one rolling model per world)
   int hooke_iterations = 1;  ///< Newton steps of the hooke law's fifth root (from the size range)
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time

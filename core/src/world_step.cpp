@@ -198,7 +198,16 @@ void World::Impl::evaluate_forces() {
     prepare_blocks(blocks, (slots.size() + kSlotBlock - 1) / kSlotBlock);
     for_blocks(slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
       BlockLists& out = blocks[blk];
-      kernels::FilterArgs f{columns, cand, walls_now.data(), begin, end, out.began.data(), 0, out.ended.data(), 0};
+      kernels::FilterArgs f{columns,
+                            cand,
+                            walls_now.data(),
+                            begin,
+                            end,
+                            out.began.data(),
+                            0,
+                            out.ended.data(),
+                            0,
+                            cohesion_model == kernels::kCohesion_liquid_bridge ? law_table.data() : nullptr};
       pass(f);
       out.n_began = f.n_began;
       out.n_ended = f.n_ended;

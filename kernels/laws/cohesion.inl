@@ -29,15 +29,16 @@ inline V sjkr2_area(const V ra, const V rb, const V overlap, const bool pair) {
 }
 
 // adapters: `force` gives F_coh (<= 0, attractive) for the lanes' laws
-#define DEM_COHESION_PART(Name, area)                                                                   \
-  struct Name {                                                                                         \
-    static constexpr bool acts = true;                                                                  \
-    template <class P, bool Pair>                                                                       \
-    static typename P::V force(const LawRecord* laws, const typename P::I& lw,                          \
-                               const ContactKinematics<typename P::V>& k) {                             \
-      const typename P::V energy_density = law_field<P>(laws, &LawRecord::cohesion_energy_density, lw); \
-      return typename P::V(0.0) - energy_density * area(k.ra, k.rb, k.overlap, Pair);                   \
-    }                                                                                                   \
+#define DEM_COHESION_PART(Name, area)                                                                    \
+  struct Name {                                                                                          \
+    static constexpr bool acts = true;                                                                   \
+    template <class P, bool Pair>                                                                        \
+    static typename P::V force(const LawRecord* laws, const typename P::I& lw,                           \
+                               const ContactKinematics<typename P::V>& k) {                              \
+      const typename P::V energy_density = law_field<P>(laws, &LawRecord::cohesion_energy_density, lw);  \
+      const typename P::V zero(0.0);                                                                     \
+      return vselect(k.overlap > zero, zero - energy_density * area(k.ra, k.rb, k.overlap, Pair), zero); \
+    }                                                                                                    \
   };
 DEM_COHESION_PART(SjkrCohesion, sjkr_area)
 DEM_COHESION_PART(Sjkr2Cohesion, sjkr2_area)

@@ -26,7 +26,8 @@
 #define DEM_COHESION_MODELS(X) \
   X(none, NoCohesion)          \
   X(sjkr, SjkrCohesion)        \
-  X(sjkr2, Sjkr2Cohesion)
+  X(sjkr2, Sjkr2Cohesion)      \
+  X(liquid_bridge, LiquidBridgeCohesion)
 
 namespace dem::kernels {
 enum CohesionCode : unsigned {

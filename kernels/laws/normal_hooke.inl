@@ -32,7 +32,8 @@ inline NormalForce<V> hooke_normal(const HookeNormalLanes<V>& p, const ContactKi
   const V kn = p.prefactor * fifth_root(k.r_eff * k.r_eff * k.m_eff, p.root_start, iterations);
   const V gamma = p.damping * vsqrt(k.m_eff * kn);
   out.elastic = kn * k.overlap;
-  out.force = out.elastic + gamma * vn;
+  // no force across a gap (a liquid bridge's contact outlives the touch)
+  out.force = vselect(k.overlap > V(0.0), out.elastic + gamma * vn, V(0.0));
   out.stiffness = kn;
   out.damping = gamma;
   h.overlap_max = vmax(h.overlap_max, k.overlap);  // kept for the statistics

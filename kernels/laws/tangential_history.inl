@@ -28,12 +28,14 @@ inline void history_tangential(const HistoryTangentialLanes<V>& p, const Contact
   const V ratio = limit / vsqrt(vselect(slip, t2, V(1.0)));
   const V inv_kn = V(1.0) / kn;
   // slipping: scaled to the limit, the spring follows; sticking: the dashpot is added
-  tx = vselect(slip, tx * ratio, tx - gamma * vtx);
-  ty = vselect(slip, ty * ratio, ty - gamma * vty);
-  tz = vselect(slip, tz * ratio, tz - gamma * vtz);
-  h.sx = vselect(slip, zero - tx * inv_kn, sx);
-  h.sy = vselect(slip, zero - ty * inv_kn, sy);
-  h.sz = vselect(slip, zero - tz * inv_kn, sz);
+  // across a gap (a liquid bridge's contact outlives the touch): no force and no spring
+  const auto touching = k.overlap > zero;
+  tx = vselect(touching, vselect(slip, tx * ratio, tx - gamma * vtx), zero);
+  ty = vselect(touching, vselect(slip, ty * ratio, ty - gamma * vty), zero);
+  tz = vselect(touching, vselect(slip, tz * ratio, tz - gamma * vtz), zero);
+  h.sx = vselect(slip, zero - tx * inv_kn, vselect(touching, sx, zero));
+  h.sy = vselect(slip, zero - ty * inv_kn, vselect(touching, sy, zero));
+  h.sz = vselect(slip, zero - tz * inv_kn, vselect(touching, sz, zero));
   out.tx = tx, out.ty = ty, out.tz = tz;
   out.tangential_stiffness = kn;
 }

@@ -149,6 +149,18 @@ TEST(BadInput, CohesionOutOfRangeOrTwoModelsAreRefusedNamingThem) {
   l.cohesion_energy_density = 1e4;
   l.cohesion = static_cast<CohesionModel>(7);
   expect_rejected(w.set_contact_law(a, a, l), "contact_law.cohesion");
+  for (auto [field, value] :
+       {std::pair{&ContactLaw::bridge_volume, 0.0}, std::pair{&ContactLaw::surface_tension, -1.0},
+        std::pair{&ContactLaw::contact_angle, 2.0}, std::pair{&ContactLaw::liquid_viscosity, -1.0},
+        std::pair{&ContactLaw::bridge_min_gap, 0.0}}) {
+    ContactLaw bridge;
+    bridge.cohesion = CohesionModel::liquid_bridge;
+    bridge.*field = value;
+    EXPECT_FALSE(w.set_contact_law(a, a, bridge).ok());
+  }
+  ContactLaw bad_angle;
+  bad_angle.contact_angle = 2.0;
+  expect_rejected(w.set_contact_law(a, a, bad_angle), "contact_law.contact_angle");
   const MaterialId b = must(w.add_material({}));
   ContactLaw one, two;
   one.cohesion = CohesionModel::sjkr;

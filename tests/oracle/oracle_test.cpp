@@ -120,13 +120,13 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithRollingResistance) {
     }
 }
 
-// Cohesion on (each model, with and without rolling resistance, the seed's law and hooke's): every
-// path gives the reference bits, and so do 2 threads.
+// Cohesion on (each model, liquid bridges too: contacts held across gaps, with and without rolling
+// resistance, the seed's law and hooke's): every path gives the reference bits, and so do 2 threads.
 TEST_P(Oracle, WidePathGivesTheReferenceBitsWithCohesion) {
   const auto [path, isa] = GetParam();
   if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
     GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
-  for (const CohesionModel cohesion : {CohesionModel::sjkr, CohesionModel::sjkr2})
+  for (const CohesionModel cohesion : {CohesionModel::sjkr, CohesionModel::sjkr2, CohesionModel::liquid_bridge})
     for (const bool hooke : {false, true}) {
       auto run_with = [&](KernelPath p, int threads) {
         bench::DenseBedSpec spec;

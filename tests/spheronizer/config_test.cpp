@@ -70,7 +70,9 @@ TEST(SpheronizerConfig, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_NE(error("[material]\nrolling = \"spin\"\n").find("none, cdt, epsd, epsd2"), std::string::npos);
   EXPECT_NE(error("[material]\nrolling_friction = 11\n").find("material.rolling_friction"), std::string::npos);
   EXPECT_NE(error("[material]\nrolling_damping = -1\n").find("[0, 10]"), std::string::npos);
-  EXPECT_NE(error("[material]\ncohesion = \"glue\"\n").find("none, sjkr, sjkr2"), std::string::npos);
+  EXPECT_NE(error("[material]\ncohesion = \"glue\"\n").find("none, sjkr, sjkr2, liquid_bridge"), std::string::npos);
+  EXPECT_NE(error("[material]\ncontact_angle = 120\n").find("material.contact_angle"), std::string::npos);
+  EXPECT_NE(error("[material]\nbridge_volume = 0\n").find("material.bridge_volume"), std::string::npos);
   EXPECT_NE(error("[material]\ncohesion_energy_density = -5\n").find("material.cohesion_energy_density"),
             std::string::npos);
 }

@@ -39,9 +39,14 @@ rolling = "none"              # rolling resistance as LIGGGHTS' rolling_friction
 rolling_friction = 0.0        # mu_r of pellet pairs (LIGGGHTS' coefficientRollingFriction)
 rolling_friction_wall = 0.0   # mu_r of pellets on the wall, lid and plate
 rolling_damping = 0.0         # eta_r, epsd's dashpot (LIGGGHTS' coefficientRollingViscousDamping)
-cohesion = "none"             # cohesion as LIGGGHTS' cohesion (tangential_reduce off): none | sjkr | sjkr2
-cohesion_energy_density = 0.0      # k of pellet pairs [J/m^3] (LIGGGHTS' cohesionEnergyDensity)
-cohesion_energy_density_wall = 0.0 # k of pellets on the wall, lid and plate [J/m^3]
+cohesion = "none"             # none | sjkr | sjkr2 (LIGGGHTS' cohesion, tangential_reduce off) | liquid_bridge
+cohesion_energy_density = 0.0      # sjkr, sjkr2: k of pellet pairs [J/m^3] (LIGGGHTS' cohesionEnergyDensity)
+cohesion_energy_density_wall = 0.0 # sjkr, sjkr2: k of pellets on the wall, lid and plate [J/m^3]
+bridge_volume = 10.0          # liquid_bridge: volume of one bridge [nL] (Willett's force, Lian's rupture)
+surface_tension = 0.072       # liquid_bridge: [N/m] (water)
+contact_angle = 0.0           # liquid_bridge: [deg]
+liquid_viscosity = 0.0        # liquid_bridge: viscous force's viscosity [Pa s] (0: none; water 0.001)
+bridge_min_gap = 0.001        # liquid_bridge: the viscous force's smallest gap [mm]
 
 [geometry]
 vessel_diameter = 300.0  # [mm]
@@ -182,13 +187,19 @@ const std::map<std::string, Key>& keys() {
     num("material.rolling_damping", 0.0, 10.0, 1.0, &Config::rolling_damping);
     num("material.cohesion_energy_density", 0.0, 1e12, 1.0, &Config::cohesion_energy_density);
     num("material.cohesion_energy_density_wall", 0.0, 1e12, 1.0, &Config::cohesion_energy_density_wall);
+    num("material.bridge_volume", 1e-9, 1e9, 1e-12, &Config::bridge_volume);  // nL
+    num("material.surface_tension", 0.0, 10.0, 1.0, &Config::surface_tension);
+    num("material.contact_angle", 0.0, 90.0, M_PI / 180.0, &Config::contact_angle);  // deg
+    num("material.liquid_viscosity", 0.0, 1e4, 1.0, &Config::liquid_viscosity);
+    num("material.bridge_min_gap", 1e-9, 1e3, 1e-3, &Config::bridge_min_gap);  // mm
     m["material.cohesion"] = {0,
                               0,
                               nullptr,
                               nullptr,
                               [](Config& c, const std::string& v) -> dem::Status {
-                                if (v != "none" && v != "sjkr" && v != "sjkr2")
-                                  return bad("material.cohesion", "'" + v + "' is not one of none, sjkr, sjkr2");
+                                if (v != "none" && v != "sjkr" && v != "sjkr2" && v != "liquid_bridge")
+                                  return bad("material.cohesion",
+                                             "'" + v + "' is not one of none, sjkr, sjkr2, liquid_bridge");
                                 c.cohesion_model = v;
                                 return dem::Status::success();
                               },

@@ -38,6 +38,10 @@ struct Config {
   /// on the walls and plate [J/m^3]
   std::string cohesion_model = "none";
   double cohesion_energy_density = 0.0, cohesion_energy_density_wall = 0.0;
+  /// liquid bridges (cohesion = liquid_bridge), SI: volume [m^3], surface tension [N/m], contact
+  /// angle [rad], viscosity [Pa s], the viscous term's smallest gap [m]
+  double bridge_volume = 1e-11, surface_tension = 0.072, contact_angle = 0.0, liquid_viscosity = 0.0,
+         bridge_min_gap = 1e-6;
   // geometry
   double vessel_radius = 0.150;  ///< [m]
   double lid_height = 0.240;     ///< above the stud tops [m]

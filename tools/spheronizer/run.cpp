@@ -77,10 +77,18 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   }
   pellet.contact.rolling_friction = c.rolling_friction;
   wall_law.rolling_friction = c.rolling_friction_wall;
-  const dem::CohesionModel cohesion = c.cohesion_model == "sjkr"    ? dem::CohesionModel::sjkr
-                                      : c.cohesion_model == "sjkr2" ? dem::CohesionModel::sjkr2
-                                                                    : dem::CohesionModel::none;
-  pellet.contact.cohesion = wall_law.cohesion = cohesion;
+  const dem::CohesionModel cohesion = c.cohesion_model == "sjkr"            ? dem::CohesionModel::sjkr
+                                      : c.cohesion_model == "sjkr2"         ? dem::CohesionModel::sjkr2
+                                      : c.cohesion_model == "liquid_bridge" ? dem::CohesionModel::liquid_bridge
+                                                                            : dem::CohesionModel::none;
+  for (dem::ContactLaw* l : {&pellet.contact, &wall_law}) {
+    l->cohesion = cohesion;
+    l->bridge_volume = c.bridge_volume;
+    l->surface_tension = c.surface_tension;
+    l->contact_angle = c.contact_angle;
+    l->liquid_viscosity = c.liquid_viscosity;
+    l->bridge_min_gap = c.bridge_min_gap;
+  }
   pellet.contact.cohesion_energy_density = c.cohesion_energy_density;
   wall_law.cohesion_energy_density = c.cohesion_energy_density_wall;
   auto mp = v.world.add_material(pellet);

@@ -100,7 +100,13 @@ enum class CohesionModel : std::uint8_t {
   /// A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta - delta^2))
   sjkr,
   /// A = 4 pi R* delta (a wall: 2 pi r delta, as LIGGGHTS')
-  sjkr2
+  sjkr2,
+  /// a liquid bridge (kernels/laws/liquid_bridge.inl): formed at touch, held until the gap exceeds
+  /// Lian's rupture distance (1 + theta/2) V^(1/3); Willett et al.'s (2000) closed-form capillary
+  /// force -4 pi R* gamma cos(theta) / (1 + 2.1 S+ + 10 S+^2), S+ = (S/2) sqrt(2 R* / V), and an
+  /// optional viscous force 6 pi eta R*^2 v_n / max(S, bridge_min_gap). Pairs and analytic walls;
+  /// on a hatched plate or mesh the bridge to a stud or patch ends when they part.
+  liquid_bridge
 };
 
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
@@ -132,6 +138,16 @@ struct ContactLaw {
   CohesionModel cohesion = CohesionModel::none;
   /// k, LIGGGHTS' cohesionEnergyDensity [J/m^3]; [0, 1e12]
   double cohesion_energy_density = 0.0;
+  /// liquid bridge: its volume V [m^3], (0, 1e-3]
+  double bridge_volume = 1e-12;
+  /// liquid bridge: the liquid's surface tension gamma [N/m], [0, 10] (water 0.072)
+  double surface_tension = 0.072;
+  /// liquid bridge: the contact angle theta [rad], [0, pi/2]
+  double contact_angle = 0.0;
+  /// liquid bridge: the liquid's viscosity eta [Pa s] for the viscous force, [0, 1e4] (0: none)
+  double liquid_viscosity = 0.0;
+  /// liquid bridge: the smallest gap of the viscous force [m] (asperities), (0, 1]
+  double bridge_min_gap = 1e-6;
 };
 
 /// LIGGGHTS' hooke law between materials i and j (Young's moduli [Pa], Poisson ratios), with

@@ -23,7 +23,8 @@ struct ParticleView {
 
 enum class ContactKind : std::uint8_t { particle_particle = 0, particle_wall = 1 };
 
-/// One live contact (overlap > 0 at the last force evaluation) as the last step computed it.
+/// One live contact (overlap > 0 at the last force evaluation, or a liquid bridge not yet
+/// ruptured: overlap < 0 is then the gap) as the last step computed it.
 /// The normal points from particle `a` towards `b` (towards the wall for a wall contact).
 struct ContactView {
   std::uint64_t contact_id = 0;  ///< unique for the world's life, assigned at first touch

@@ -13,6 +13,9 @@ namespace dem::detail {
 Status validate_cohesion(const std::string& prefix, const ContactLaw& law);
 /// The record's cohesion field (k = 0 for `none`).
 void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r);
+/// The largest liquid-bridge rupture gap of the table [m] (0 without bridges): the contacts'
+/// reach beyond touching, which the candidate search must cover.
+double bridge_reach(const std::vector<kernels::LawRecord>& table);
 /// The one cohesion model of the world's laws (n x n), or an error naming the two pairs that differ.
 Status world_cohesion_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model);
 
