@@ -112,8 +112,12 @@ int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const
     t.velocity[1] = o[2] * c[0] - o[0] * c[2];
     t.velocity[2] = o[0] * c[1] - o[1] * c[0];
   };
-  const bool over_disk = u * u + v * v <= p.radius * p.radius;
-  // the groove floor (a plane: its inside is below)
+  // the groove floor (a plane: its inside is below) out to the rim, and a rim's width beyond it: a
+  // centre within r past the rim rests on the rim's edge (taken as the floor's plane). Without it a
+  // pellet pressed into the plate-wall corner until its centre passed the rim (soft REF contacts,
+  // a stud face pushing it out) slid down past the plate and was lost.
+  const double reach = p.radius + r;
+  const bool over_disk = u * u + v * v <= reach * reach;
   if (over_disk && r - w > 0.0) {
     const double up[3] = {0.0, 0.0, 1.0};
     emit(0u, r - w, up, up, w < 0.0);

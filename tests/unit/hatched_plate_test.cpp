@@ -288,3 +288,36 @@ TEST(HatchedPlate, OnlyWholeStudsInsideTheRadius) {
 
 }  // namespace
 }  // namespace dem::test
+
+namespace dem::test {
+namespace {
+
+// The groove floor reaches a pellet's radius past the plate's rim (the rim's edge, taken as the
+// floor's plane): a pellet whose centre is 1 mm past the rim of a 50 mm plate (no stud there: the
+// last whole stud ends at 46.5 mm) rests on it instead of falling past the plate; 3 mm past, beyond
+// its radius, it falls. (The spheronizer's corner: a pellet pressed past the rim slid down and was lost.)
+TEST(HatchedPlate, APelletJustPastTheRimRestsOnItsEdgeAndOneBeyondItsRadiusFalls) {
+  for (const double past : {0.001, 0.003}) {
+    WorldConfig c;
+    c.domain_min = {-0.1, -0.1, -0.05};
+    c.domain_max = {0.1, 0.1, 0.05};
+    World w = must(World::create(c));
+    const MaterialId m = must(w.add_material({}));
+    HatchedPlateDef plate;
+    plate.radius = 0.05;
+    plate.material = m;
+    must(w.add_hatched_plate(plate));
+    const double rest = pellet_mass() * 9.81 / kLoad;
+    must(w.add_sphere({{0.05 + past, 0, kRadius - rest}, kRadius, {}, {}, m}));
+    must(w.advance(0.05).status);
+    const double z = w.particles().pos_z[0];
+    std::printf("[rim] centre %.0f mm past the rim: z after 0.05 s = %.3f mm\n", past * 1e3, z * 1e3);
+    if (past < kRadius)
+      EXPECT_NEAR(z, kRadius - rest, 1e-6);  // resting (1 um: the bounce of a start a little off the rest overlap)
+    else
+      EXPECT_LT(z, -0.005);  // falling: 12 mm in free fall over 0.05 s
+  }
+}
+
+}  // namespace
+}  // namespace dem::test
