@@ -1,4 +1,6 @@
 // The whole step on a dense bed of 12,000 pellets with walls: ns per particle-step, by phase.
+#include <string>
+
 #include <benchmark/benchmark.h>
 
 #include "bench_main.hpp"
@@ -76,6 +78,47 @@ BENCHMARK(BM_SkinChoice)
     ->Arg(18)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// Each law part's cost: the whole step on the settled 12,000-pellet bed on the hatched plate
+// (automatic path, 1 thread) with one part switched on at a time (part: 0 none, 1 cdt, 2 epsd,
+// 3 epsd2, 4 sjkr, 5 sjkr2, 6 liquid bridge; the seed's law), as ns per contact-step: the step's
+// time over (steps x live contacts). The difference to part 0 is the part's cost per contact.
+void BM_LawPart(benchmark::State& state) {
+  dem::bench::DenseBedSpec spec;
+  spec.threads = 1;
+  spec.hatched_plate = true;
+  spec.settle_steps = 2000;
+  const int part = static_cast<int>(state.range(0));
+  const dem::RollingModel rolling[] = {dem::RollingModel::none, dem::RollingModel::cdt, dem::RollingModel::epsd,
+                                       dem::RollingModel::epsd2};
+  const dem::CohesionModel cohesion[] = {dem::CohesionModel::sjkr, dem::CohesionModel::sjkr2,
+                                         dem::CohesionModel::liquid_bridge};
+  if (part >= 1 && part <= 3) spec.rolling = rolling[part];
+  if (part >= 4) spec.cohesion = cohesion[part - 4];
+  dem::World w = dem::bench::make_dense_bed(spec);
+  std::uint64_t steps = 0;
+  double contact_steps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    const std::size_t live = w.contacts().size();  // the views are made outside the timing
+    state.ResumeTiming();
+    const dem::StepStatus s = w.advance_steps(50);
+    if (!s.ok()) {
+      state.SkipWithError(s.status.message.c_str());
+      break;
+    }
+    steps += s.steps_done;
+    contact_steps += static_cast<double>(s.steps_done) * static_cast<double>(live);
+  }
+  const char* names[] = {"none", "cdt", "epsd", "epsd2", "sjkr", "sjkr2", "liquid_bridge"};
+  state.SetLabel(std::string(names[part]) + " " + w.kernel_path_name());
+  state.counters["ns_per_contact_step"] =
+      benchmark::Counter(contact_steps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["contacts_per_particle"] =
+      static_cast<double>(w.contacts().size()) / static_cast<double>(w.particles().size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(static_cast<double>(steps) * w.particles().size()));
+}
+BENCHMARK(BM_LawPart)->ArgName("part")->DenseRange(0, 6)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

@@ -139,12 +139,12 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithCohesion) {
         spec.rolling = hooke ? RollingModel::epsd : RollingModel::none;
         World w = bench::make_dense_bed(spec);
         EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
-        double pull = 0.0;
-        for (const ContactView& c : w.contacts()) pull += c.cohesion_force;
-        return std::pair{w.state_hash(), pull};
+        double acted = 0.0;  // |F| summed: a bridge's viscous part can push while approaching
+        for (const ContactView& c : w.contacts()) acted += std::abs(c.cohesion_force);
+        return std::pair{w.state_hash(), acted};
       };
       const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
-      EXPECT_LT(ref.second, 0.0) << "the cohesion part acted";
+      EXPECT_GT(ref.second, 0.0) << "the cohesion part acted";
       EXPECT_EQ(wide.first, ref.first) << kernels::isa_name(isa) << ", cohesion model " << static_cast<int>(cohesion)
                                        << (hooke ? ", hooke with epsd" : ", Walton-Braun");
       EXPECT_EQ(threads.first, ref.first) << "2 threads, cohesion model " << static_cast<int>(cohesion);
