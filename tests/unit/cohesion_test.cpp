@@ -73,7 +73,8 @@ TEST(Cohesion, ForceIsMinusKTimesEachModelsAreaWhileTouching) {
         ASSERT_TRUE(w.advance_steps(0).ok());
         ASSERT_EQ(w.contacts().size(), 1u);
         const double area = sjkr ? M_PI * (r1 * r1 - (r1 - overlap) * (r1 - overlap)) : 2 * M_PI * r1 * overlap;
-        const ContactView& v = w.contacts()[0];
+        const auto contacts = w.contacts();
+        const ContactView& v = contacts[0];
         EXPECT_NEAR(v.cohesion_force / (-k * area), 1.0, 1e-9) << "wall, delta " << overlap;
         // the normal force is the hooke law's kn delta (at rest) plus the cohesion
         const double m = kRho * 4.0 / 3.0 * M_PI * r1 * r1 * r1, y = 1.0 / (2 * (1 - 0.09) / 5e6);
