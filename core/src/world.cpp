@@ -117,6 +117,14 @@ ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   m.cohesion = a.cohesion != CohesionModel::none ? a.cohesion : b.cohesion;
   auto energy = [](const ContactLaw& l) { return l.cohesion == CohesionModel::none ? 0.0 : l.cohesion_energy_density; };
   m.cohesion_energy_density = mean(energy(a), energy(b));
+  // a liquid bridge's liquid and volume: the mean of the two that have one (else the one's own)
+  const bool wa = a.cohesion == CohesionModel::liquid_bridge, wb = b.cohesion == CohesionModel::liquid_bridge;
+  auto wet = [&](double ContactLaw::*f) { return wa && wb ? mean(a.*f, b.*f) : wa ? a.*f : wb ? b.*f : m.*f; };
+  m.bridge_volume = wet(&ContactLaw::bridge_volume);
+  m.surface_tension = wet(&ContactLaw::surface_tension);
+  m.contact_angle = wet(&ContactLaw::contact_angle);
+  m.liquid_viscosity = wet(&ContactLaw::liquid_viscosity);
+  m.bridge_min_gap = wet(&ContactLaw::bridge_min_gap);
   return m;
 }
 }  // namespace

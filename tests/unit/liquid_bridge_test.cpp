@@ -95,6 +95,29 @@ TEST(LiquidBridge, ForceAgainstTheGapIsWillettsAndTheBridgeHoldsUntilLiansRuptur
     }
 }
 
+// Two wet materials mix their bridges' liquid and volume (each parameter's mean).
+TEST(LiquidBridge, MixedMaterialsBridgeWithTheMeanLiquid) {
+  WorldConfig c;
+  c.domain_min = {-0.05, -0.05, -0.05};
+  c.domain_max = {0.05, 0.05, 0.05};
+  c.gravity = {0, 0, 0};
+  World w = must(World::create(c));
+  MaterialDef one, two;
+  one.contact = bridge_law(0.0);
+  two.contact = bridge_law(0.0);
+  two.contact.bridge_volume = 3 * kV;
+  two.contact.surface_tension = 0.5 * kGamma;
+  const MaterialId a = must(w.add_material(one)), b = must(w.add_material(two));
+  must(w.add_sphere({{0, 0, 0}, kR, {}, {}, a}));
+  must(w.add_sphere({{2 * kR + 1e-4, 0, 0}, kR, {}, {}, b}));  // apart: the law is read at a touch below
+  must(w.add_sphere({{0, 0.02, 0}, kR, {}, {}, a}));
+  must(w.add_sphere({{2 * kR - 1e-6, 0.02, 0}, kR, {}, {}, b}));  // touching by 1 um
+  must(w.advance_steps(0).status);
+  ASSERT_EQ(w.contacts().size(), 1u);
+  // touching (gap 0): F = -4 pi R* gamma cos(theta), gamma the mean 0.75 kGamma
+  EXPECT_NEAR(w.contacts()[0].cohesion_force / (-4 * M_PI * 0.5 * kR * 0.75 * kGamma * std::cos(kTheta)), 1.0, 1e-12);
+}
+
 TEST(LiquidBridge, NoBridgeFormsBeforeTouch) {
   WorldConfig c;
   c.domain_min = {-0.05, -0.05, -0.05};
