@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "../validate.hpp"
+#include "one_model.hpp"
 
 namespace dem::detail {
 
@@ -49,21 +50,10 @@ double bridge_reach(const std::vector<kernels::LawRecord>& table) {
 }
 
 Status world_cohesion_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model) {
-  model = kernels::kCohesion_none;
-  std::size_t first = 0;
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    const auto m = static_cast<std::uint32_t>(laws[i].cohesion);
-    if (m == kernels::kCohesion_none) continue;
-    if (model != kernels::kCohesion_none && m != model)
-      return Status::error(StatusCode::invalid_parameter,
-                           "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "].cohesion: " +
-                               kernels::kCohesionNames[m] + ", but contact_law[" + std::to_string(first / n) + "," +
-                               std::to_string(first % n) + "] uses " + kernels::kCohesionNames[model] +
-                               "; a world has one cohesion model (set cohesion = none for pairs without)");
-    if (model == kernels::kCohesion_none) first = i;
-    model = m;
-  }
-  return Status::success();
+  static_assert(kernels::kCohesion_none == 0, "one_model_per_world takes code 0 for none");
+  return one_model_per_world(
+      laws, n, [](const ContactLaw& l) { return static_cast<std::uint32_t>(l.cohesion); }, "cohesion",
+      kernels::kCohesionNames, model);
 }
 
 }  // namespace dem::detail

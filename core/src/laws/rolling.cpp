@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "../validate.hpp"
+#include "one_model.hpp"
 
 namespace dem::detail {
 
@@ -29,21 +30,10 @@ void fill_rolling(const ContactLaw& law, kernels::LawRecord& r) {
 }
 
 Status world_rolling_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model) {
-  model = kernels::kRolling_none;
-  std::size_t first = 0;
-  for (std::size_t i = 0; i < laws.size(); ++i) {
-    const auto m = static_cast<std::uint32_t>(laws[i].rolling);
-    if (m == kernels::kRolling_none) continue;
-    if (model != kernels::kRolling_none && m != model)
-      return Status::error(StatusCode::invalid_parameter,
-                           "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "].rolling: " +
-                               kernels::kRollingNames[m] + ", but contact_law[" + std::to_string(first / n) + "," +
-                               std::to_string(first % n) + "] uses " + kernels::kRollingNames[model] +
-                               "; a world has one rolling model (set rolling = none for pairs without)");
-    if (model == kernels::kRolling_none) first = i;
-    model = m;
-  }
-  return Status::success();
+  static_assert(kernels::kRolling_none == 0, "one_model_per_world takes code 0 for none");
+  return one_model_per_world(
+      laws, n, [](const ContactLaw& l) { return static_cast<std::uint32_t>(l.rolling); }, "rolling",
+      kernels::kRollingNames, model);
 }
 
 double rolling_quarter_period(const ContactLaw& law, double kn, double kt, double m_min, double r_min) {
