@@ -74,6 +74,10 @@ struct DenseBedSpec {
   bool hooke = false;                            ///< LIGGGHTS' hooke law (the peer's Y, e 0.25) instead of Walton-Braun
   RollingModel rolling = RollingModel::none;     ///< rolling resistance, mu_r 0.1, eta_r 0.3 (epsd)
   CohesionModel cohesion = CohesionModel::none;  ///< cohesion, k 2e4 J/m^3 (bridges: 10 nL of water)
+  /// a model per material pair: every other pellet of a second material of the other contact
+  /// model with epsd rolling and sjkr cohesion, their pairs LIGGGHTS' hooke with cdt, the walls of
+  /// a third material (Walton-Braun, mu 0.3, e 0.5) with each pellet material's own wall law
+  bool mixed_models = false;
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
@@ -97,7 +101,32 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   pellet.contact.cohesion_energy_density = 2e4;
   pellet.contact.bridge_volume = 1e-11;  // liquid_bridge: water, 10 nL
   pellet.contact.liquid_viscosity = 1e-3;
-  const MaterialId m = w.add_material(pellet).value();
+  const MaterialId first = w.add_material(pellet).value();
+  MaterialId m = first, second = first;
+  if (s.mixed_models) {
+    MaterialDef other;
+    other.contact = s.hooke ? ContactLaw{} : liggghts_hooke_law(3242240.2, 0.3, 3242240.2, 0.3, 0.25, 0.5);
+    other.contact.rolling = RollingModel::epsd;
+    other.contact.rolling_friction = 0.2;
+    other.contact.rolling_damping = 0.3;
+    other.contact.cohesion = CohesionModel::sjkr;
+    other.contact.cohesion_energy_density = 5e4;
+    second = w.add_material(other).value();
+    ContactLaw between = liggghts_hooke_law(3242240.2, 0.3, 3242240.2, 0.3, 0.4, 0.8);
+    between.rolling = RollingModel::cdt;
+    between.rolling_friction = 0.05;
+    if (!w.set_contact_law(first, second, between).ok()) throw std::runtime_error("set_contact_law failed");
+    MaterialDef steel;
+    steel.contact.restitution = 0.5;
+    steel.contact.friction = 0.3;
+    m = w.add_material(steel).value();  // the walls'
+    ContactLaw wall_first = steel.contact, wall_second = other.contact;
+    wall_first.k_load = 1200.0;
+    wall_second.friction = 0.6;
+    wall_second.rolling = RollingModel::none;
+    if (!w.set_contact_law(first, m, wall_first).ok() || !w.set_contact_law(second, m, wall_second).ok())
+      throw std::runtime_error("set_contact_law failed");
+  }
   if (s.mesh_plate) {
     const PlateMesh mesh = make_plate_mesh(radius, 0.003, 0.002, 0.0015, 128, -0.0015);
     MeshWallDef def;
@@ -136,7 +165,7 @@ inline World make_dense_bed(const DenseBedSpec& s) {
         d.position = {x, y, z};
         d.radius = r * (1.0 + s.polydispersity * u(rng));
         d.velocity = {0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)};
-        d.material = m;
+        d.material = n % 2 == 1 ? second : first;
         if (!w.add_sphere(d)) throw std::runtime_error("add_sphere failed");
         ++n;
       }

@@ -4,13 +4,13 @@
 // and laws/all.inl (the law parts). No std:: function is called here (see pass_args.hpp).
 
 template <class P>
-inline typename P::V gather(const double* base, const typename P::I& idx) {
+DEM_KERNEL_INLINE typename P::V gather(const double* base, const typename P::I& idx) {
   return P::gather(base, idx);
 }
 
 /// The indices p[0 .. n) as lanes; a short tail repeats its last entry.
 template <class P>
-inline typename P::I lane_indices(const std::uint32_t* p, std::size_t n) {
+DEM_KERNEL_INLINE typename P::I lane_indices(const std::uint32_t* p, std::size_t n) {
   if (n == P::width) return P::load_index(p);
   alignas(64) std::uint32_t pad[P::width < 4 ? 4 : P::width];
   for (std::size_t l = 0; l < P::width; ++l) pad[l] = p[l < n ? l : n - 1];
@@ -21,7 +21,7 @@ alignas(64) inline constexpr std::uint32_t kZeroIndices[16] = {};
 alignas(64) inline constexpr std::uint32_t kLaneOffsets[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
 
 /// Sorts slot i into began / ended, given whether it touches now.
-inline void classify(FilterArgs& f, std::size_t i, bool touching) {
+DEM_KERNEL_INLINE void classify(FilterArgs& f, std::size_t i, bool touching) {
   const std::int32_t row = f.slots.row[i];
   if (touching && row < 0) f.began[f.n_began++] = static_cast<std::uint32_t>(i);
   if (!touching && row >= 0) f.ended[f.n_ended++] = static_cast<std::uint32_t>(row);
@@ -29,7 +29,7 @@ inline void classify(FilterArgs& f, std::size_t i, bool touching) {
 
 /// Runs classify over the lanes of one batch when any lane touches or has a live contact.
 template <class P>
-inline void classify_batch(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch) {
+DEM_KERNEL_INLINE void classify_batch(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch) {
   bool any_live = false;
   for (std::size_t l = 0; l < n; ++l) any_live = any_live || f.slots.row[i + l] >= 0;
   if (!P::any(touch) && !any_live) return;
@@ -41,8 +41,8 @@ inline void classify_batch(FilterArgs& f, std::size_t i, std::size_t n, const ty
 /// As classify_batch where contacts outlive the touch: a slot touching without a row begins one;
 /// a row ends where the slot no longer holds (gap > its law's bridge_rupture).
 template <class P>
-inline void classify_batch_bridging(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch,
-                                    const typename P::M& hold) {
+DEM_KERNEL_INLINE void classify_batch_bridging(FilterArgs& f, std::size_t i, std::size_t n, const typename P::M& touch,
+                                               const typename P::M& hold) {
   bool any_live = false;
   for (std::size_t l = 0; l < n; ++l) any_live = any_live || f.slots.row[i + l] >= 0;
   if (!P::any(touch) && !any_live) return;
@@ -58,7 +58,7 @@ inline void classify_batch_bridging(FilterArgs& f, std::size_t i, std::size_t n,
 
 /// Each lane's bridge rupture gap (liquid bridges), from the slots' laws.
 template <class P>
-inline typename P::V rupture_lanes(const FilterArgs& f, std::size_t i, std::size_t n) {
+DEM_KERNEL_INLINE typename P::V rupture_lanes(const FilterArgs& f, std::size_t i, std::size_t n) {
   const typename P::I lw = P::scale_index(lane_indices<P>(f.slots.law + i, n), static_cast<std::uint32_t>(kLawFields));
   return P::gather(&f.bridging_laws[0].bridge_rupture, lw);
 }
@@ -68,7 +68,7 @@ template <class P>
 struct PairGeometry {
   using V = typename P::V;
   V dx, dy, dz, d2, rsum;
-  PairGeometry(const ParticleColumns& p, const typename P::I& ia, const typename P::I& ib)
+  DEM_KERNEL_INLINE_CTOR PairGeometry(const ParticleColumns& p, const typename P::I& ia, const typename P::I& ib)
       : dx(gather<P>(p.pos_x, ib) - gather<P>(p.pos_x, ia)),
         dy(gather<P>(p.pos_y, ib) - gather<P>(p.pos_y, ia)),
         dz(gather<P>(p.pos_z, ib) - gather<P>(p.pos_z, ia)),
@@ -101,7 +101,7 @@ template <class P>
 struct WallLanes {
   using V = typename P::V;
   V kind, px, py, pz, ax, ay, az, radius, height, angular_velocity, vx, vy, vz;
-  WallLanes(const WallGeometry* walls, const typename P::I& scaled) {
+  DEM_KERNEL_INLINE_CTOR WallLanes(const WallGeometry* walls, const typename P::I& scaled) {
     const double* w = &walls[0].kind;
     kind = gather<P>(w + 0, scaled);
     px = gather<P>(w + 1, scaled);
@@ -127,9 +127,9 @@ struct WallTouchLanes {
 /// Overlap (> 0 touching; -1 outside the wall's extent) and unit normal particle -> wall, per
 /// lane's wall kind. `margin` widens finite walls (used to find candidates).
 template <class P>
-inline WallTouchLanes<typename P::V> wall_touch(const WallLanes<P>& w, const typename P::V& x, const typename P::V& y,
-                                                const typename P::V& z, const typename P::V& r,
-                                                const typename P::V& margin) {
+DEM_KERNEL_INLINE WallTouchLanes<typename P::V> wall_touch(const WallLanes<P>& w, const typename P::V& x,
+                                                           const typename P::V& y, const typename P::V& z,
+                                                           const typename P::V& r, const typename P::V& margin) {
   using V = typename P::V;
   using M = typename P::M;
   const V zero = P::broadcast(0.0), none = P::broadcast(-1.0);
@@ -186,17 +186,21 @@ DEM_CONTACT_MODELS(DEM_MODEL_X)
 #undef DEM_MODEL_X
 
 template <class P>
-inline ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
+DEM_KERNEL_INLINE ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
   return {P::load(c.overlap_max + r), P::load(c.spring_x + r), P::load(c.spring_y + r), P::load(c.spring_z + r)};
 }
 
 /// Everything after the law: total force on a, torques about the shared contact point, the
 /// statistics; stored to rows [r, r + W) (the caller pads short tails, see law_rows).
-template <class P>
-inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKinematics<typename P::V>& k,
-                        const ContactForce<typename P::V>& f, const ContactHistory<typename P::V>& h,
-                        const typename P::V& lever_a, const typename P::V& lever_b, const typename P::V& dt,
-                        const typename P::V& ax, const typename P::V& ay, const typename P::V& az) {
+///
+/// Rolling: whether the world runs a rolling pass, the only reader of the elastic force and the
+/// stiffnesses (they are stored only then); the cohesion force is stored only by a law with
+/// cohesion (a row without keeps its fresh 0; the host zeroes the column when the laws change).
+template <class P, bool Rolling, bool Cohesion>
+DEM_KERNEL_INLINE void finish_rows(const ContactColumns& c, std::size_t r, const ContactKinematics<typename P::V>& k,
+                                   const ContactForce<typename P::V>& f, const ContactHistory<typename P::V>& h,
+                                   const typename P::V& lever_a, const typename P::V& lever_b, const typename P::V& dt,
+                                   const typename P::V& ax, const typename P::V& ay, const typename P::V& az) {
   using V = typename P::V;
   // where the normal force peaks: the contact point x_a + lever_a n (the collision's location)
   const V old_max = P::load(c.max_normal_force + r);
@@ -222,10 +226,12 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.ny + r, k.ny);
   P::store(c.nz + r, k.nz);
   P::store(c.normal_force + r, f.normal);
-  P::store(c.elastic_force + r, f.elastic);
-  P::store(c.normal_stiffness + r, f.normal_stiffness);
-  P::store(c.tangential_stiffness + r, f.tangential_stiffness);
-  P::store(c.cohesion_force + r, f.cohesion);
+  if constexpr (Rolling) {
+    P::store(c.elastic_force + r, f.elastic);
+    P::store(c.normal_stiffness + r, f.normal_stiffness);
+    P::store(c.tangential_stiffness + r, f.tangential_stiffness);
+  }
+  if constexpr (Cohesion) P::store(c.cohesion_force + r, f.cohesion);
   P::store(c.fa_x + r, fx);
   P::store(c.fa_y + r, fy);
   P::store(c.fa_z + r, fz);
@@ -240,9 +246,9 @@ inline void finish_rows(const ContactColumns& c, std::size_t r, const ContactKin
   P::store(c.vr_z + r, k.vz);
 }
 
-template <class P, class Model>
-inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
-                           const typename P::I& lw) {
+template <class P, class Model, bool Rolling>
+DEM_KERNEL_INLINE void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                                      const typename P::I& lw) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
   const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
@@ -272,16 +278,17 @@ inline void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   if constexpr (Model::needs_radii) k.ra = gather<P>(p.radius, ia), k.rb = gather<P>(p.radius, ib);
   ContactHistory<V> h = load_history<P>(g.rows, r);
   const ContactForce<V> f = Model::template force<P, true>(g.laws, lw, k, h, dt, g.hooke_iterations);
-  finish_rows<P>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
-                 gather<P>(p.pos_z, ia));
+  finish_rows<P, Rolling, Model::has_cohesion>(g.rows, r, k, f, h, lever_a, lever_b, dt, gather<P>(p.pos_x, ia),
+                                               gather<P>(p.pos_y, ia), gather<P>(p.pos_z, ia));
 }
 
 /// A particle against a surface whose overlap, normal (particle -> wall) and velocity at the
 /// contact point are known: kinematics, the law, the outputs.
-template <class P, class Model>
-inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& lw,
-                            ContactKinematics<typename P::V>& k, const typename P::V& lever, const typename P::V& uwx,
-                            const typename P::V& uwy, const typename P::V& uwz) {
+template <class P, class Model, bool Rolling>
+DEM_KERNEL_INLINE void surface_contact(const LawArgs& g, std::size_t r, const typename P::I& ia,
+                                       const typename P::I& lw, ContactKinematics<typename P::V>& k,
+                                       const typename P::V& lever, const typename P::V& uwx, const typename P::V& uwy,
+                                       const typename P::V& uwz) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
   const V dt = P::broadcast(g.dt);
@@ -296,13 +303,13 @@ inline void surface_contact(const LawArgs& g, std::size_t r, const typename P::I
   if constexpr (Model::needs_radii) k.ra = gather<P>(p.radius, ia), k.rb = k.ra;
   ContactHistory<V> h = load_history<P>(g.rows, r);
   const ContactForce<V> f = Model::template force<P, false>(g.laws, lw, k, h, dt, g.hooke_iterations);
-  finish_rows<P>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia), gather<P>(p.pos_y, ia),
-                 gather<P>(p.pos_z, ia));
+  finish_rows<P, Rolling, Model::has_cohesion>(g.rows, r, k, f, h, lever, P::broadcast(0.0), dt, gather<P>(p.pos_x, ia),
+                                               gather<P>(p.pos_y, ia), gather<P>(p.pos_z, ia));
 }
 
-template <class P, class Model>
-inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
-                           const typename P::I& lw) {
+template <class P, class Model, bool Rolling>
+DEM_KERNEL_INLINE void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
+                                      const typename P::I& lw) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
   const V half = P::broadcast(0.5);
@@ -320,13 +327,13 @@ inline void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I&
   const V cx = x + lever * k.nx - w.px, cy = y + lever * k.ny - w.py, cz = z + lever * k.nz - w.pz;
   const V ox = w.angular_velocity * w.ax, oy = w.angular_velocity * w.ay, oz = w.angular_velocity * w.az;
   const V uwx = w.vx + (oy * cz - oz * cy), uwy = w.vy + (oz * cx - ox * cz), uwz = w.vz + (ox * cy - oy * cx);
-  surface_contact<P, Model>(g, r, ia, lw, k, lever, uwx, uwy, uwz);
+  surface_contact<P, Model, Rolling>(g, r, ia, lw, k, lever, uwx, uwy, uwz);
 }
 
 /// Rows whose geometry a geometry pass (the hatched plate's) already stored.
-template <class P, class Model>
-inline void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I&,
-                              const typename P::I& lw) {
+template <class P, class Model, bool Rolling>
+DEM_KERNEL_INLINE void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I&,
+                                         const typename P::I& lw) {
   using V = typename P::V;
   const ContactColumns& c = g.rows;
   ContactKinematics<V> k;
@@ -335,7 +342,8 @@ inline void surface_law_batch(const LawArgs& g, std::size_t r, const typename P:
   k.ny = P::load(c.ny + r);
   k.nz = P::load(c.nz + r);
   const V lever = gather<P>(g.particles.radius, ia) - P::broadcast(0.5) * k.overlap;
-  surface_contact<P, Model>(g, r, ia, lw, k, lever, P::load(c.uw_x + r), P::load(c.uw_y + r), P::load(c.uw_z + r));
+  surface_contact<P, Model, Rolling>(g, r, ia, lw, k, lever, P::load(c.uw_x + r), P::load(c.uw_y + r),
+                                     P::load(c.uw_z + r));
 }
 
 /// Runs Batch over rows [begin, end): full batches in place; a short tail through a padded copy
@@ -413,16 +421,47 @@ inline void with_model(std::uint32_t model, std::uint32_t cohesion, F&& f) {
   }
 }
 
-// The law passes: one instantiation per contact model, chosen once per pass (one model per world).
-#define DEM_LAW_PASS(name, batch)                                                                            \
-  template <class P, class Model>                                                                            \
-  void name##_of(const LawArgs& g) {                                                                         \
-    law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib,     \
-                      const typename P::I& lw) { batch<P, Model>(a, r, ia, ib, lw); });                      \
-  }                                                                                                          \
-  template <class P>                                                                                         \
-  void name(const LawArgs& g) {                                                                              \
-    with_model(g.model, g.cohesion_model, [&](auto tag) { name##_of<P, typename decltype(tag)::type>(g); }); \
+/// Calls f(args) once per run of rows in [begin, end) whose laws have the same models, with that
+/// run's models (rows are grouped by their models at each re-sort, so runs are long: only rows that
+/// began since may start short ones). No inner loop branches on a model. A world whose laws share
+/// their models: one call over the whole range.
+template <class F>
+inline void for_model_runs(const LawArgs& g, F&& f) {
+  if (g.law_models == nullptr) return f(g);
+  std::size_t r = g.begin;
+  while (r < g.end) {
+    const std::uint32_t code = g.law_models[g.rows.law[r]];
+    std::size_t e = r + 1;
+    while (e < g.end && g.law_models[g.rows.law[e]] == code) ++e;
+    LawArgs run = g;
+    run.begin = r, run.end = e;
+    run.model = packed_contact_model(code);
+    run.cohesion_model = packed_cohesion_model(code);
+    run.rolling_model = packed_rolling_model(code);
+    run.law_models = nullptr;
+    f(run);
+    r = e;
+  }
+}
+
+// The law passes: one instantiation per model (normal + tangential + cohesion), chosen per run.
+#define DEM_LAW_PASS(name, batch)                                                                        \
+  template <class P, class Model, bool Rolling>                                                          \
+  void name##_of(const LawArgs& g) {                                                                     \
+    law_rows<P>(g, [](const LawArgs& a, std::size_t r, const typename P::I& ia, const typename P::I& ib, \
+                      const typename P::I& lw) { batch<P, Model, Rolling>(a, r, ia, ib, lw); });         \
+  }                                                                                                      \
+  template <class P>                                                                                     \
+  void name(const LawArgs& all) {                                                                        \
+    for_model_runs(all, [](const LawArgs& g) {                                                           \
+      with_model(g.model, g.cohesion_model, [&](auto tag) {                                              \
+        using Model = typename decltype(tag)::type;                                                      \
+        if (g.rolling_model == kRolling_none)                                                            \
+          name##_of<P, Model, false>(g);                                                                 \
+        else                                                                                             \
+          name##_of<P, Model, true>(g);                                                                  \
+      });                                                                                                \
+    });                                                                                                  \
   }
 DEM_LAW_PASS(pair_law, pair_law_batch)
 DEM_LAW_PASS(surface_law, surface_law_batch)
@@ -433,8 +472,8 @@ DEM_LAW_PASS(wall_law, wall_law_batch)
 /// the relative spin and R* (pairs, or a particle on a wall), the part's torque T (a gets -T, b +T)
 /// added to the rows' torques and kept in rolling_torque (on a); the part's spring in rolling_*.
 template <class P, class Part, bool Pair>
-inline void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
-                          const typename P::I& lw) {
+DEM_KERNEL_INLINE void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                                     const typename P::I& lw) {
   using V = typename P::V;
   const ContactColumns& c = g.rows;
   const ParticleColumns& p = g.particles;
@@ -500,9 +539,9 @@ inline void rolling_of(const LawArgs& g, Part*) {
   rolling_rows<P, Pair, Part>(g);
 }
 
-/// The rolling pass of the world's rolling model (kernels/laws/models.hpp); none runs nothing.
+/// One run of rows of one rolling model (kernels/laws/models.hpp); none runs nothing.
 template <class P, bool Pair>
-void rolling_pass(const LawArgs& g) {
+void rolling_run(const LawArgs& g) {
   switch (g.rolling_model) {
 #define DEM_ROLLING_X(name, part) \
   case kRolling_##name:           \
@@ -512,6 +551,12 @@ void rolling_pass(const LawArgs& g) {
     default:
       return;
   }
+}
+
+/// The rolling pass: each run of rows of its rolling model (kernels/laws/models.hpp); none runs nothing.
+template <class P, bool Pair>
+void rolling_pass(const LawArgs& all) {
+  for_model_runs(all, [](const LawArgs& g) { rolling_run<P, Pair>(g); });
 }
 
 template <class P>
@@ -525,7 +570,7 @@ void wall_rolling(const LawArgs& g) {
 
 /// v += dt/2 F/m, w += dt/2 T/I for one batch at i; the mask flags a non-finite velocity.
 template <class L>
-inline typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
+DEM_KERNEL_INLINE typename L::M kick_lanes(const KickArgs& k, std::size_t i) {
   using V = typename L::V;
   const V h = L::broadcast(k.half_dt);
   const V a = h * L::load(k.inv_mass + i), b = h * L::load(k.inv_inertia + i);
@@ -571,7 +616,7 @@ bool kick(const KickArgs& k) {
 /// x += dt v for one batch at i; returns |x - x_ref|^2 (x_ref moved by the skin frame when Turn),
 /// or +inf where a centre left the domain.
 template <class L, bool Turn = false>
-inline typename L::V drift_lanes(const DriftArgs& d, std::size_t i) {
+DEM_KERNEL_INLINE typename L::V drift_lanes(const DriftArgs& d, std::size_t i) {
   using V = typename L::V;
   using M = typename L::M;
   const V h = L::broadcast(d.dt);

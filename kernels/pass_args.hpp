@@ -7,6 +7,12 @@
 #include "contact_row_columns.hpp"
 #include "laws/models.hpp"
 
+// The per-batch helpers of the passes (a law part's equations, the kinematics, the row outputs)
+// are always inlined into the row loop: called out of line, their batch arguments go through
+// memory (seen at 6-9 % of REF's step when GCC stopped inlining them as the parts multiplied).
+#define DEM_KERNEL_INLINE [[gnu::always_inline]] inline
+#define DEM_KERNEL_INLINE_CTOR [[gnu::always_inline]]
+
 namespace dem::kernels {
 
 /// One material pair's contact law, precomputed on the scalar side (sqrt and 1/e^2 done once);
@@ -90,10 +96,14 @@ struct LawArgs {
   const WallGeometry* walls;  ///< wall laws: indexed by the row's b
   double dt;
   std::size_t begin, end;
-  std::uint32_t model = kModel_walton_braun;      ///< one contact model per world (laws/models.hpp)
+  std::uint32_t model = kModel_walton_braun;      ///< the rows' contact model (laws/models.hpp)
   int hooke_iterations = 10;                      ///< Newton steps of the hooke law's fifth root
-  std::uint32_t rolling_model = kRolling_none;    ///< one rolling model per world (laws/models.hpp)
-  std::uint32_t cohesion_model = kCohesion_none;  ///< one cohesion model per world (laws/models.hpp)
+  std::uint32_t rolling_model = kRolling_none;    ///< the rows' rolling model (laws/models.hpp)
+  std::uint32_t cohesion_model = kCohesion_none;  ///< the rows' cohesion model (laws/models.hpp)
+  /// Per law index its models (pack_models), when the world's laws differ in them: the passes then
+  /// run each run of rows with equal codes as one model (the three fields above are ignored). Null
+  /// when every law has the same models (then the three fields give them).
+  const std::uint32_t* law_models = nullptr;
 };
 
 /// v += dt/2 F/m, w += dt/2 T/I. With `new_forces` the force is first completed from this step's

@@ -23,6 +23,7 @@ add_executable(dem_tests
   unit/contact_claims_test.cpp
   unit/stl_plate_test.cpp
   unit/rolling_resistance_test.cpp
+  unit/per_pair_models_test.cpp
   unit/cohesion_test.cpp
   unit/law_fixtures_test.cpp
   unit/liquid_bridge_test.cpp

@@ -33,15 +33,21 @@ void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_
 #undef DEM_ROW_X
 }
 
-void LiveContacts::sort_by_particles() {
+void LiveContacts::sort_by_particles(const std::uint32_t* groups) {
   const std::size_t n = size();
   std::vector<std::uint64_t> order(n);
   for (std::size_t r = 0; r < n; ++r) {
-    const std::uint64_t lo = a[r] < b[r] ? a[r] : b[r], hi = a[r] < b[r] ? b[r] : a[r];
-    (void)hi;
+    const std::uint64_t lo = a[r] < b[r] ? a[r] : b[r];
     order[r] = (lo << 32) | r;  // unique: ties keep their current order
   }
-  std::sort(order.begin(), order.end());
+  if (groups == nullptr) {
+    std::sort(order.begin(), order.end());
+  } else {  // the rows of each law group together, each group by particles
+    std::stable_sort(order.begin(), order.end());
+    std::stable_sort(order.begin(), order.end(), [&](std::uint64_t x, std::uint64_t y) {
+      return groups[law[x & 0xffffffffu]] < groups[law[y & 0xffffffffu]];
+    });
+  }
   for_each_column([&](auto& col) {
     auto copy = col;
     for (std::size_t r = 0; r < n; ++r) col[r] = copy[order[r] & 0xffffffffu];

@@ -55,9 +55,11 @@ struct LiveContacts {
     }
   }
   kernels::ContactColumns columns();
-  /// Reorders the rows by their particles' memory indices (min(a, b), then max), so that the law's
-  /// gathers walk the particle columns forward. Row order never changes a result's bits.
-  void sort_by_particles();
+  /// Reorders the rows by their particles' memory indices (the lower of a and b), so that the
+  /// law's gathers walk the particle columns forward; with `groups` (per law index, may be null)
+  /// first by the group of the row's law (its models: each group is then one run of the law
+  /// passes). Row order never changes a result's bits.
+  void sort_by_particles(const std::uint32_t* groups);
 
   /// Every column, in the lists' order (the state file's order).
   template <class F>

@@ -42,14 +42,46 @@ Status World::Impl::rebuild_law_table() {
   std::vector<char> wall_material(n, 0);
   for (const auto& wall : walls) wall_material[wall.material.value] = 1;
   hooke_iterations = 1;
-  for (std::size_t i = 0; i < n * n; ++i)
-    if (pair_laws[i].model != pair_laws[0].model)
+  // a model per material pair: rows are grouped by their law's models when the laws differ
+  std::vector<std::uint32_t> codes(n * n);
+  any_rolling = any_bridge = any_cohesion = false;
+  for (std::size_t i = 0; i < n * n; ++i) {
+    const ContactLaw& l = pair_laws[i];
+    const std::size_t a = i / n, b = i % n;
+    const bool meets = (q_hi[a] > 0 && (q_hi[b] > 0 || wall_material[b])) || (q_hi[b] > 0 && wall_material[a]);
+    if (meets && unmixed_models[i] != 0) {
+      const int why = unmixed_models[i];
+      const ContactLaw &la = materials[a].contact, &lb = materials[b].contact;
+      const char* kind = why == 1 ? "model" : why == 2 ? "rolling" : "cohesion";
+      const char* na = why == 1   ? kernels::kModelNames[static_cast<unsigned>(la.model)]
+                       : why == 2 ? kernels::kRollingNames[static_cast<unsigned>(la.rolling)]
+                                  : kernels::kCohesionNames[static_cast<unsigned>(la.cohesion)];
+      const char* nb = why == 1   ? kernels::kModelNames[static_cast<unsigned>(lb.model)]
+                       : why == 2 ? kernels::kRollingNames[static_cast<unsigned>(lb.rolling)]
+                                  : kernels::kCohesionNames[static_cast<unsigned>(lb.cohesion)];
       return Status::error(StatusCode::invalid_parameter,
-                           "contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) +
-                               "].model: every material pair of a world uses the same contact model");
-  contact_model = n ? static_cast<std::uint32_t>(pair_laws[0].model) : kernels::kModel_walton_braun;
-  if (Status s = detail::world_rolling_model(pair_laws, n, rolling_model); !s.ok()) return s;
-  if (Status s = detail::world_cohesion_model(pair_laws, n, cohesion_model); !s.ok()) return s;
+                           "contact_law[" + std::to_string(a) + "," + std::to_string(b) + "]." + kind + ": material " +
+                               std::to_string(a) + " uses " + na + " and material " + std::to_string(b) + " " + nb +
+                               ", and two different " + kind +
+                               " models have no mixing rule; set this pair's law with set_contact_law");
+    }
+    codes[i] = kernels::pack_models(static_cast<std::uint32_t>(l.model), static_cast<std::uint32_t>(l.cohesion),
+                                    static_cast<std::uint32_t>(l.rolling));
+    any_rolling = any_rolling || l.rolling != RollingModel::none;
+    any_cohesion = any_cohesion || l.cohesion != CohesionModel::none;
+    any_bridge = any_bridge || l.cohesion == CohesionModel::liquid_bridge;
+  }
+  const bool uniform = std::all_of(codes.begin(), codes.end(), [&](std::uint32_t c) { return c == codes[0]; });
+  const std::uint32_t first = n ? codes[0] : 0u;
+  contact_model = kernels::packed_contact_model(first);
+  cohesion_model = kernels::packed_cohesion_model(first);
+  rolling_model = kernels::packed_rolling_model(first);
+  if (uniform) {
+    law_models.clear();
+  } else {
+    if (law_models != codes) rebuild_needed = true;  // the rebuild's re-sort groups the rows anew
+    law_models = std::move(codes);
+  }
   for (std::size_t i = 0; i < n * n; ++i) {
     const ContactLaw& l = pair_laws[i];
     if (Status s = detail::validate("contact_law[" + std::to_string(i / n) + "," + std::to_string(i % n) + "]", l);
@@ -104,6 +136,10 @@ Status World::Impl::rebuild_law_table() {
   const double reach = detail::bridge_reach(law_table);
   if (reach > bridge_range) rebuild_needed = true;
   bridge_range = reach;
+  // the law passes keep the cohesion force only with a cohesion model: a former one's is cleared
+  if (!any_cohesion)
+    for (detail::LiveContacts* rows : {&pair_rows, &wall_rows, &feature_rows})
+      std::fill(rows->cohesion_force.begin(), rows->cohesion_force.end(), 0.0);
   tables_dirty = false;
   return Status::success();
 }

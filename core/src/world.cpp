@@ -95,6 +95,15 @@ Result<WallId> push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<de
   return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
 }
 
+/// Why two materials' laws have no mixed law (World::Impl::unmixed_models): 0 they mix; 1 their
+/// contact models differ, 2 their rolling models, 3 their cohesion models (`none` mixes with any).
+std::uint8_t unmixable(const ContactLaw& a, const ContactLaw& b) {
+  if (a.model != b.model) return 1;
+  if (a.rolling != b.rolling && a.rolling != RollingModel::none && b.rolling != RollingModel::none) return 2;
+  if (a.cohesion != b.cohesion && a.cohesion != CohesionModel::none && b.cohesion != CohesionModel::none) return 3;
+  return 0;
+}
+
 ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   auto mean = [](double x, double y) { return 0.5 * (x + y); };
   ContactLaw m;
@@ -104,10 +113,10 @@ ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   m.tangential_stiffness_ratio = mean(a.tangential_stiffness_ratio, b.tangential_stiffness_ratio);
   m.normal_damping_ratio = mean(a.normal_damping_ratio, b.normal_damping_ratio);
   m.tangential_damping_ratio = mean(a.tangential_damping_ratio, b.tangential_damping_ratio);
-  m.model = a.model;  // the same model (mixed models are refused at the first advance)
+  m.model = a.model;  // the same model (else unmixable: refused at the first advance if the pair meets)
   m.young_modulus = mean(a.young_modulus, b.young_modulus);
   m.characteristic_velocity = mean(a.characteristic_velocity, b.characteristic_velocity);
-  // rolling: the model of the one that has one (mixed ones are refused at the first advance), the
+  // rolling: the model of the one that has one (two different ones are unmixable), the
   // coefficients' mean with `none` counting as 0
   m.rolling = a.rolling != RollingModel::none ? a.rolling : b.rolling;
   auto coefficient = [](const ContactLaw& l, double v) { return l.rolling == RollingModel::none ? 0.0 : v; };
@@ -189,11 +198,17 @@ Result<MaterialId> World::add_material(const MaterialDef& def) noexcept {
     std::vector<ContactLaw> laws((n + 1) * (n + 1));
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < n; ++j) laws[i * (n + 1) + j] = w.pair_laws[i * n + j];
+    std::vector<std::uint8_t> unmixed((n + 1) * (n + 1), 0);
     for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) unmixed[i * (n + 1) + j] = w.unmixed_models[i * n + j];
+    for (std::size_t i = 0; i < n; ++i) {
       laws[i * (n + 1) + n] = laws[n * (n + 1) + i] = mean_law(w.materials[i].contact, def.contact);
+      unmixed[i * (n + 1) + n] = unmixed[n * (n + 1) + i] = unmixable(w.materials[i].contact, def.contact);
+    }
     laws[n * (n + 1) + n] = def.contact;
     w.materials.push_back(def);
     w.pair_laws = std::move(laws);
+    w.unmixed_models = std::move(unmixed);
     w.tables_dirty = true;
     return MaterialId{static_cast<std::uint32_t>(n)};
   });
@@ -207,6 +222,7 @@ Status World::set_contact_law(MaterialId a, MaterialId b, const ContactLaw& law)
     if (Status s = detail::validate("contact_law", law); !s.ok()) return s;
     const std::size_t n = w.materials.size();
     w.pair_laws[a.value * n + b.value] = w.pair_laws[b.value * n + a.value] = law;
+    w.unmixed_models[a.value * n + b.value] = w.unmixed_models[b.value * n + a.value] = 0;
     w.tables_dirty = true;
     return Status::success();
   });

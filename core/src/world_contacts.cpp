@@ -241,7 +241,7 @@ void World::Impl::rebuild() {
     }
   });
   end_rows(pair_rows, pair_slots, false);
-  pair_rows.sort_by_particles();
+  pair_rows.sort_by_particles(row_groups());
   for (std::size_t r = 0; r < pair_rows.size(); ++r) pair_slots.row[pair_rows.slot[r]] = static_cast<std::int32_t>(r);
   scratch_flags.assign(wall_rows.size(), 0);
   for (std::size_t r = 0; r < wall_rows.size(); ++r) {
@@ -266,7 +266,7 @@ void World::Impl::rebuild() {
     if (!found) wall_rows.slot[r] = ~std::uint32_t{0};
   }
   end_rows(wall_rows, wall_slots, true);
-  wall_rows.sort_by_particles();
+  wall_rows.sort_by_particles(row_groups());
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
   rebuild_feature_candidates(extra);

@@ -84,6 +84,7 @@ void World::Impl::rebuild_feature_candidates(double margin) {
       }
     feature_rows.remove_rows(scratch_rows, [](std::size_t, std::size_t) {});
   }
+  if (row_groups() != nullptr) feature_rows.sort_by_particles(row_groups());  // a run per model
 }
 
 void World::Impl::feature_filter() {

@@ -40,12 +40,21 @@ struct World::Impl {
   std::uint64_t step = 0;
 
   std::vector<MaterialDef> materials;
-  std::vector<ContactLaw> pair_laws;                           ///< nmat x nmat, symmetric
-  std::vector<kernels::LawRecord> law_table;                   ///< same layout, precomputed
-  std::uint32_t contact_model = kernels::kModel_walton_braun;  ///< of every law (one model per world)
+  std::vector<ContactLaw> pair_laws;          ///< nmat x nmat, symmetric
+  std::vector<kernels::LawRecord> law_table;  ///< same layout, precomputed
+  /// pairs whose two materials have different contact models and whose law was not set
+  /// (set_contact_law): refused at the first advance if the pair can meet (no mixing rule)
+  std::vector<std::uint8_t> unmixed_models;
+  // the models (kernels/laws/models.hpp): law 0's when every law has the same three, and then
+  // law_models is empty; else law_models holds each law's packed code (rows run grouped by it)
+  std::uint32_t contact_model = kernels::kModel_walton_braun;
+  std::uint32_t cohesion_model = kernels::kCohesion_none;
+  std::uint32_t rolling_model = kernels::kRolling_none;
+  std::vector<std::uint32_t> law_models;
+  bool any_rolling = false, any_bridge = false, any_cohesion = false;  ///< some law has one
   double bridge_range = 0.0;  ///< the liquid bridges' largest rupture gap [m]: searched beyond touching
-  std::uint32_t cohesion_model = kernels::kCohesion_none;  ///< of every law (one cohesion model per world)
-  std::uint32_t rolling_model = kernels::kRolling_none;    ///< of every law (one rolling model per world)
+  /// the code rows are grouped by at a re-sort (its law's models; all 0 when they are the same)
+  [[nodiscard]] const std::uint32_t* row_groups() const { return law_models.empty() ? nullptr : law_models.data(); }
   int hooke_iterations = 1;  ///< Newton steps of the hooke law's fifth root (from the size range)
   std::vector<WallRecord> walls;
   std::vector<kernels::WallGeometry> walls_now;  ///< at the current time

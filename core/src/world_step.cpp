@@ -198,16 +198,8 @@ void World::Impl::evaluate_forces() {
     prepare_blocks(blocks, (slots.size() + kSlotBlock - 1) / kSlotBlock);
     for_blocks(slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
       BlockLists& out = blocks[blk];
-      kernels::FilterArgs f{columns,
-                            cand,
-                            walls_now.data(),
-                            begin,
-                            end,
-                            out.began.data(),
-                            0,
-                            out.ended.data(),
-                            0,
-                            cohesion_model == kernels::kCohesion_liquid_bridge ? law_table.data() : nullptr};
+      kernels::FilterArgs f{columns,          cand, walls_now.data(), begin, end,
+                            out.began.data(), 0,    out.ended.data(), 0,     any_bridge ? law_table.data() : nullptr};
       pass(f);
       out.n_began = f.n_began;
       out.n_ended = f.n_ended;
@@ -223,8 +215,9 @@ void World::Impl::evaluate_forces() {
   update_feature_rows();
   const auto t3 = Clock::now();
   // 3. the contact law over the dense live rows
-  //    (then the rolling part, if the world has one, on the same block: a torque of its own)
-  const bool rolling = rolling_model != kernels::kRolling_none;
+  //    (then the rolling part, if a law has one, on the same block: a torque of its own; with a
+  //    model per pair, each pass runs each run of rows of one model)
+  const bool rolling = any_rolling;
   auto law = [&](detail::LiveContacts& rows, auto pass, auto rolling_pass) {
     const kernels::ContactColumns c = rows.columns();
     for_blocks(rows.size(), kRowBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
@@ -232,9 +225,9 @@ void World::Impl::evaluate_forces() {
       // walls or laws were added): the springs (tangential, rolling) keep their stretch and the
       // statistics their sums, as LIGGGHTS' setup pass writes no history
       const double step = setting_up ? 0.0 : dt;
-      const kernels::LawArgs args{columns,       c,   law_table.data(), walls_now.data(), step,
-                                  begin,         end, contact_model,    hooke_iterations, rolling_model,
-                                  cohesion_model};
+      const kernels::LawArgs args{columns,        c,           law_table.data(), walls_now.data(), step,
+                                  begin,          end,         contact_model,    hooke_iterations, rolling_model,
+                                  cohesion_model, row_groups()};
       pass(args);
       if (rolling) rolling_pass(args);
     });

@@ -12,7 +12,7 @@
 // Host side: core/src/laws/cohesion.cpp.
 
 template <class V>
-inline V sjkr_area(const V ra, const V rb, const V overlap, const bool pair) {
+DEM_KERNEL_INLINE V sjkr_area(const V ra, const V rb, const V overlap, const bool pair) {
   const V pi(3.14159265358979323846);
   if (pair) {
     const V d = ra + rb - overlap;
@@ -22,7 +22,7 @@ inline V sjkr_area(const V ra, const V rb, const V overlap, const bool pair) {
 }
 
 template <class V>
-inline V sjkr2_area(const V ra, const V rb, const V overlap, const bool pair) {
+DEM_KERNEL_INLINE V sjkr2_area(const V ra, const V rb, const V overlap, const bool pair) {
   const V pi(3.14159265358979323846);
   if (pair) return V(2.0) * pi * (V(2.0) * ra * rb / (ra + rb)) * overlap;
   return V(2.0) * pi * ra * overlap;
@@ -33,8 +33,8 @@ inline V sjkr2_area(const V ra, const V rb, const V overlap, const bool pair) {
   struct Name {                                                                                          \
     static constexpr bool acts = true;                                                                   \
     template <class P, bool Pair>                                                                        \
-    static typename P::V force(const LawRecord* laws, const typename P::I& lw,                           \
-                               const ContactKinematics<typename P::V>& k) {                              \
+    DEM_KERNEL_INLINE static typename P::V force(const LawRecord* laws, const typename P::I& lw,         \
+                                                 const ContactKinematics<typename P::V>& k) {            \
       const typename P::V energy_density = law_field<P>(laws, &LawRecord::cohesion_energy_density, lw);  \
       const typename P::V zero(0.0);                                                                     \
       return vselect(k.overlap > zero, zero - energy_density * area(k.ra, k.rb, k.overlap, Pair), zero); \
@@ -46,7 +46,8 @@ DEM_COHESION_PART(Sjkr2Cohesion, sjkr2_area)
 struct NoCohesion {
   static constexpr bool acts = false;
   template <class P, bool Pair>
-  static typename P::V force(const LawRecord*, const typename P::I&, const ContactKinematics<typename P::V>&) {
+  DEM_KERNEL_INLINE static typename P::V force(const LawRecord*, const typename P::I&,
+                                               const ContactKinematics<typename P::V>&) {
     return typename P::V(0.0);
   }
 };

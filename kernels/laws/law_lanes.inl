@@ -49,7 +49,8 @@ struct ContactForce {
 
 /// One field of each lane's law record; `scaled` holds law index * kLawFields.
 template <class P>
-inline typename P::V law_field(const LawRecord* laws, double LawRecord::*field, const typename P::I& scaled) {
+DEM_KERNEL_INLINE typename P::V law_field(const LawRecord* laws, double LawRecord::*field,
+                                          const typename P::I& scaled) {
   return P::gather(&(laws[0].*field), scaled);
 }
 
@@ -59,10 +60,12 @@ template <class Normal, class Tangential, class Cohesion>
 struct ComposedLaw {
   static constexpr bool needs_radius = Normal::needs_radius;
   static constexpr bool needs_radii = Cohesion::acts;
+  static constexpr bool has_cohesion = Cohesion::acts;  // F_coh is kept in the row only then
   template <class P, bool Pair>
-  static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
-                                           const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
-                                           const typename P::V& dt, int iterations) {
+  DEM_KERNEL_INLINE static ContactForce<typename P::V> force(const LawRecord* laws, const typename P::I& lw,
+                                                             const ContactKinematics<typename P::V>& k,
+                                                             ContactHistory<typename P::V>& h, const typename P::V& dt,
+                                                             int iterations) {
     const NormalForce<typename P::V> n = Normal::template evaluate<P>(laws, lw, k, h, iterations);
     ContactForce<typename P::V> f;
     f.normal = n.force;

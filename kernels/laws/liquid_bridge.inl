@@ -15,8 +15,8 @@
 struct LiquidBridgeCohesion {
   static constexpr bool acts = true;
   template <class P, bool Pair>
-  static typename P::V force(const LawRecord* laws, const typename P::I& lw,
-                             const ContactKinematics<typename P::V>& k) {
+  DEM_KERNEL_INLINE static typename P::V force(const LawRecord* laws, const typename P::I& lw,
+                                               const ContactKinematics<typename P::V>& k) {
     using V = typename P::V;
     const V zero(0.0);
     const V tension = law_field<P>(laws, &LawRecord::bridge_tension, lw);

@@ -7,6 +7,7 @@
 // X(name, normal part, tangential part): the parts are the adapter structs at the end of each
 // part's file.
 #pragma once
+#include <cstdint>
 
 #define DEM_CONTACT_MODELS(X)                                 \
   X(walton_braun, WaltonBraunNormal, CundallStrackTangential) \
@@ -52,6 +53,15 @@ inline constexpr const char* kRollingNames[kRollingModels] = {
     DEM_ROLLING_MODELS(DEM_ROLLING_X)
 #undef DEM_ROLLING_X
 };
+
+/// A law's three models in one code (LawArgs::law_models): the contact model, its cohesion and its
+/// rolling model; rows are grouped by it, and a law pass runs one instantiation per run of rows.
+inline constexpr std::uint32_t pack_models(std::uint32_t model, std::uint32_t cohesion, std::uint32_t rolling) {
+  return model | cohesion << 8 | rolling << 16;
+}
+inline constexpr std::uint32_t packed_contact_model(std::uint32_t code) { return code & 0xffu; }
+inline constexpr std::uint32_t packed_cohesion_model(std::uint32_t code) { return code >> 8 & 0xffu; }
+inline constexpr std::uint32_t packed_rolling_model(std::uint32_t code) { return code >> 16 & 0xffu; }
 
 enum ModelCode : unsigned {
 #define DEM_MODEL_X(name, normal, tangential) kModel_##name,

@@ -14,7 +14,7 @@ struct HookeNormalLanes {
 };
 
 template <class V>
-inline V fifth_root(const V q, const V start, const int iterations) {
+DEM_KERNEL_INLINE V fifth_root(const V q, const V start, const int iterations) {
   V y = start;
   for (int i = 0; i < iterations; ++i) {
     const V y2 = y * y;
@@ -24,8 +24,8 @@ inline V fifth_root(const V q, const V start, const int iterations) {
 }
 
 template <class V>
-inline NormalForce<V> hooke_normal(const HookeNormalLanes<V>& p, const ContactKinematics<V>& k, ContactHistory<V>& h,
-                                   const int iterations) {
+DEM_KERNEL_INLINE NormalForce<V> hooke_normal(const HookeNormalLanes<V>& p, const ContactKinematics<V>& k,
+                                              ContactHistory<V>& h, const int iterations) {
   NormalForce<V> out;
   const V vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
   out.approach_speed = vn;
@@ -43,9 +43,9 @@ inline NormalForce<V> hooke_normal(const HookeNormalLanes<V>& p, const ContactKi
 struct HookeNormal {
   static constexpr bool needs_radius = true;
   template <class P>
-  static NormalForce<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,
-                                             const ContactKinematics<typename P::V>& k,
-                                             ContactHistory<typename P::V>& h, int iterations) {
+  DEM_KERNEL_INLINE static NormalForce<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,
+                                                               const ContactKinematics<typename P::V>& k,
+                                                               ContactHistory<typename P::V>& h, int iterations) {
     const HookeNormalLanes<typename P::V> p{law_field<P>(laws, &LawRecord::hooke_prefactor, lw),
                                             law_field<P>(laws, &LawRecord::hooke_root_start, lw),
                                             law_field<P>(laws, &LawRecord::hooke_damping, lw)};

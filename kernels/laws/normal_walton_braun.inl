@@ -16,8 +16,8 @@ struct WaltonBraunNormalLanes {
 };
 
 template <class V>
-inline NormalForce<V> walton_braun_normal(const WaltonBraunNormalLanes<V>& p, const ContactKinematics<V>& k,
-                                          ContactHistory<V>& h) {
+DEM_KERNEL_INLINE NormalForce<V> walton_braun_normal(const WaltonBraunNormalLanes<V>& p, const ContactKinematics<V>& k,
+                                                     ContactHistory<V>& h) {
   const V zero(0.0);
   NormalForce<V> out;
   const V vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
@@ -43,9 +43,9 @@ inline NormalForce<V> walton_braun_normal(const WaltonBraunNormalLanes<V>& p, co
 struct WaltonBraunNormal {
   static constexpr bool needs_radius = false;
   template <class P>
-  static NormalForce<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,
-                                             const ContactKinematics<typename P::V>& k,
-                                             ContactHistory<typename P::V>& h, int) {
+  DEM_KERNEL_INLINE static NormalForce<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,
+                                                               const ContactKinematics<typename P::V>& k,
+                                                               ContactHistory<typename P::V>& h, int) {
     const WaltonBraunNormalLanes<typename P::V> p{
         law_field<P>(laws, &LawRecord::k_load, lw), law_field<P>(laws, &LawRecord::k_unload, lw),
         law_field<P>(laws, &LawRecord::plastic_fraction, lw), law_field<P>(laws, &LawRecord::damping_load, lw),

@@ -38,7 +38,8 @@ struct RollingTorque {
 };
 
 template <class V>
-inline RollingTorque<V> cdt_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&)[3], const V) {
+DEM_KERNEL_INLINE RollingTorque<V> cdt_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&)[3],
+                                               const V) {
   const V zero(0.0);
   const V w2 = in.wx * in.wx + in.wy * in.wy + in.wz * in.wz;
   const auto spinning = w2 > zero;
@@ -51,8 +52,8 @@ inline RollingTorque<V> cdt_rolling(const RollingLanes<V>& p, const RollingInput
 
 /// epsd's and epsd2's spring: M += kr dt w_t, capped at mu_r R* |F_n|; returns whether it was capped.
 template <class V>
-inline auto rolling_spring(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3], const V kr, const V dt,
-                           V (&wt)[3]) {
+DEM_KERNEL_INLINE auto rolling_spring(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3], const V kr,
+                                      const V dt, V (&wt)[3]) {
   const V zero(0.0);
   const V wn = in.wx * in.nx + in.wy * in.ny + in.wz * in.nz;
   wt[0] = in.wx - wn * in.nx, wt[1] = in.wy - wn * in.ny, wt[2] = in.wz - wn * in.nz;
@@ -67,7 +68,8 @@ inline auto rolling_spring(const RollingLanes<V>& p, const RollingInputs<V>& in,
 }
 
 template <class V>
-inline RollingTorque<V> epsd_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3], const V dt) {
+DEM_KERNEL_INLINE RollingTorque<V> epsd_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3],
+                                                const V dt) {
   const V kr = V(2.25) * in.kn * p.friction * p.friction * in.r_eff * in.r_eff;
   V wt[3];
   const auto capped = rolling_spring(p, in, m, kr, dt, wt);
@@ -77,7 +79,8 @@ inline RollingTorque<V> epsd_rolling(const RollingLanes<V>& p, const RollingInpu
 }
 
 template <class V>
-inline RollingTorque<V> epsd2_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3], const V dt) {
+DEM_KERNEL_INLINE RollingTorque<V> epsd2_rolling(const RollingLanes<V>& p, const RollingInputs<V>& in, V (&m)[3],
+                                                 const V dt) {
   const V kr = in.kt * in.r_eff * in.r_eff;
   V wt[3];
   rolling_spring(p, in, m, kr, dt, wt);
@@ -85,17 +88,17 @@ inline RollingTorque<V> epsd2_rolling(const RollingLanes<V>& p, const RollingInp
 }
 
 // adapters: whether the part needs I_r, and its torque from the lanes of its law
-#define DEM_ROLLING_PART(Name, function, uses_inertia)                                                          \
-  struct Name {                                                                                                 \
-    static constexpr bool needs_inertia = uses_inertia;                                                         \
-    template <class P>                                                                                          \
-    static RollingTorque<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,                \
-                                                 const RollingInputs<typename P::V>& in, typename P::V (&m)[3], \
-                                                 const typename P::V& dt) {                                     \
-      const RollingLanes<typename P::V> p{law_field<P>(laws, &LawRecord::rolling_friction, lw),                 \
-                                          law_field<P>(laws, &LawRecord::rolling_damping, lw)};                 \
-      return function(p, in, m, dt);                                                                            \
-    }                                                                                                           \
+#define DEM_ROLLING_PART(Name, function, uses_inertia)                                                               \
+  struct Name {                                                                                                      \
+    static constexpr bool needs_inertia = uses_inertia;                                                              \
+    template <class P>                                                                                               \
+    DEM_KERNEL_INLINE static RollingTorque<typename P::V> evaluate(const LawRecord* laws, const typename P::I& lw,   \
+                                                                   const RollingInputs<typename P::V>& in,           \
+                                                                   typename P::V (&m)[3], const typename P::V& dt) { \
+      const RollingLanes<typename P::V> p{law_field<P>(laws, &LawRecord::rolling_friction, lw),                      \
+                                          law_field<P>(laws, &LawRecord::rolling_damping, lw)};                      \
+      return function(p, in, m, dt);                                                                                 \
+    }                                                                                                                \
   };
 DEM_ROLLING_PART(CdtRolling, cdt_rolling, false)
 DEM_ROLLING_PART(EpsdRolling, epsd_rolling, true)

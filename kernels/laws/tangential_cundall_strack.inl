@@ -12,8 +12,9 @@ struct CundallStrackLanes {
 };
 
 template <class V>
-inline void cundall_strack_tangential(const CundallStrackLanes<V>& p, const ContactKinematics<V>& k,
-                                      ContactHistory<V>& h, const NormalForce<V>& n, const V dt, ContactForce<V>& out) {
+DEM_KERNEL_INLINE void cundall_strack_tangential(const CundallStrackLanes<V>& p, const ContactKinematics<V>& k,
+                                                 ContactHistory<V>& h, const NormalForce<V>& n, const V dt,
+                                                 ContactForce<V>& out) {
   const V zero(0.0);
   const V vn = n.approach_speed;
   const V vtx = k.vx - vn * k.nx, vty = k.vy - vn * k.ny, vtz = k.vz - vn * k.nz;
@@ -50,9 +51,10 @@ inline void cundall_strack_tangential(const CundallStrackLanes<V>& p, const Cont
 
 struct CundallStrackTangential {
   template <class P>
-  static void evaluate(const LawRecord* laws, const typename P::I& lw, const ContactKinematics<typename P::V>& k,
-                       ContactHistory<typename P::V>& h, const NormalForce<typename P::V>& n, const typename P::V& dt,
-                       ContactForce<typename P::V>& out) {
+  DEM_KERNEL_INLINE static void evaluate(const LawRecord* laws, const typename P::I& lw,
+                                         const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
+                                         const NormalForce<typename P::V>& n, const typename P::V& dt,
+                                         ContactForce<typename P::V>& out) {
     const CundallStrackLanes<typename P::V> p{
         law_field<P>(laws, &LawRecord::k_tangential, lw), law_field<P>(laws, &LawRecord::inv_k_tangential, lw),
         law_field<P>(laws, &LawRecord::damping_tangential, lw), law_field<P>(laws, &LawRecord::friction, lw)};

@@ -12,8 +12,9 @@ struct HistoryTangentialLanes {
 };
 
 template <class V>
-inline void history_tangential(const HistoryTangentialLanes<V>& p, const ContactKinematics<V>& k, ContactHistory<V>& h,
-                               const NormalForce<V>& n, const V dt, ContactForce<V>& out) {
+DEM_KERNEL_INLINE void history_tangential(const HistoryTangentialLanes<V>& p, const ContactKinematics<V>& k,
+                                          ContactHistory<V>& h, const NormalForce<V>& n, const V dt,
+                                          ContactForce<V>& out) {
   const V zero(0.0);
   const V vn = n.approach_speed, kn = n.stiffness, gamma = n.damping, fn = n.force;
   const V vtx = k.vx - vn * k.nx, vty = k.vy - vn * k.ny, vtz = k.vz - vn * k.nz;
@@ -42,9 +43,10 @@ inline void history_tangential(const HistoryTangentialLanes<V>& p, const Contact
 
 struct HistoryTangential {
   template <class P>
-  static void evaluate(const LawRecord* laws, const typename P::I& lw, const ContactKinematics<typename P::V>& k,
-                       ContactHistory<typename P::V>& h, const NormalForce<typename P::V>& n, const typename P::V& dt,
-                       ContactForce<typename P::V>& out) {
+  DEM_KERNEL_INLINE static void evaluate(const LawRecord* laws, const typename P::I& lw,
+                                         const ContactKinematics<typename P::V>& k, ContactHistory<typename P::V>& h,
+                                         const NormalForce<typename P::V>& n, const typename P::V& dt,
+                                         ContactForce<typename P::V>& out) {
     const HistoryTangentialLanes<typename P::V> p{law_field<P>(laws, &LawRecord::friction, lw)};
     history_tangential(p, k, h, n, dt, out);
   }

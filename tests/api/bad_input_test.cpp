@@ -95,20 +95,24 @@ TEST(BadInput, WallAndParticleParametersAreNamed) {
   expect_rejected(w.set_contact_law(mid, mid, hooke), "contact_law.characteristic_velocity");
 }
 
-TEST(BadInput, MixedContactModelsAreRefusedNamingThePair) {
+TEST(BadInput, MaterialsOfTwoContactModelsWithoutAPairLawAreRefusedNamingThePair) {
   World w = must(World::create({}));
   const MaterialId a = must(w.add_material({}));
-  const MaterialId b = must(w.add_material({}));
-  ASSERT_TRUE(w.set_contact_law(a, b, liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0)).ok());
+  MaterialDef hooke;
+  hooke.contact = liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0);
+  const MaterialId b = must(w.add_material(hooke));
   must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
+  must(w.add_sphere({{0.02, 0, 0}, 0.002, {}, {}, b}));
   const StepStatus s = w.advance_steps(1);
   EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.status.message.find("].model: every material pair of a world uses the same contact model"),
+  EXPECT_NE(s.status.message.find("contact_law[0,1].model: material 0 uses walton_braun and material 1 hooke"),
             std::string::npos)
       << s.status.message;
+  ASSERT_TRUE(w.set_contact_law(a, b, hooke.contact).ok());
+  EXPECT_TRUE(w.advance_steps(1).ok());
 }
 
-TEST(BadInput, RollingResistanceOutOfRangeOrTwoModelsAreRefusedNamingThem) {
+TEST(BadInput, RollingResistanceOutOfRangeIsRefusedNamingIt) {
   World w = must(World::create({}));
   const MaterialId a = must(w.add_material({}));
   ContactLaw l;
@@ -121,25 +125,9 @@ TEST(BadInput, RollingResistanceOutOfRangeOrTwoModelsAreRefusedNamingThem) {
   l.rolling_damping = 0.3;
   l.rolling = static_cast<RollingModel>(9);
   expect_rejected(w.set_contact_law(a, a, l), "contact_law.rolling");
-  // one rolling model per world: pairs without say none
-  const MaterialId b = must(w.add_material({}));
-  ContactLaw cdt, epsd;
-  cdt.rolling = RollingModel::cdt;
-  epsd.rolling = RollingModel::epsd;
-  ASSERT_TRUE(w.set_contact_law(a, a, cdt).ok());
-  ASSERT_TRUE(w.set_contact_law(b, b, epsd).ok());
-  must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
-  const StepStatus s = w.advance_steps(1);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.status.message.find("a world has one rolling model"), std::string::npos) << s.status.message;
-  EXPECT_NE(s.status.message.find("cdt"), std::string::npos) << s.status.message;
-  ContactLaw none;
-  ASSERT_TRUE(w.set_contact_law(b, b, none).ok());
-  ASSERT_TRUE(w.set_contact_law(a, b, none).ok());
-  EXPECT_TRUE(w.advance_steps(1).ok());
 }
 
-TEST(BadInput, CohesionOutOfRangeOrTwoModelsAreRefusedNamingThem) {
+TEST(BadInput, CohesionOutOfRangeIsRefusedNamingIt) {
   World w = must(World::create({}));
   const MaterialId a = must(w.add_material({}));
   ContactLaw l;
@@ -161,16 +149,6 @@ TEST(BadInput, CohesionOutOfRangeOrTwoModelsAreRefusedNamingThem) {
   ContactLaw bad_angle;
   bad_angle.contact_angle = 2.0;
   expect_rejected(w.set_contact_law(a, a, bad_angle), "contact_law.contact_angle");
-  const MaterialId b = must(w.add_material({}));
-  ContactLaw one, two;
-  one.cohesion = CohesionModel::sjkr;
-  two.cohesion = CohesionModel::sjkr2;
-  ASSERT_TRUE(w.set_contact_law(a, a, one).ok());
-  ASSERT_TRUE(w.set_contact_law(b, b, two).ok());
-  must(w.add_sphere({{0, 0, 0}, 0.002, {}, {}, a}));
-  const StepStatus s = w.advance_steps(1);
-  EXPECT_FALSE(s.ok());
-  EXPECT_NE(s.status.message.find("a world has one cohesion model"), std::string::npos) << s.status.message;
 }
 
 TEST(TimeStep, CoarseStepWarnsNamingBothNumbersAndVeryCoarseStepIsRefused) {

@@ -134,12 +134,14 @@ int failing_calls(bool with_log, std::vector<std::string>& logged, std::vector<s
     (void)warned.advance_steps(1);
     for (const std::string& s : warned.warnings()) warnings.push_back(s);
   }
-  {  // mixed contact models
+  {  // two materials of different contact models without a law for their pair
     World mixed = std::move(World::create(cfg)).value();
     const MaterialId a = std::move(mixed.add_material({})).value();
-    const MaterialId b = std::move(mixed.add_material({})).value();
-    (void)mixed.set_contact_law(a, b, liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0));
+    MaterialDef hooke;
+    hooke.contact = liggghts_hooke_law(3e6, 0.3, 3e6, 0.3, 0.25, 1.0);
+    const MaterialId b = std::move(mixed.add_material(hooke)).value();
     (void)mixed.add_sphere({{0, 0, 0}, kRadius, {}, {}, a});
+    (void)mixed.add_sphere({{0.02, 0, 0}, kRadius, {}, {}, b});
     error(!mixed.advance_steps(1).ok());
   }
   {  // a non-finite state (injected) stops the advance

@@ -151,6 +151,40 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithCohesion) {
     }
 }
 
+// A model per material pair (two pellet materials of the two contact models, one with epsd rolling
+// and sjkr cohesion, their pairs hooke with cdt, walls of a third material, the hatched plate and an
+// STL plate): every path gives the reference bits, and so do 2 threads.
+TEST_P(Oracle, WidePathGivesTheReferenceBitsWithAModelPerMaterialPair) {
+  const auto [path, isa] = GetParam();
+  if (static_cast<int>(isa) > static_cast<int>(kernels::best_supported_isa()))
+    GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
+  for (const bool mesh : {false, true})
+    for (const bool hooke : {false, true}) {
+      auto run_with = [&](KernelPath p, int threads) {
+        bench::DenseBedSpec spec;
+        spec.particles = oracle_particles() / 4;
+        spec.path = p;
+        spec.threads = threads;
+        spec.hatched_plate = !mesh;
+        spec.mesh_plate = mesh;
+        spec.hooke = hooke;
+        spec.mixed_models = true;
+        World w = bench::make_dense_bed(spec);
+        EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
+        double torque = 0.0, cohesion = 0.0;
+        for (const ContactView& c : w.contacts())
+          torque += std::abs(c.rolling_torque.x) + std::abs(c.rolling_torque.y), cohesion += std::abs(c.cohesion_force);
+        EXPECT_GT(torque, 0.0) << "a rolling part acted";
+        EXPECT_GT(cohesion, 0.0) << "the cohesion part acted";
+        return w.state_hash();
+      };
+      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
+      EXPECT_EQ(wide, ref) << kernels::isa_name(isa) << (mesh ? ", STL plate" : ", hatched plate")
+                           << (hooke ? ", first material hooke" : ", first material Walton-Braun");
+      EXPECT_EQ(threads, ref) << "2 threads";
+    }
+}
+
 TEST_P(Oracle, PairCandidatesAreTheReferenceListAndTheBruteForceSet) {
   // the neighbour search's pass: 600 spheres (r 1-3 mm) in a 30 mm box, every range shape the
   // search uses (a range with itself, two ranges, ranges shorter than a batch), against the

@@ -61,7 +61,9 @@ struct WorldConfig {
   std::function<void(LogLevel, std::string_view)> log;
 };
 
-/// The normal-tangential model of a contact law. One model per world.
+/// The normal-tangential model of a contact law. Each material pair has its own (ContactLaw::model):
+/// two materials of different models get no mixed law (the first advance refuses the pair, naming
+/// it, until set_contact_law gives its law).
 enum class ContactModel : std::uint8_t {
   walton_braun,  ///< the seed's eq. 3-4 with the viscous term, Cundall-Strack tangential spring
   /// LIGGGHTS 3.8 `model hooke tangential history` with its defaults, for like-for-like comparisons:
@@ -76,8 +78,8 @@ enum class ContactModel : std::uint8_t {
 /// Rolling resistance of a contact, as LIGGGHTS 3.8 defines it (`rolling_friction` cdt, epsd,
 /// epsd2; kernels/laws/rolling.inl has the equations). A torque of its own against the relative
 /// spin w_r = w_a - w_b (a wall: w_a (r - delta/2)/(r - delta), the wall's spin not subtracted),
-/// limited by mu_r R* |F_n|, R* = r_a r_b/(r_a + r_b) (a wall: r). One rolling model per world;
-/// pairs with `none` in a world of another get mu_r = 0.
+/// limited by mu_r R* |F_n|, R* = r_a r_b/(r_a + r_b) (a wall: r). Per material pair; mixing a
+/// material with `none` gives the other's model (mu_r halved), two different models need a pair law.
 enum class RollingModel : std::uint8_t {
   none,
   /// constant directional torque mu_r F_el R* w_r/|w_r| (F_el: F_n without its dashpot); no
@@ -94,7 +96,8 @@ enum class RollingModel : std::uint8_t {
 /// off; kernels/laws/cohesion.inl has the equations): an attractive normal force -k A while the
 /// spheres overlap, k the cohesion energy density, A a contact area from the overlap; the
 /// Coulomb and rolling limits do not see it. The normal force may then be negative (views,
-/// statistics). One cohesion model per world; pairs with `none` in a world of another get k = 0.
+/// statistics). Per material pair; mixing a material with `none` gives the other's model (k halved),
+/// two different models need a pair law.
 enum class CohesionModel : std::uint8_t {
   none,
   /// A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta - delta^2))

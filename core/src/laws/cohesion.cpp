@@ -1,5 +1,5 @@
-// Host side of the cohesion parts (kernels/laws/cohesion.inl): the names, validation, the law
-// record's field and the world's one cohesion model. Cohesion adds no stiffness of its own that
+// Host side of the cohesion parts (kernels/laws/cohesion.inl): the names, validation and the law
+// record's fields. Cohesion adds no stiffness of its own that
 // the time step must resolve (its force grows with the overlap at most as 2 pi k (r_a + r_b), far
 // below kn for the energy densities of wet pellets, and it is attractive: it softens the contact).
 #include "cohesion.hpp"
@@ -8,7 +8,6 @@
 #include <cmath>
 
 #include "../validate.hpp"
-#include "one_model.hpp"
 
 namespace dem::detail {
 
@@ -47,13 +46,6 @@ double bridge_reach(const std::vector<kernels::LawRecord>& table) {
   double reach = 0.0;
   for (const kernels::LawRecord& r : table) reach = std::max(reach, r.bridge_rupture);
   return reach;
-}
-
-Status world_cohesion_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model) {
-  static_assert(kernels::kCohesion_none == 0, "one_model_per_world takes code 0 for none");
-  return one_model_per_world(
-      laws, n, [](const ContactLaw& l) { return static_cast<std::uint32_t>(l.cohesion); }, "cohesion",
-      kernels::kCohesionNames, model);
 }
 
 }  // namespace dem::detail

@@ -16,7 +16,5 @@ void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r);
 /// The largest liquid-bridge rupture gap of the table [m] (0 without bridges): the contacts'
 /// reach beyond touching, which the candidate search must cover.
 double bridge_reach(const std::vector<kernels::LawRecord>& table);
-/// The one cohesion model of the world's laws (n x n), or an error naming the two pairs that differ.
-Status world_cohesion_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model);
 
 }  // namespace dem::detail

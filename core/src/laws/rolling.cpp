@@ -1,11 +1,10 @@
 // Host side of the rolling-resistance parts (kernels/laws/rolling.inl): the names, validation,
-// the law record's fields, the world's one rolling model and its stiffest mode for the time step.
+// the law record's fields and its stiffest mode for the time step.
 #include "rolling.hpp"
 
 #include <cmath>
 
 #include "../validate.hpp"
-#include "one_model.hpp"
 
 namespace dem::detail {
 
@@ -27,13 +26,6 @@ void fill_rolling(const ContactLaw& law, kernels::LawRecord& r) {
   const bool on = law.rolling != RollingModel::none;
   r.rolling_friction = on ? law.rolling_friction : 0.0;
   r.rolling_damping = on ? law.rolling_damping : 0.0;
-}
-
-Status world_rolling_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model) {
-  static_assert(kernels::kRolling_none == 0, "one_model_per_world takes code 0 for none");
-  return one_model_per_world(
-      laws, n, [](const ContactLaw& l) { return static_cast<std::uint32_t>(l.rolling); }, "rolling",
-      kernels::kRollingNames, model);
 }
 
 double rolling_quarter_period(const ContactLaw& law, double kn, double kt, double m_min, double r_min) {

@@ -12,8 +12,6 @@ namespace dem::detail {
 
 /// The record's rolling fields (mu_r = eta_r = 0 for `none`).
 void fill_rolling(const ContactLaw& law, kernels::LawRecord& r);
-/// The one rolling model of the world's laws (n x n), or an error naming the two pairs that differ.
-Status world_rolling_model(const std::vector<ContactLaw>& laws, std::size_t n, std::uint32_t& model);
 /// The rolling spring's quarter-period on the smallest particle [s] (infinite for cdt and none);
 /// kn, kt the law's stiffnesses for that particle.
 double rolling_quarter_period(const ContactLaw& law, double kn, double kt, double m_min, double r_min);
