@@ -115,6 +115,9 @@ struct Key {
   std::function<std::string(const Config&)> get_text;
   std::function<void(Config&, const std::vector<double>&)> set_list = nullptr;  // lists of numbers
   std::function<std::vector<double>(const Config&)> get_list = nullptr;
+  /// keys that may be left unset ([pair.*]): whether it was given (an unset one prints as a comment
+  /// with the value it follows)
+  std::function<bool(const Config&)> given = nullptr;
 };
 
 dem::Status bad(const std::string& key, const std::string& why) {
@@ -215,6 +218,75 @@ const std::map<std::string, Key>& keys() {
                                return dem::Status::success();
                              },
                              [](const Config& c) { return c.rolling_model; }};
+    // the per-pair sections: each key optional, its value when unset the one resolved_law gives
+    for (int pi = 0; pi < 3; ++pi) {
+      const Pair pair = static_cast<Pair>(pi);
+      const std::string prefix = std::string("pair.") + kPairNames[pi] + ".";
+      auto pnum = [&](const std::string& name, double lo, double hi, double scale,
+                      std::optional<double> PairKeys::*field, double (*resolved)(const dem::ContactLaw&)) {
+        m[prefix + name] = {lo,
+                            hi,
+                            [=](Config& c, double v) { c.pair[pi].*field = v * scale; },
+                            [=](const Config& c) { return resolved(resolved_law(c, pair)) / scale; },
+                            nullptr,
+                            nullptr,
+                            nullptr,
+                            nullptr,
+                            [=](const Config& c) { return (c.pair[pi].*field).has_value(); }};
+      };
+      auto ptext = [&](const std::string& name, std::vector<std::string> allowed,
+                       std::optional<std::string> PairKeys::*field, std::string (*resolved)(const dem::ContactLaw&)) {
+        const std::string key = prefix + name;
+        m[key] = {0,
+                  0,
+                  nullptr,
+                  nullptr,
+                  [=](Config& c, const std::string& v) -> dem::Status {
+                    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
+                      std::string list;
+                      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+                      return bad(key, "'" + v + "' is not one of " + list);
+                    }
+                    c.pair[pi].*field = v;
+                    return dem::Status::success();
+                  },
+                  [=](const Config& c) { return resolved(resolved_law(c, pair)); },
+                  nullptr,
+                  nullptr,
+                  [=](const Config& c) { return (c.pair[pi].*field).has_value(); }};
+      };
+      using L = const dem::ContactLaw&;
+      ptext("model", {"walton_braun", "hooke"}, &PairKeys::model,
+            [](L l) { return std::string(l.model == dem::ContactModel::hooke ? "hooke" : "walton_braun"); });
+      pnum("ST", 1e-6, 1e9, 1e3, &PairKeys::stiffness, [](L l) { return l.k_load; });  // N/mm
+      pnum("CoR", 1e-3, 1.0, 1.0, &PairKeys::restitution, [](L l) { return l.restitution; });
+      pnum("CoF", 0.0, 100.0, 1.0, &PairKeys::friction, [](L l) { return l.friction; });
+      pnum("damping", 0.0, 10.0, 1.0, &PairKeys::damping, [](L l) { return l.normal_damping_ratio; });
+      pnum("young_modulus", 1.0, 1e12, 1.0, &PairKeys::young_modulus, [](L l) { return l.young_modulus; });
+      m[prefix + "young_modulus"].get_number = [=](const Config& c) {  // what hooke would take, whatever the model
+        Config h = c;
+        h.pair[pi].model = "hooke";
+        return resolved_law(h, pair).young_modulus;
+      };
+      ptext("rolling", {"none", "cdt", "epsd", "epsd2"}, &PairKeys::rolling, [](L l) {
+        static const char* const names[] = {"none", "cdt", "epsd", "epsd2"};
+        return std::string(names[static_cast<int>(l.rolling)]);
+      });
+      pnum("rolling_friction", 0.0, 10.0, 1.0, &PairKeys::rolling_friction, [](L l) { return l.rolling_friction; });
+      pnum("rolling_damping", 0.0, 10.0, 1.0, &PairKeys::rolling_damping, [](L l) { return l.rolling_damping; });
+      ptext("cohesion", {"none", "sjkr", "sjkr2", "liquid_bridge"}, &PairKeys::cohesion, [](L l) {
+        static const char* const names[] = {"none", "sjkr", "sjkr2", "liquid_bridge"};
+        return std::string(names[static_cast<int>(l.cohesion)]);
+      });
+      pnum("cohesion_energy_density", 0.0, 1e12, 1.0, &PairKeys::cohesion_energy_density,
+           [](L l) { return l.cohesion_energy_density; });
+      pnum("bridge_volume", 1e-9, 1e9, 1e-12, &PairKeys::bridge_volume, [](L l) { return l.bridge_volume; });  // nL
+      pnum("surface_tension", 0.0, 10.0, 1.0, &PairKeys::surface_tension, [](L l) { return l.surface_tension; });
+      pnum("contact_angle", 0.0, 90.0, M_PI / 180.0, &PairKeys::contact_angle,
+           [](L l) { return l.contact_angle; });  // deg
+      pnum("liquid_viscosity", 0.0, 1e4, 1.0, &PairKeys::liquid_viscosity, [](L l) { return l.liquid_viscosity; });
+      pnum("bridge_min_gap", 1e-9, 1e3, 1e-3, &PairKeys::bridge_min_gap, [](L l) { return l.bridge_min_gap; });  // mm
+    }
     num("run.initial_state_dz", -1e3, 1e3, 1e-3, &Config::initial_state_dz);
     num("run.initial_state_radius_tolerance", 0.0, 0.99, 1.0, &Config::initial_state_radius_tolerance);
     num("run.initial_state_max_overlap", 0.0, 1.0, 1.0, &Config::initial_state_max_overlap);
@@ -382,6 +454,46 @@ dem::Status set_list(Config& c, const std::string& key, const Key& k, const std:
 
 }  // namespace
 
+dem::ContactLaw resolved_law(const Config& c, Pair p) {
+  const PairKeys& k = c.pair[static_cast<int>(p)];
+  const bool pellets = p == Pair::particle_particle;
+  const std::string model = k.model.value_or(c.contact_model);
+  const double e = k.restitution.value_or(c.restitution), mu = k.friction.value_or(c.friction);
+  dem::ContactLaw l;
+  if (model == "hooke") {  // LIGGGHTS' law: Y_eff per pair, as the peer deck
+    const double y_other = pellets ? c.young_particle : c.young_wall;
+    l = dem::liggghts_hooke_law(c.young_particle, c.poisson, y_other, c.poisson, e, mu, c.characteristic_velocity);
+    if (k.young_modulus) l.young_modulus = *k.young_modulus;
+  } else {
+    l.k_load = k.stiffness.value_or(pellets ? c.stiffness : c.stiffness_wall);
+    l.restitution = e;
+    l.friction = mu;
+    l.tangential_stiffness_ratio = 2.0 / 7.0;
+    l.normal_damping_ratio = k.damping.value_or(c.damping_ratio);
+    l.tangential_damping_ratio = 0.0;
+  }
+  const std::string rolling = k.rolling.value_or(c.rolling_model);
+  l.rolling = rolling == "cdt"     ? dem::RollingModel::cdt
+              : rolling == "epsd"  ? dem::RollingModel::epsd
+              : rolling == "epsd2" ? dem::RollingModel::epsd2
+                                   : dem::RollingModel::none;
+  l.rolling_friction = k.rolling_friction.value_or(pellets ? c.rolling_friction : c.rolling_friction_wall);
+  l.rolling_damping = k.rolling_damping.value_or(c.rolling_damping);
+  const std::string cohesion = k.cohesion.value_or(c.cohesion_model);
+  l.cohesion = cohesion == "sjkr"            ? dem::CohesionModel::sjkr
+               : cohesion == "sjkr2"         ? dem::CohesionModel::sjkr2
+               : cohesion == "liquid_bridge" ? dem::CohesionModel::liquid_bridge
+                                             : dem::CohesionModel::none;
+  l.cohesion_energy_density =
+      k.cohesion_energy_density.value_or(pellets ? c.cohesion_energy_density : c.cohesion_energy_density_wall);
+  l.bridge_volume = k.bridge_volume.value_or(c.bridge_volume);
+  l.surface_tension = k.surface_tension.value_or(c.surface_tension);
+  l.contact_angle = k.contact_angle.value_or(c.contact_angle);
+  l.liquid_viscosity = k.liquid_viscosity.value_or(c.liquid_viscosity);
+  l.bridge_min_gap = k.bridge_min_gap.value_or(c.bridge_min_gap);
+  return l;
+}
+
 dem::Status check_config(const Config& c) {
   if (c.spinup_max_s < c.spinup_min_s) return bad("time.spinup_max_s", "must be at least time.spinup_min_s");
   if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
@@ -459,12 +571,25 @@ dem::Status apply_toml(Config& c, const std::string& text, const std::string& or
     m << origin << ":" << e.source().begin.line << ": " << e.description();
     return dem::Status::error(dem::StatusCode::invalid_parameter, m.str());
   }
+  // every value with its dotted key: [section] name, or [pair.<surface>] name (a table in a table)
+  std::vector<std::pair<std::string, const toml::node*>> entries;
   for (const auto& [section, node] : root) {
     const std::string s(section.str());
     const toml::table* t = node.as_table();
     if (!t) return bad(s, "expected a [" + s + "] table");
     for (const auto& [name, value] : *t) {
       const std::string key = s + "." + std::string(name.str());
+      if (const toml::table* inner = value.as_table(); inner && s == "pair") {
+        for (const auto& [inner_name, inner_value] : *inner)
+          entries.emplace_back(key + "." + std::string(inner_name.str()), &inner_value);
+      } else {
+        entries.emplace_back(key, &value);
+      }
+    }
+  }
+  {
+    for (const auto& [key, node] : entries) {
+      const toml::node& value = *node;
       const auto it = keys().find(key);
       if (it == keys().end()) return bad(key, "unknown key (in " + origin + ")");
       const Key& k = it->second;
@@ -539,13 +664,17 @@ std::string to_toml(const Config& c, bool with_run_environment) {
   std::ostringstream out;
   std::string section;
   for (const auto& [key, k] : keys()) {
-    const std::string s = key.substr(0, key.find('.')), name = key.substr(key.find('.') + 1);
+    const std::string s = key.substr(0, key.rfind('.')), name = key.substr(key.rfind('.') + 1);
     if (!with_run_environment &&
         (key == "run.threads" || key == "run.out_dir" || key == "run.restart_every_s" || key == "run.stop_after_s"))
       continue;
     if (s != section) out << (section.empty() ? "" : "\n") << "[" << (section = s) << "]\n";
     if (key == "process.ST_wall" && !c.stiffness_wall_given) {  // it follows ST: printed so, so it still does
       out << "# ST_wall follows ST (give it to set the particle-wall stiffness alone)\n";
+      continue;
+    }
+    if (k.given && !k.given(c)) {  // it follows [process] and [material]: printed so, so it still does
+      out << "# " << name << " = " << value_text(k, c) << "  (follows [process] / [material])\n";
       continue;
     }
     out << name << " = " << value_text(k, c) << "\n";

@@ -2,14 +2,34 @@
 // LOAD g, PS mm, CoR, ST N/mm, CoF), plus geometry, material, time and analysis. Read from TOML
 // over the embedded REF case; a file or --set may give any subset of keys. SI inside.
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
+#include <dem/config.hpp>
 #include <dem/status.hpp>
 
 namespace spheronizer {
 
 enum class PlateKind { hatched, flat, stl };
+
+/// The surfaces a pellet meets, each with a contact law of its own: `[pair.particle_particle]`,
+/// `[pair.particle_wall]` (the bowl's wall and the lid) and `[pair.particle_plate]` in the file.
+enum class Pair { particle_particle, particle_wall, particle_plate };
+inline constexpr const char* kPairNames[3] = {"particle_particle", "particle_wall", "particle_plate"};
+
+/// One pair section's keys, SI; a key left unset follows the [process] and [material] keys (the
+/// mapping is resolved_law's), so a file of today's keys keeps its meaning.
+struct PairKeys {
+  std::optional<std::string> model, rolling, cohesion;
+  std::optional<double> stiffness;      ///< ST, K1 [N/m] (N/mm in the file)
+  std::optional<double> restitution;    ///< CoR
+  std::optional<double> friction;       ///< CoF
+  std::optional<double> damping;        ///< zeta of the viscous term
+  std::optional<double> young_modulus;  ///< hooke: the pair's effective Y [Pa]
+  std::optional<double> rolling_friction, rolling_damping, cohesion_energy_density;
+  std::optional<double> bridge_volume, surface_tension, contact_angle, liquid_viscosity, bridge_min_gap;
+};
 
 struct Config {
   // process and pellets (seed Table 2), SI
@@ -42,6 +62,8 @@ struct Config {
   /// angle [rad], viscosity [Pa s], the viscous term's smallest gap [m]
   double bridge_volume = 1e-11, surface_tension = 0.072, contact_angle = 0.0, liquid_viscosity = 0.0,
          bridge_min_gap = 1e-6;
+  /// per pair: what [pair.*] gives over the keys above (index: Pair)
+  PairKeys pair[3];
   // geometry
   double vessel_radius = 0.150;  ///< [m]
   double lid_height = 0.240;     ///< above the stud tops [m]
@@ -99,6 +121,16 @@ struct Config {
   double piv_bin_width = 0.05;                              ///< histogram bin [m/s]
   double piv_bandwidth = 0.0;                               ///< kernel density bandwidth [m/s]; 0: Silverman's rule
 };
+
+/// The contact law of a pellet with `p`: each [pair.*] key given, else the [process] and
+/// [material] keys: model <- material.model; ST <- process.ST (particle_particle) or
+/// process.ST_wall (wall, plate; it follows ST unless given); CoR, CoF <- process.CoR, CoF;
+/// damping <- material.damping; young_modulus <- Y_eff of material.young_particle with itself
+/// (particle_particle) or with material.young_wall (wall, plate), both with material.poisson;
+/// rolling, rolling_damping <- material's; rolling_friction <- material.rolling_friction or
+/// rolling_friction_wall; cohesion <- material.cohesion; cohesion_energy_density <- material's or
+/// its _wall; the liquid bridge's keys <- material's. The hooke law takes material.characteristic_velocity.
+dem::ContactLaw resolved_law(const Config& c, Pair p);
 
 /// The REF case of the seed as TOML (the embedded default).
 const char* ref_toml();

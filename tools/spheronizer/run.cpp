@@ -51,52 +51,20 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   auto w = dem::World::create(wc);
   if (!w) return w.status();
   Vessel v{std::move(w).value(), {}, {}, {}, 0, 0};
+  // three materials: the pellets, the bowl's wall with the lid, the plate; each pellet-surface
+  // pair its own law (config.hpp: resolved_law, from [pair.*] or the [process] / [material] keys)
   dem::MaterialDef pellet;
   pellet.density = c.density;
-  pellet.contact.k_load = c.stiffness;
-  pellet.contact.restitution = c.restitution;
-  pellet.contact.friction = c.friction;
-  pellet.contact.tangential_stiffness_ratio = 2.0 / 7.0;
-  pellet.contact.normal_damping_ratio = c.damping_ratio;
-  pellet.contact.tangential_damping_ratio = 0.0;
-  dem::ContactLaw wall_law = pellet.contact;
-  wall_law.k_load = c.stiffness_wall;
-  if (c.contact_model == "hooke") {  // LIGGGHTS' law: Y_eff per pair, as the peer deck
-    pellet.contact = dem::liggghts_hooke_law(c.young_particle, c.poisson, c.young_particle, c.poisson, c.restitution,
-                                             c.friction, c.characteristic_velocity);
-    wall_law = dem::liggghts_hooke_law(c.young_particle, c.poisson, c.young_wall, c.poisson, c.restitution, c.friction,
-                                       c.characteristic_velocity);
-  }
-  const dem::RollingModel rolling = c.rolling_model == "cdt"     ? dem::RollingModel::cdt
-                                    : c.rolling_model == "epsd"  ? dem::RollingModel::epsd
-                                    : c.rolling_model == "epsd2" ? dem::RollingModel::epsd2
-                                                                 : dem::RollingModel::none;
-  for (dem::ContactLaw* l : {&pellet.contact, &wall_law}) {
-    l->rolling = rolling;
-    l->rolling_damping = c.rolling_damping;
-  }
-  pellet.contact.rolling_friction = c.rolling_friction;
-  wall_law.rolling_friction = c.rolling_friction_wall;
-  const dem::CohesionModel cohesion = c.cohesion_model == "sjkr"            ? dem::CohesionModel::sjkr
-                                      : c.cohesion_model == "sjkr2"         ? dem::CohesionModel::sjkr2
-                                      : c.cohesion_model == "liquid_bridge" ? dem::CohesionModel::liquid_bridge
-                                                                            : dem::CohesionModel::none;
-  for (dem::ContactLaw* l : {&pellet.contact, &wall_law}) {
-    l->cohesion = cohesion;
-    l->bridge_volume = c.bridge_volume;
-    l->surface_tension = c.surface_tension;
-    l->contact_angle = c.contact_angle;
-    l->liquid_viscosity = c.liquid_viscosity;
-    l->bridge_min_gap = c.bridge_min_gap;
-  }
-  pellet.contact.cohesion_energy_density = c.cohesion_energy_density;
-  wall_law.cohesion_energy_density = c.cohesion_energy_density_wall;
+  pellet.contact = resolved_law(c, Pair::particle_particle);
   auto mp = v.world.add_material(pellet);
   if (!mp) return mp.status();
-  dem::MaterialDef steel = pellet;  // the walls' own law is set per pair below
-  auto mw = v.world.add_material(steel);
+  const dem::MaterialDef surface = pellet;  // the surfaces' own laws are set per pair below
+  auto mw = v.world.add_material(surface);
   if (!mw) return mw.status();
-  if (dem::Status s = v.world.set_contact_law(*mp, *mw, wall_law); !s.ok()) return s;
+  if (dem::Status s = v.world.set_contact_law(*mp, *mw, resolved_law(c, Pair::particle_wall)); !s.ok()) return s;
+  auto mplate = v.world.add_material(surface);
+  if (!mplate) return mplate.status();
+  if (dem::Status s = v.world.set_contact_law(*mp, *mplate, resolved_law(c, Pair::particle_plate)); !s.ok()) return s;
   const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
   dem::Result<dem::WallId> plate = dem::Status::error(dem::StatusCode::internal_error, "no plate");
   if (c.plate == PlateKind::hatched) {
@@ -107,16 +75,16 @@ dem::Result<Vessel> build_vessel(const Config& c) {
     d.groove_width = c.groove;
     d.groove_depth = c.groove_depth;
     d.angular_velocity = 0.0;  // starts at rest for settling
-    d.material = *mw;
+    d.material = *mplate;
     plate = v.world.add_hatched_plate(d);
   } else if (c.plate == PlateKind::flat) {
-    plate = v.world.add_disk_wall({{0, 0, 0}, {0, 0, 1}, R - c.plate_gap, 0.0, {}, *mw});
+    plate = v.world.add_disk_wall({{0, 0, 0}, {0, 0, 1}, R - c.plate_gap, 0.0, {}, *mplate});
   } else {
     dem::MeshWallDef d;
     d.stl_path = c.plate_stl.c_str();
     d.stl_scale = c.plate_stl_scale;
     d.offset = {0.0, 0.0, c.plate_stl_dz};
-    d.material = *mw;
+    d.material = *mplate;
     plate = v.world.add_mesh_wall(d);
   }
   (void)omega;
