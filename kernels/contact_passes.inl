@@ -181,9 +181,6 @@ struct ModelParts {
   template <class Cohesion>
   using with = ComposedLaw<Normal, Tangential, Cohesion>;
 };
-#define DEM_MODEL_X(name, normal, tangential) using name##_model = ModelParts<normal, tangential>;
-DEM_CONTACT_MODELS(DEM_MODEL_X)
-#undef DEM_MODEL_X
 
 template <class P>
 DEM_KERNEL_INLINE ContactHistory<typename P::V> load_history(const ContactColumns& c, std::size_t r) {
@@ -397,9 +394,9 @@ struct ModelTag {
 template <class Parts, class F>
 inline void with_cohesion(std::uint32_t cohesion, F&& f) {
   switch (cohesion) {
-#define DEM_COHESION_X(name, part)                      \
-  case kCohesion_##name:                                \
-    f(ModelTag<typename Parts::template with<part>>{}); \
+#define DEM_COHESION_X(name)                                                                                     \
+  case kCohesion_##name:                                                                                         \
+    f(ModelTag<typename Parts::template with<typename CohesionPart<::dem::kernels::kCohesion_##name>::type>>{}); \
     return;
     DEM_COHESION_MODELS(DEM_COHESION_X)
 #undef DEM_COHESION_X
@@ -410,9 +407,10 @@ inline void with_cohesion(std::uint32_t cohesion, F&& f) {
 template <class F>
 inline void with_model(std::uint32_t model, std::uint32_t cohesion, F&& f) {
   switch (model) {
-#define DEM_MODEL_X(name, normal, tangential) \
-  case kModel_##name:                         \
-    with_cohesion<name##_model>(cohesion, f); \
+#define DEM_MODEL_X(name)                                                                                          \
+  case kModel_##name:                                                                                              \
+    with_cohesion<ModelParts<typename ContactModelParts<::dem::kernels::kModel_##name>::normal,                    \
+                             typename ContactModelParts<::dem::kernels::kModel_##name>::tangential>>(cohesion, f); \
     return;
     DEM_CONTACT_MODELS(DEM_MODEL_X)
 #undef DEM_MODEL_X
@@ -543,9 +541,9 @@ inline void rolling_of(const LawArgs& g, Part*) {
 template <class P, bool Pair>
 void rolling_run(const LawArgs& g) {
   switch (g.rolling_model) {
-#define DEM_ROLLING_X(name, part) \
-  case kRolling_##name:           \
-    return rolling_of<P, Pair>(g, static_cast<part*>(nullptr));
+#define DEM_ROLLING_X(name) \
+  case kRolling_##name:     \
+    return rolling_of<P, Pair>(g, static_cast<typename RollingPart<::dem::kernels::kRolling_##name>::type*>(nullptr));
     DEM_ROLLING_MODELS(DEM_ROLLING_X)
 #undef DEM_ROLLING_X
     default:

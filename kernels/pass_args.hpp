@@ -25,13 +25,10 @@ struct LawRecord {
   // model hooke: kn = hooke_prefactor (R_eff^2 m_eff)^(1/5), the fifth root by Newton from
   // hooke_root_start; gamma = hooke_damping sqrt(m_eff kn)
   double hooke_prefactor, hooke_root_start, hooke_damping;
-  // rolling resistance (kernels/laws/rolling.inl): mu_r [-], eta_r [-] (epsd's dashpot)
-  double rolling_friction, rolling_damping;
-  // cohesion (kernels/laws/cohesion.inl): k [J/m^3]
-  double cohesion_energy_density;
-  // liquid bridge (kernels/laws/liquid_bridge.inl): the rupture gap S_c [m] (0: none), 4 pi gamma
-  // cos(theta) [N/m], 1/V [1/m^3], 6 pi eta [Pa s], the smallest gap of the viscous term [m]
-  double bridge_rupture, bridge_tension, bridge_inv_volume, bridge_viscous, bridge_min_gap;
+  // the other parts' fields (dem/contact_models.hpp: DEM_PART_RECORD_FIELDS)
+#define DEM_RECORD_X(name, what) double name;
+  DEM_PART_RECORD_FIELDS(DEM_RECORD_X)
+#undef DEM_RECORD_X
 };
 inline constexpr std::size_t kLawFields = sizeof(LawRecord) / sizeof(double);
 

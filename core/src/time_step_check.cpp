@@ -11,13 +11,6 @@
 
 namespace dem {
 
-// ContactModel's values are the model codes of kernels/laws/models.hpp, in its order
-#define DEM_MODEL_X(name, normal, tangential)                                        \
-  static_assert(static_cast<unsigned>(ContactModel::name) == kernels::kModel_##name, \
-                "ContactModel::" #name " is not kernels/laws/models.hpp's code");
-DEM_CONTACT_MODELS(DEM_MODEL_X)
-#undef DEM_MODEL_X
-
 namespace {
 /// LIGGGHTS' hooke stiffness for R_eff, m_eff: 16/15 sqrt(R) Y (15 m v^2 / (16 sqrt(R) Y))^(1/5).
 double hooke_kn(const ContactLaw& l, double r_eff, double m_eff) {

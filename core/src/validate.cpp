@@ -1,5 +1,7 @@
 #include "validate.hpp"
 
+#include "laws/models.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -67,10 +69,30 @@ Status validate(const WorldConfig& c) {
 
 Status validate(std::string_view prefix, const ContactLaw& law) {
   const std::string p(prefix);
-  if (law.model != ContactModel::walton_braun && law.model != ContactModel::hooke)
-    return Status::error(StatusCode::invalid_parameter, p + ".model: not walton_braun or hooke");
-  if (Status s = validate_rolling(p, law); !s.ok()) return s;
-  if (Status s = validate_cohesion(p, law); !s.ok()) return s;
+  // the model codes and the parts' parameters, from the one list (dem/contact_models.hpp)
+  auto code = [&](const char* field, unsigned value, unsigned count, const char* const* names) {
+    if (value < count) return Status::success();
+    std::string list;
+    for (unsigned k = 0; k < count; ++k) list += std::string(k ? ", " : "") + names[k];
+    return Status::error(StatusCode::invalid_parameter,
+                         p + "." + field + ": " + std::to_string(value) + " is not one of " + list);
+  };
+  if (Status s = code("model", static_cast<unsigned>(law.model), kernels::kModels, kernels::kModelNames); !s.ok())
+    return s;
+  if (Status s = code("rolling", static_cast<unsigned>(law.rolling), kernels::kRollingModels, kernels::kRollingNames);
+      !s.ok())
+    return s;
+  if (Status s =
+          code("cohesion", static_cast<unsigned>(law.cohesion), kernels::kCohesionModels, kernels::kCohesionNames);
+      !s.ok())
+    return s;
+#define DEM_PARAMETER_X(name, initial, lo, lo_closed, hi, hi_closed, what)                             \
+  if (Status s = check_range(p + "." #name, law.name, lo, lo_closed ? Bound::closed : Bound::open, hi, \
+                             hi_closed ? Bound::closed : Bound::open);                                 \
+      !s.ok())                                                                                         \
+    return s;
+  DEM_PART_PARAMETERS(DEM_PARAMETER_X)
+#undef DEM_PARAMETER_X
   if (law.model == ContactModel::hooke) {
     Status s = check_range(p + ".young_modulus", law.young_modulus, 0.0, Bound::open, 1e12, Bound::closed);
     if (s.ok()) s = check_range(p + ".restitution", law.restitution, 0.0, Bound::open, 1.0, Bound::closed);

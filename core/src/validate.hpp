@@ -19,9 +19,5 @@ Status check_direction(std::string_view name, const Vec3& v);
 Status validate(const WorldConfig& c);
 Status validate(std::string_view prefix, const ContactLaw& law);
 Status validate(const MaterialDef& m);
-/// The rolling part's parameters (core/src/laws/rolling.cpp).
-Status validate_rolling(const std::string& prefix, const ContactLaw& law);
-/// The cohesion part's parameters (core/src/laws/cohesion.cpp).
-Status validate_cohesion(const std::string& prefix, const ContactLaw& law);
 
 }  // namespace dem::detail

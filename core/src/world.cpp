@@ -11,6 +11,8 @@
 #include <tbb/info.h>
 
 #include "hatched_plate.hpp"
+#include "laws/cohesion.hpp"
+#include "laws/rolling.hpp"
 #include "mesh_body.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
@@ -116,24 +118,8 @@ ContactLaw mean_law(const ContactLaw& a, const ContactLaw& b) {
   m.model = a.model;  // the same model (else unmixable: refused at the first advance if the pair meets)
   m.young_modulus = mean(a.young_modulus, b.young_modulus);
   m.characteristic_velocity = mean(a.characteristic_velocity, b.characteristic_velocity);
-  // rolling: the model of the one that has one (two different ones are unmixable), the
-  // coefficients' mean with `none` counting as 0
-  m.rolling = a.rolling != RollingModel::none ? a.rolling : b.rolling;
-  auto coefficient = [](const ContactLaw& l, double v) { return l.rolling == RollingModel::none ? 0.0 : v; };
-  m.rolling_friction = mean(coefficient(a, a.rolling_friction), coefficient(b, b.rolling_friction));
-  m.rolling_damping = mean(coefficient(a, a.rolling_damping), coefficient(b, b.rolling_damping));
-  // cohesion likewise
-  m.cohesion = a.cohesion != CohesionModel::none ? a.cohesion : b.cohesion;
-  auto energy = [](const ContactLaw& l) { return l.cohesion == CohesionModel::none ? 0.0 : l.cohesion_energy_density; };
-  m.cohesion_energy_density = mean(energy(a), energy(b));
-  // a liquid bridge's liquid and volume: the mean of the two that have one (else the one's own)
-  const bool wa = a.cohesion == CohesionModel::liquid_bridge, wb = b.cohesion == CohesionModel::liquid_bridge;
-  auto wet = [&](double ContactLaw::*f) { return wa && wb ? mean(a.*f, b.*f) : wa ? a.*f : wb ? b.*f : m.*f; };
-  m.bridge_volume = wet(&ContactLaw::bridge_volume);
-  m.surface_tension = wet(&ContactLaw::surface_tension);
-  m.contact_angle = wet(&ContactLaw::contact_angle);
-  m.liquid_viscosity = wet(&ContactLaw::liquid_viscosity);
-  m.bridge_min_gap = wet(&ContactLaw::bridge_min_gap);
+  detail::mix_rolling(a, b, m);  // the parts' own rules (core/src/laws/)
+  detail::mix_cohesion(a, b, m);
   return m;
 }
 }  // namespace

@@ -51,3 +51,17 @@ struct NoCohesion {
     return typename P::V(0.0);
   }
 };
+
+// each code's adapter (dem/contact_models.hpp lists the codes)
+template <>
+struct CohesionPart<::dem::kernels::kCohesion_none> {
+  using type = NoCohesion;
+};
+template <>
+struct CohesionPart<::dem::kernels::kCohesion_sjkr> {
+  using type = SjkrCohesion;
+};
+template <>
+struct CohesionPart<::dem::kernels::kCohesion_sjkr2> {
+  using type = Sjkr2Cohesion;
+};

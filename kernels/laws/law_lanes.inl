@@ -47,6 +47,16 @@ struct ContactForce {
   V cohesion;                                // F_coh, part of `normal` [N] (<= 0)
 };
 
+/// Each model code's adapter struct(s), given by the part's own file (a specialisation next to
+/// its equations): the normal and tangential parts of a contact model, a rolling part, a cohesion
+/// part. The dispatch (contact_passes.inl) runs over dem/contact_models.hpp's lists.
+template <unsigned Code>
+struct ContactModelParts;  // using normal = ...; using tangential = ...;
+template <unsigned Code>
+struct RollingPart;  // using type = ...;
+template <unsigned Code>
+struct CohesionPart;  // using type = ...;
+
 /// One field of each lane's law record; `scaled` holds law index * kLawFields.
 template <class P>
 DEM_KERNEL_INLINE typename P::V law_field(const LawRecord* laws, double LawRecord::*field,

@@ -10,7 +10,7 @@
 //     2000): F_vis = 6 pi eta R*^2 v_n / max(S, S_min), repulsive while approaching
 // V the bridge volume [m^3], gamma the surface tension [N/m], theta the contact angle [rad],
 // eta the liquid's viscosity [Pa s], S_min the smallest gap of the viscous term (asperities) [m].
-// Host side: core/src/laws/liquid_bridge.cpp.
+// Host side: core/src/laws/cohesion.cpp.
 
 struct LiquidBridgeCohesion {
   static constexpr bool acts = true;
@@ -30,4 +30,8 @@ struct LiquidBridgeCohesion {
     const V vn = k.vx * k.nx + k.vy * k.ny + k.vz * k.nz;
     return capillary + viscous * r_star * r_star * vn / vmax(gap, min_gap);
   }
+};
+template <>
+struct CohesionPart<::dem::kernels::kCohesion_liquid_bridge> {
+  using type = LiquidBridgeCohesion;
 };

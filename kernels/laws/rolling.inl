@@ -105,3 +105,21 @@ DEM_ROLLING_PART(EpsdRolling, epsd_rolling, true)
 DEM_ROLLING_PART(Epsd2Rolling, epsd2_rolling, false)
 #undef DEM_ROLLING_PART
 struct NoRolling {};
+
+// each code's adapter (dem/contact_models.hpp lists the codes)
+template <>
+struct RollingPart<::dem::kernels::kRolling_none> {
+  using type = NoRolling;
+};
+template <>
+struct RollingPart<::dem::kernels::kRolling_cdt> {
+  using type = CdtRolling;
+};
+template <>
+struct RollingPart<::dem::kernels::kRolling_epsd> {
+  using type = EpsdRolling;
+};
+template <>
+struct RollingPart<::dem::kernels::kRolling_epsd2> {
+  using type = Epsd2Rolling;
+};

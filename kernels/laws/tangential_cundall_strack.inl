@@ -61,3 +61,10 @@ struct CundallStrackTangential {
     cundall_strack_tangential(p, k, h, n, dt, out);
   }
 };
+
+/// The seed's model: eq. 3-4 with the viscous term, and this tangential part.
+template <>
+struct ContactModelParts<::dem::kernels::kModel_walton_braun> {
+  using normal = WaltonBraunNormal;
+  using tangential = CundallStrackTangential;
+};

@@ -51,3 +51,10 @@ struct HistoryTangential {
     history_tangential(p, k, h, n, dt, out);
   }
 };
+
+/// LIGGGHTS' `model hooke tangential history`.
+template <>
+struct ContactModelParts<::dem::kernels::kModel_hooke> {
+  using normal = HookeNormal;
+  using tangential = HistoryTangential;
+};

@@ -120,6 +120,25 @@ struct Key {
   std::function<bool(const Config&)> given = nullptr;
 };
 
+/// The model names of each kind, from the law parts' one list (dem/contact_models.hpp), in code order.
+const std::vector<std::string> kModelNames = {
+#define DEM_NAME_X(name) #name,
+    DEM_CONTACT_MODELS(DEM_NAME_X)};
+const std::vector<std::string> kRollingNames = {DEM_ROLLING_MODELS(DEM_NAME_X)};
+const std::vector<std::string> kCohesionNames = {DEM_COHESION_MODELS(DEM_NAME_X)};
+#undef DEM_NAME_X
+
+/// v's code in names, or -1.
+int code_of(const std::vector<std::string>& names, const std::string& v) {
+  const auto it = std::find(names.begin(), names.end(), v);
+  return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+}
+std::string one_of(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& a : names) list += (list.empty() ? "" : ", ") + a;
+  return list;
+}
+
 dem::Status bad(const std::string& key, const std::string& why) {
   return dem::Status::error(dem::StatusCode::invalid_parameter, "key '" + key + "': " + why);
 }
@@ -134,6 +153,18 @@ const std::map<std::string, Key>& keys() {
                  [=](const Config& c) { return c.*field / scale; },
                  nullptr,
                  nullptr};
+    };
+    auto choice = [&](const std::string& name, const std::vector<std::string>& names, std::string Config::*field) {
+      m[name] = {0,
+                 0,
+                 nullptr,
+                 nullptr,
+                 [=](Config& c, const std::string& v) -> dem::Status {
+                   if (code_of(names, v) < 0) return bad(name, "'" + v + "' is not one of " + one_of(names));
+                   c.*field = v;
+                   return dem::Status::success();
+                 },
+                 [=](const Config& c) { return c.*field; }};
     };
     num("process.ROT", 0.0, 1e5, 1.0, &Config::plate_rpm);
     num("process.LOAD", 1e-3, 1e6, 1e-3, &Config::load_kg);
@@ -195,29 +226,8 @@ const std::map<std::string, Key>& keys() {
     num("material.contact_angle", 0.0, 90.0, M_PI / 180.0, &Config::contact_angle);  // deg
     num("material.liquid_viscosity", 0.0, 1e4, 1.0, &Config::liquid_viscosity);
     num("material.bridge_min_gap", 1e-9, 1e3, 1e-3, &Config::bridge_min_gap);  // mm
-    m["material.cohesion"] = {0,
-                              0,
-                              nullptr,
-                              nullptr,
-                              [](Config& c, const std::string& v) -> dem::Status {
-                                if (v != "none" && v != "sjkr" && v != "sjkr2" && v != "liquid_bridge")
-                                  return bad("material.cohesion",
-                                             "'" + v + "' is not one of none, sjkr, sjkr2, liquid_bridge");
-                                c.cohesion_model = v;
-                                return dem::Status::success();
-                              },
-                              [](const Config& c) { return c.cohesion_model; }};
-    m["material.rolling"] = {0,
-                             0,
-                             nullptr,
-                             nullptr,
-                             [](Config& c, const std::string& v) -> dem::Status {
-                               if (v != "none" && v != "cdt" && v != "epsd" && v != "epsd2")
-                                 return bad("material.rolling", "'" + v + "' is not one of none, cdt, epsd, epsd2");
-                               c.rolling_model = v;
-                               return dem::Status::success();
-                             },
-                             [](const Config& c) { return c.rolling_model; }};
+    choice("material.cohesion", kCohesionNames, &Config::cohesion_model);
+    choice("material.rolling", kRollingNames, &Config::rolling_model);
     // the per-pair sections: each key optional, its value when unset the one resolved_law gives
     for (int pi = 0; pi < 3; ++pi) {
       const Pair pair = static_cast<Pair>(pi);
@@ -234,7 +244,7 @@ const std::map<std::string, Key>& keys() {
                             nullptr,
                             [=](const Config& c) { return (c.pair[pi].*field).has_value(); }};
       };
-      auto ptext = [&](const std::string& name, std::vector<std::string> allowed,
+      auto ptext = [&](const std::string& name, const std::vector<std::string>& allowed,
                        std::optional<std::string> PairKeys::*field, std::string (*resolved)(const dem::ContactLaw&)) {
         const std::string key = prefix + name;
         m[key] = {0,
@@ -242,11 +252,7 @@ const std::map<std::string, Key>& keys() {
                   nullptr,
                   nullptr,
                   [=](Config& c, const std::string& v) -> dem::Status {
-                    if (std::find(allowed.begin(), allowed.end(), v) == allowed.end()) {
-                      std::string list;
-                      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
-                      return bad(key, "'" + v + "' is not one of " + list);
-                    }
+                    if (code_of(allowed, v) < 0) return bad(key, "'" + v + "' is not one of " + one_of(allowed));
                     c.pair[pi].*field = v;
                     return dem::Status::success();
                   },
@@ -256,8 +262,7 @@ const std::map<std::string, Key>& keys() {
                   [=](const Config& c) { return (c.pair[pi].*field).has_value(); }};
       };
       using L = const dem::ContactLaw&;
-      ptext("model", {"walton_braun", "hooke"}, &PairKeys::model,
-            [](L l) { return std::string(l.model == dem::ContactModel::hooke ? "hooke" : "walton_braun"); });
+      ptext("model", kModelNames, &PairKeys::model, [](L l) { return kModelNames[static_cast<int>(l.model)]; });
       pnum("ST", 1e-6, 1e9, 1e3, &PairKeys::stiffness, [](L l) { return l.k_load; });  // N/mm
       pnum("CoR", 1e-3, 1.0, 1.0, &PairKeys::restitution, [](L l) { return l.restitution; });
       pnum("CoF", 0.0, 100.0, 1.0, &PairKeys::friction, [](L l) { return l.friction; });
@@ -268,16 +273,12 @@ const std::map<std::string, Key>& keys() {
         h.pair[pi].model = "hooke";
         return resolved_law(h, pair).young_modulus;
       };
-      ptext("rolling", {"none", "cdt", "epsd", "epsd2"}, &PairKeys::rolling, [](L l) {
-        static const char* const names[] = {"none", "cdt", "epsd", "epsd2"};
-        return std::string(names[static_cast<int>(l.rolling)]);
-      });
+      ptext("rolling", kRollingNames, &PairKeys::rolling,
+            [](L l) { return kRollingNames[static_cast<int>(l.rolling)]; });
       pnum("rolling_friction", 0.0, 10.0, 1.0, &PairKeys::rolling_friction, [](L l) { return l.rolling_friction; });
       pnum("rolling_damping", 0.0, 10.0, 1.0, &PairKeys::rolling_damping, [](L l) { return l.rolling_damping; });
-      ptext("cohesion", {"none", "sjkr", "sjkr2", "liquid_bridge"}, &PairKeys::cohesion, [](L l) {
-        static const char* const names[] = {"none", "sjkr", "sjkr2", "liquid_bridge"};
-        return std::string(names[static_cast<int>(l.cohesion)]);
-      });
+      ptext("cohesion", kCohesionNames, &PairKeys::cohesion,
+            [](L l) { return kCohesionNames[static_cast<int>(l.cohesion)]; });
       pnum("cohesion_energy_density", 0.0, 1e12, 1.0, &PairKeys::cohesion_energy_density,
            [](L l) { return l.cohesion_energy_density; });
       pnum("bridge_volume", 1e-9, 1e9, 1e-12, &PairKeys::bridge_volume, [](L l) { return l.bridge_volume; });  // nL
@@ -301,17 +302,7 @@ const std::map<std::string, Key>& keys() {
                                       return dem::Status::success();
                                     },
                                     [](const Config& c) { return c.initial_state_check; }};
-    m["material.model"] = {0,
-                           0,
-                           nullptr,
-                           nullptr,
-                           [](Config& c, const std::string& v) -> dem::Status {
-                             if (v != "walton_braun" && v != "hooke")
-                               return bad("material.model", "'" + v + "' is not one of walton_braun, hooke");
-                             c.contact_model = v;
-                             return dem::Status::success();
-                           },
-                           [](const Config& c) { return c.contact_model; }};
+    choice("material.model", kModelNames, &Config::contact_model);
     m["run.initial_state"] = {0,
                               0,
                               nullptr,
@@ -473,17 +464,11 @@ dem::ContactLaw resolved_law(const Config& c, Pair p) {
     l.tangential_damping_ratio = 0.0;
   }
   const std::string rolling = k.rolling.value_or(c.rolling_model);
-  l.rolling = rolling == "cdt"     ? dem::RollingModel::cdt
-              : rolling == "epsd"  ? dem::RollingModel::epsd
-              : rolling == "epsd2" ? dem::RollingModel::epsd2
-                                   : dem::RollingModel::none;
+  l.rolling = static_cast<dem::RollingModel>(std::max(0, code_of(kRollingNames, rolling)));  // checked when set
   l.rolling_friction = k.rolling_friction.value_or(pellets ? c.rolling_friction : c.rolling_friction_wall);
   l.rolling_damping = k.rolling_damping.value_or(c.rolling_damping);
   const std::string cohesion = k.cohesion.value_or(c.cohesion_model);
-  l.cohesion = cohesion == "sjkr"            ? dem::CohesionModel::sjkr
-               : cohesion == "sjkr2"         ? dem::CohesionModel::sjkr2
-               : cohesion == "liquid_bridge" ? dem::CohesionModel::liquid_bridge
-                                             : dem::CohesionModel::none;
+  l.cohesion = static_cast<dem::CohesionModel>(std::max(0, code_of(kCohesionNames, cohesion)));
   l.cohesion_energy_density =
       k.cohesion_energy_density.value_or(pellets ? c.cohesion_energy_density : c.cohesion_energy_density_wall);
   l.bridge_volume = k.bridge_volume.value_or(c.bridge_volume);

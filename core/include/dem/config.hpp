@@ -4,6 +4,7 @@
 #include <functional>
 #include <string_view>
 
+#include "dem/contact_models.hpp"
 #include "dem/ids.hpp"
 
 namespace dem {
@@ -64,15 +65,18 @@ struct WorldConfig {
 /// The normal-tangential model of a contact law. Each material pair has its own (ContactLaw::model):
 /// two materials of different models get no mixed law (the first advance refuses the pair, naming
 /// it, until set_contact_law gives its law).
+// walton_braun: the seed's eq. 3-4 with the viscous term, Cundall-Strack tangential spring.
+// hooke: LIGGGHTS 3.8 `model hooke tangential history` with its defaults, for like-for-like
+//   comparisons: kn = 16/15 sqrt(R_eff) Y_eff (15 m_eff v_c^2 / (16 sqrt(R_eff) Y_eff))^(1/5) per
+//   contact, kt = kn, gamma_n = gamma_t = sqrt(4 m_eff kn / (1 + (pi / ln e)^2)), F_n = kn delta +
+//   gamma_n v_approach (not clipped: the dashpot pulls near the end), spring s += v_t dt then
+//   projected onto the tangent plane (not rescaled), F_t = -kt s; if |F_t| > mu |F_n| it is scaled
+//   to mu |F_n| and s = -F_t / kt (no damping), else F_t -= gamma_t v_t. R_eff = r for a wall.
+// (the names: dem/contact_models.hpp)
 enum class ContactModel : std::uint8_t {
-  walton_braun,  ///< the seed's eq. 3-4 with the viscous term, Cundall-Strack tangential spring
-  /// LIGGGHTS 3.8 `model hooke tangential history` with its defaults, for like-for-like comparisons:
-  /// kn = 16/15 sqrt(R_eff) Y_eff (15 m_eff v_c^2 / (16 sqrt(R_eff) Y_eff))^(1/5) per contact,
-  /// kt = kn, gamma_n = gamma_t = sqrt(4 m_eff kn / (1 + (pi / ln e)^2)), F_n = kn delta + gamma_n
-  /// v_approach (not clipped: the dashpot pulls near the end), spring s += v_t dt then projected
-  /// onto the tangent plane (not rescaled), F_t = -kt s; if |F_t| > mu |F_n| it is scaled to
-  /// mu |F_n| and s = -F_t / kt (no damping), else F_t -= gamma_t v_t. R_eff = r for a wall.
-  hooke
+#define DEM_ENUM_X(name) name,
+  DEM_CONTACT_MODELS(DEM_ENUM_X)
+#undef DEM_ENUM_X
 };
 
 /// Rolling resistance of a contact, as LIGGGHTS 3.8 defines it (`rolling_friction` cdt, epsd,
@@ -80,16 +84,15 @@ enum class ContactModel : std::uint8_t {
 /// spin w_r = w_a - w_b (a wall: w_a (r - delta/2)/(r - delta), the wall's spin not subtracted),
 /// limited by mu_r R* |F_n|, R* = r_a r_b/(r_a + r_b) (a wall: r). Per material pair; mixing a
 /// material with `none` gives the other's model (mu_r halved), two different models need a pair law.
+// none; cdt: constant directional torque mu_r F_el R* w_r/|w_r| (F_el: F_n without its dashpot),
+//   no history, it does not vanish at rest (a resting sphere chatters at ~1e-3 rad/s, as in
+//   LIGGGHTS); epsd: elastic-plastic spring-dashpot (Ai et al. 2011): spring kr = 2.25 kn mu_r^2
+//   R*^2 on the rolling angle, capped at mu_r R* |F_n|, dashpot C_r = eta_r 2 sqrt(I_r kr) while
+//   below the cap; epsd2: as epsd with kr = kt R*^2 and no dashpot (Iwashita & Oda).
 enum class RollingModel : std::uint8_t {
-  none,
-  /// constant directional torque mu_r F_el R* w_r/|w_r| (F_el: F_n without its dashpot); no
-  /// history; it does not vanish at rest (a resting sphere chatters at ~1e-3 rad/s, as in LIGGGHTS)
-  cdt,
-  /// elastic-plastic spring-dashpot (Ai et al. 2011): spring kr = 2.25 kn mu_r^2 R*^2 on the
-  /// rolling angle, capped at mu_r R* |F_n|, dashpot C_r = eta_r 2 sqrt(I_r kr) while below the cap
-  epsd,
-  /// as epsd with kr = kt R*^2 and no dashpot (Iwashita & Oda)
-  epsd2
+#define DEM_ENUM_X(name) name,
+  DEM_ROLLING_MODELS(DEM_ENUM_X)
+#undef DEM_ENUM_X
 };
 
 /// Cohesion of a contact, as LIGGGHTS 3.8 defines it (`cohesion` sjkr, sjkr2 with tangential_reduce
@@ -98,18 +101,17 @@ enum class RollingModel : std::uint8_t {
 /// Coulomb and rolling limits do not see it. The normal force may then be negative (views,
 /// statistics). Per material pair; mixing a material with `none` gives the other's model (k halved),
 /// two different models need a pair law.
+// none; sjkr: A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta
+//   - delta^2)); sjkr2: A = 4 pi R* delta (a wall: 2 pi r delta, as LIGGGHTS'); liquid_bridge
+//   (kernels/laws/liquid_bridge.inl): formed at touch, held until the gap exceeds Lian's rupture
+//   distance (1 + theta/2) V^(1/3); Willett et al.'s (2000) closed-form capillary force -4 pi R*
+//   gamma cos(theta) / (1 + 2.1 S+ + 10 S+^2), S+ = (S/2) sqrt(2 R* / V), and an optional viscous
+//   force 6 pi eta R*^2 v_n / max(S, bridge_min_gap). Pairs and analytic walls; on a hatched plate
+//   or mesh the bridge to a stud or patch ends when they part.
 enum class CohesionModel : std::uint8_t {
-  none,
-  /// A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta - delta^2))
-  sjkr,
-  /// A = 4 pi R* delta (a wall: 2 pi r delta, as LIGGGHTS')
-  sjkr2,
-  /// a liquid bridge (kernels/laws/liquid_bridge.inl): formed at touch, held until the gap exceeds
-  /// Lian's rupture distance (1 + theta/2) V^(1/3); Willett et al.'s (2000) closed-form capillary
-  /// force -4 pi R* gamma cos(theta) / (1 + 2.1 S+ + 10 S+^2), S+ = (S/2) sqrt(2 R* / V), and an
-  /// optional viscous force 6 pi eta R*^2 v_n / max(S, bridge_min_gap). Pairs and analytic walls;
-  /// on a hatched plate or mesh the bridge to a stud or patch ends when they part.
-  liquid_bridge
+#define DEM_ENUM_X(name) name,
+  DEM_COHESION_MODELS(DEM_ENUM_X)
+#undef DEM_ENUM_X
 };
 
 /// Contact law parameters of one material pair: the seed's Walton-Braun model (eq. 3-4) with a
@@ -134,23 +136,13 @@ struct ContactLaw {
   /// hooke: LIGGGHTS' characteristicVelocity v_c [m/s] (a constant of its stiffness formula); (0, 1e3]
   double characteristic_velocity = 1.0;
   RollingModel rolling = RollingModel::none;
-  /// mu_r, LIGGGHTS' coefficientRollingFriction [-]; [0, 10]
-  double rolling_friction = 0.0;
-  /// eta_r, LIGGGHTS' coefficientRollingViscousDamping (epsd only) [-]; [0, 10]
-  double rolling_damping = 0.0;
   CohesionModel cohesion = CohesionModel::none;
-  /// k, LIGGGHTS' cohesionEnergyDensity [J/m^3]; [0, 1e12]
-  double cohesion_energy_density = 0.0;
-  /// liquid bridge: its volume V [m^3], (0, 1e-3]
-  double bridge_volume = 1e-12;
-  /// liquid bridge: the liquid's surface tension gamma [N/m], [0, 10] (water 0.072)
-  double surface_tension = 0.072;
-  /// liquid bridge: the contact angle theta [rad], [0, pi/2]
-  double contact_angle = 0.0;
-  /// liquid bridge: the liquid's viscosity eta [Pa s] for the viscous force, [0, 1e4] (0: none)
-  double liquid_viscosity = 0.0;
-  /// liquid bridge: the smallest gap of the viscous force [m] (asperities), (0, 1]
-  double bridge_min_gap = 1e-6;
+  // the parts' parameters (rolling_friction, rolling_damping, cohesion_energy_density,
+  // bridge_volume, surface_tension, contact_angle, liquid_viscosity, bridge_min_gap): their
+  // meaning, unit, default and range in dem/contact_models.hpp (DEM_PART_PARAMETERS)
+#define DEM_PARAMETER_X(name, initial, lo, lo_closed, hi, hi_closed, what) double name = initial;
+  DEM_PART_PARAMETERS(DEM_PARAMETER_X)
+#undef DEM_PARAMETER_X
 };
 
 /// LIGGGHTS' hooke law between materials i and j (Young's moduli [Pa], Poisson ratios), with

@@ -1,7 +1,7 @@
-// Host side of the cohesion parts (kernels/laws/cohesion.inl): the names, validation and the law
-// record's fields. Cohesion adds no stiffness of its own that
-// the time step must resolve (its force grows with the overlap at most as 2 pi k (r_a + r_b), far
-// below kn for the energy densities of wet pellets, and it is attractive: it softens the contact).
+// Host side of the cohesion parts (kernels/laws/cohesion.inl, liquid_bridge.inl): the law record's
+// fields and the mixing rule (the names and the parameters' ranges are dem/contact_models.hpp's). Cohesion adds no
+// stiffness of its own that the time step must resolve (its force grows with the overlap at most as 2 pi k (r_a + r_b),
+// far below kn for the energy densities of wet pellets, and it is attractive: it softens the contact).
 #include "cohesion.hpp"
 
 #include <algorithm>
@@ -11,23 +11,20 @@
 
 namespace dem::detail {
 
-#define DEM_COHESION_X(name, part)                                                       \
-  static_assert(static_cast<unsigned>(CohesionModel::name) == kernels::kCohesion_##name, \
-                "CohesionModel::" #name " is not kernels/laws/models.hpp's code");
-DEM_COHESION_MODELS(DEM_COHESION_X)
-#undef DEM_COHESION_X
-
-Status validate_cohesion(const std::string& p, const ContactLaw& law) {
-  if (static_cast<unsigned>(law.cohesion) >= kernels::kCohesionModels)
-    return Status::error(StatusCode::invalid_parameter, p + ".cohesion: not none, sjkr, sjkr2 or liquid_bridge");
-  Status s =
-      check_range(p + ".cohesion_energy_density", law.cohesion_energy_density, 0.0, Bound::closed, 1e12, Bound::closed);
-  if (s.ok()) s = check_range(p + ".bridge_volume", law.bridge_volume, 0.0, Bound::open, 1e-3, Bound::closed);
-  if (s.ok()) s = check_range(p + ".surface_tension", law.surface_tension, 0.0, Bound::closed, 10.0, Bound::closed);
-  if (s.ok()) s = check_range(p + ".contact_angle", law.contact_angle, 0.0, Bound::closed, M_PI / 2, Bound::closed);
-  if (s.ok()) s = check_range(p + ".liquid_viscosity", law.liquid_viscosity, 0.0, Bound::closed, 1e4, Bound::closed);
-  if (s.ok()) s = check_range(p + ".bridge_min_gap", law.bridge_min_gap, 0.0, Bound::open, 1.0, Bound::closed);
-  return s;
+void mix_cohesion(const ContactLaw& a, const ContactLaw& b, ContactLaw& m) {
+  auto mean = [](double x, double y) { return 0.5 * (x + y); };
+  // the model of the one that has one (two different ones are unmixable), k's mean with `none` as 0
+  m.cohesion = a.cohesion != CohesionModel::none ? a.cohesion : b.cohesion;
+  auto energy = [](const ContactLaw& l) { return l.cohesion == CohesionModel::none ? 0.0 : l.cohesion_energy_density; };
+  m.cohesion_energy_density = mean(energy(a), energy(b));
+  // a liquid bridge's liquid and volume: the mean of the two that have one (else the one's own)
+  const bool wa = a.cohesion == CohesionModel::liquid_bridge, wb = b.cohesion == CohesionModel::liquid_bridge;
+  auto wet = [&](double ContactLaw::*f) { return wa && wb ? mean(a.*f, b.*f) : wa ? a.*f : wb ? b.*f : m.*f; };
+  m.bridge_volume = wet(&ContactLaw::bridge_volume);
+  m.surface_tension = wet(&ContactLaw::surface_tension);
+  m.contact_angle = wet(&ContactLaw::contact_angle);
+  m.liquid_viscosity = wet(&ContactLaw::liquid_viscosity);
+  m.bridge_min_gap = wet(&ContactLaw::bridge_min_gap);
 }
 
 void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r) {

@@ -10,7 +10,8 @@
 
 namespace dem::detail {
 
-Status validate_cohesion(const std::string& prefix, const ContactLaw& law);
+/// The mixed law's cohesion model and parameters of two materials' laws a and b, into m.
+void mix_cohesion(const ContactLaw& a, const ContactLaw& b, ContactLaw& m);
 /// The record's cohesion field (k = 0 for `none`).
 void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r);
 /// The largest liquid-bridge rupture gap of the table [m] (0 without bridges): the contacts'

@@ -1,5 +1,6 @@
-// Host side of the rolling-resistance parts (kernels/laws/rolling.inl): the names, validation,
-// the law record's fields and its stiffest mode for the time step.
+// Host side of the rolling-resistance parts (kernels/laws/rolling.inl): the law record's fields,
+// the mixing rule and the stiffest mode for the time step (the names and the parameters' ranges
+// are dem/contact_models.hpp's).
 #include "rolling.hpp"
 
 #include <cmath>
@@ -8,18 +9,13 @@
 
 namespace dem::detail {
 
-#define DEM_ROLLING_X(name, part)                                                      \
-  static_assert(static_cast<unsigned>(RollingModel::name) == kernels::kRolling_##name, \
-                "RollingModel::" #name " is not kernels/laws/models.hpp's code");
-DEM_ROLLING_MODELS(DEM_ROLLING_X)
-#undef DEM_ROLLING_X
-
-Status validate_rolling(const std::string& p, const ContactLaw& law) {
-  if (static_cast<unsigned>(law.rolling) >= kernels::kRollingModels)
-    return Status::error(StatusCode::invalid_parameter, p + ".rolling: not none, cdt, epsd or epsd2");
-  Status s = check_range(p + ".rolling_friction", law.rolling_friction, 0.0, Bound::closed, 10.0, Bound::closed);
-  if (s.ok()) s = check_range(p + ".rolling_damping", law.rolling_damping, 0.0, Bound::closed, 10.0, Bound::closed);
-  return s;
+void mix_rolling(const ContactLaw& a, const ContactLaw& b, ContactLaw& m) {
+  // the model of the one that has one (two different ones are unmixable), the coefficients' mean
+  // with `none` counting as 0
+  m.rolling = a.rolling != RollingModel::none ? a.rolling : b.rolling;
+  auto coefficient = [](const ContactLaw& l, double v) { return l.rolling == RollingModel::none ? 0.0 : v; };
+  m.rolling_friction = 0.5 * (coefficient(a, a.rolling_friction) + coefficient(b, b.rolling_friction));
+  m.rolling_damping = 0.5 * (coefficient(a, a.rolling_damping) + coefficient(b, b.rolling_damping));
 }
 
 void fill_rolling(const ContactLaw& law, kernels::LawRecord& r) {

@@ -10,6 +10,8 @@
 
 namespace dem::detail {
 
+/// The mixed law's rolling model and coefficients of two materials' laws a and b, into m.
+void mix_rolling(const ContactLaw& a, const ContactLaw& b, ContactLaw& m);
 /// The record's rolling fields (mu_r = eta_r = 0 for `none`).
 void fill_rolling(const ContactLaw& law, kernels::LawRecord& r);
 /// The rolling spring's quarter-period on the smallest particle [s] (infinite for cdt and none);
