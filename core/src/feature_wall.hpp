@@ -51,9 +51,10 @@ class FeatureWall {
     phase_ = phase;
     omega_ = omega;
   }
-  /// All features touching the sphere (lab centre x, radius r); at most `capacity`.
+  /// All features touching the sphere (lab centre x, radius r), and with `gap` > 0 also those
+  /// within that gap of its surface (overlap > -gap: a liquid bridge's reach); at most `capacity`.
   virtual int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
-                      int capacity) const = 0;
+                      int capacity, double gap = 0.0) const = 0;
   /// True if the sphere may come within `margin` of the wall at any angle (candidate search).
   [[nodiscard]] virtual bool near(const double x[3], double r, double margin) const = 0;
   /// True if the sphere's centre lies inside the wall's solid, or behind its surface within r of

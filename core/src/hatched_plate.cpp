@@ -86,7 +86,7 @@ bool HatchedPlate::behind(const WallFrame& f, const double x[3], double, std::ui
 }
 
 int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
-                          int capacity) const {
+                          int capacity, double gap) const {
   const HatchedPlate& p = *this;
   const double q[3] = {x[0] - p.center[0], x[1] - p.center[1], x[2] - p.center[2]};
   const double u0 = dot(q, p.e1), v0 = dot(q, p.e2), w = dot(q, p.n);
@@ -118,16 +118,17 @@ int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const
   // a stud face pushing it out) slid down past the plate and was lost.
   const double reach = p.radius + r;
   const bool over_disk = u * u + v * v <= reach * reach;
-  if (over_disk && r - w > 0.0) {
+  if (over_disk && r - w > -gap) {
     const double up[3] = {0.0, 0.0, 1.0};
     emit(0u, r - w, up, up, w < 0.0);
   }
-  if (w - r >= p.depth) return count;
+  if (w - r - gap >= p.depth) return count;
   const double half = 0.5 * p.stud;
-  const int i_lo = static_cast<int>(std::ceil((u - r - half) / p.pitch));
-  const int i_hi = static_cast<int>(std::floor((u + r + half) / p.pitch));
-  const int j_lo = static_cast<int>(std::ceil((v - r - half) / p.pitch));
-  const int j_hi = static_cast<int>(std::floor((v + r + half) / p.pitch));
+  const double rg = r + gap;
+  const int i_lo = static_cast<int>(std::ceil((u - rg - half) / p.pitch));
+  const int i_hi = static_cast<int>(std::floor((u + rg + half) / p.pitch));
+  const int j_lo = static_cast<int>(std::ceil((v - rg - half) / p.pitch));
+  const int j_hi = static_cast<int>(std::floor((v + rg + half) / p.pitch));
   for (int i = i_lo; i <= i_hi; ++i)
     for (int j = j_lo; j <= j_hi; ++j) {
       if (!p.stud_exists(i, j)) continue;
@@ -142,7 +143,7 @@ int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const
       const bool known = frozen.of(feature, m);
       if (d2 > 0.0) {  // centre outside the stud: the closest point decides; a new contact freezes it
         const double dist = std::sqrt(d2);
-        if (r - dist <= 0.0) continue;
+        if (r - dist <= -gap) continue;
         const double closest[3] = {d[0] / dist, d[1] / dist, d[2] / dist};
         emit(feature, r - dist, closest, known ? m : closest, false);
         continue;

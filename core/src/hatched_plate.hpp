@@ -32,7 +32,7 @@ struct HatchedPlate final : FeatureWall {
   [[nodiscard]] std::uint32_t stud_count() const;
 
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
-              int capacity) const override;
+              int capacity, double gap = 0.0) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
   bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
   [[nodiscard]] const char* kind_name() const override { return "hatched plate"; }

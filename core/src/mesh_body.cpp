@@ -276,7 +276,7 @@ bool MeshBody::behind(const WallFrame& f, const double x[3], double r, std::uint
 }
 
 int MeshBody::touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
-                      int capacity) const {
+                      int capacity, double gap) const {
   const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
   // into the mesh frame: rotate x - o by -theta about the axis (Rodrigues)
   const V3 q = sub(V3{x[0], x[1], x[2]}, o);
@@ -286,10 +286,11 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
   const V3 p{o[0] + q[0] * c + kq[0] * s + k[0] * kd * (1 - c), o[1] + q[1] * c + kq[1] * s + k[1] * kd * (1 - c),
              o[2] + q[2] * c + kq[2] * s + k[2] * kd * (1 - c)};
   // candidate triangles from the bins; per patch, the closest point
+  const double rg = r + gap;  // the reach: touching, or within a liquid bridge's gap
   int lo_c[3], hi_c[3];
   for (int a = 0; a < 3; ++a) {
-    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - r - lo_[a]) / cell_)), 0, dims_[a] - 1);
-    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + r - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
   }
   // per patch: the closest point over the triangles the centre is in front of, and whether the
   // centre is in front of any queried triangle at all (if not, it lies inside the patch)
@@ -318,7 +319,7 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
           // far triangles first by their bounding sphere; a live contact's patch is always tested
           // (its inside test needs every nearby face)
           const V3 bc{bound_[i][0], bound_[i][1], bound_[i][2]};
-          const double reach = bound_[i][3] + r;
+          const double reach = bound_[i][3] + rg;
           const V3 dc = sub(p, bc);
           if (dot(dc, dc) > reach * reach) {
             double unused[3];
@@ -355,7 +356,7 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
     V3 mo{0, 0, 0};  // outward normal of the acting surface, mesh frame
     double overlap;
     bool tunnelled = false;
-    if (b.d2 < r * r && b.d2 > 0.0) {  // outside the patch: its closest point decides
+    if (b.d2 < rg * rg && b.d2 > 0.0) {  // outside the patch (within the gap): its closest point decides
       const double dist = std::sqrt(b.d2);
       const V3 d = sub(p, b.point);
       mo = {d[0] / dist, d[1] / dist, d[2] / dist};

@@ -23,7 +23,7 @@ class MeshBody final : public FeatureWall {
   MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity);
 
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
-              int capacity) const override;
+              int capacity, double gap = 0.0) const override;
   [[nodiscard]] bool near(const double x[3], double r, double margin) const override;
   bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
   [[nodiscard]] const char* kind_name() const override { return "mesh"; }

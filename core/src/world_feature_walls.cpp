@@ -1,6 +1,7 @@
 // Feature walls in the world (hatched plates, meshes): candidates (particles near such a wall),
-// the per-step geometry pass that finds every touching feature in the wall's frame, and the
-// rows of those contacts.
+// the per-step geometry pass that finds every touching feature in the wall's frame (and, for a
+// liquid bridge's law, a live contact's feature until the gap passes the rupture distance), and
+// the rows of those contacts.
 #include <algorithm>
 #include <cmath>
 
@@ -111,6 +112,7 @@ void World::Impl::feature_filter() {
   for (std::size_t k = 0; k < feature_walls.size(); ++k) frames[k] = feature_walls[k]->frame(t);
   detail::LiveContacts& rows = feature_rows;
   const detail::ParticleStore& p = store;
+  const auto nmat = static_cast<std::uint32_t>(materials.size());
   for_blocks(nc, kPlateBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
     FeatureBlock& out = feature_blocks[blk];
     detail::FeatureTouch touches[kMaxTouches];
@@ -125,7 +127,10 @@ void World::Impl::feature_filter() {
       frozen.begin = feature_row_start[c];
       frozen.end = feature_row_start[c + 1];
       const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
-      const int n = feature_walls[plate]->touches(frames[plate], x, p.radius[i], frozen, touches, kMaxTouches);
+      // a liquid bridge's law keeps its contacts across a gap up to its rupture distance
+      const double gap =
+          any_bridge ? law_table[store.material[i] * nmat + walls[cand.wall].material.value].bridge_rupture : 0.0;
+      const int n = feature_walls[plate]->touches(frames[plate], x, p.radius[i], frozen, touches, kMaxTouches, gap);
       const std::uint32_t live = frozen.end - frozen.begin;
       for (std::uint32_t k = 0; k < live && k < kMaxTouches; ++k) matched[k] = false;
       for (int q = 0; q < n; ++q) {
@@ -142,7 +147,7 @@ void World::Impl::feature_filter() {
             ++out.tunnelled;
           }
         }
-        if (!found) out.began.push_back({static_cast<std::uint32_t>(c), tch});
+        if (!found && tch.overlap > 0.0) out.began.push_back({static_cast<std::uint32_t>(c), tch});  // at touch only
       }
       for (std::uint32_t k = 0; k < live; ++k)
         if (k >= kMaxTouches || !matched[k]) out.ended.push_back(feature_row_list[frozen.begin + k]);

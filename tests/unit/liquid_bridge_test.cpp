@@ -2,13 +2,15 @@
 // Lian et al.'s (1993) rupture distance S_c = (1 + theta/2) V^(1/3), with Willett et al.'s (2000)
 // closed-form capillary force F = -4 pi R* gamma cos(theta) / (1 + 2.1 S+ + 10 S+^2),
 // S+ = (S/2) sqrt(2 R* / V), and the optional viscous force 6 pi eta R*^2 v_n / max(S, S_min).
-// Each step of two spheres (and a sphere and a plane) pulled apart: the force equals the formula
-// at that step's gap, the contact holds exactly while the gap is below S_c, and none forms before touch.
+// Each step of two spheres (and a sphere and a plane, a hatched plate's stud top, a mesh's) pulled
+// apart: the force equals the formula at that step's gap, the contact holds exactly while the gap
+// is below S_c, and none forms before touch.
 #include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
+#include "../../bench/scenes.hpp"
 #include "../support/scenes.hpp"
 
 namespace dem::test {
@@ -38,8 +40,19 @@ struct Trace {
   bool ended_at_rupture = false;
 };
 
-/// Pair (or sphere on the plane z = 0) starting 1 um into contact, parting at `speed`.
-Trace part(bool wall, double viscosity, double speed) {
+/// Where the bridge is: between two spheres, a sphere on the plane z = 0, on the top of a hatched
+/// plate's stud (its top at z = 0), on a triangle mesh's stud top (the same plate as an STL mesh).
+enum class Surface { pair, plane, stud, mesh };
+const char* name_of(Surface s) {
+  return s == Surface::pair    ? "pair"
+         : s == Surface::plane ? "plane"
+         : s == Surface::stud  ? "hatched stud"
+                               : "mesh stud";
+}
+
+/// Two spheres (or a sphere on a surface) starting 1 um into contact, parting at `speed`.
+Trace part(Surface surface, double viscosity, double speed) {
+  const bool wall = surface != Surface::pair;
   WorldConfig c;
   c.domain_min = {-0.05, -0.05, -0.05};
   c.domain_max = {0.05, 0.05, 0.05};
@@ -50,8 +63,25 @@ Trace part(bool wall, double viscosity, double speed) {
   m.contact = bridge_law(viscosity);
   const MaterialId id = must(w.add_material(m));
   const double rupture = (1 + 0.5 * kTheta) * std::cbrt(kV);
+  const bench::PlateMesh mesh = bench::make_plate_mesh(0.03, 0.003, 0.002, 0.0015, 64, -0.0015);
+  if (surface == Surface::plane) must(w.add_plane_wall({{0, 0, 0}, {0, 0, 1}, {}, id}));
+  if (surface == Surface::stud) {  // a stud centred on the axis, its top at z = 0
+    HatchedPlateDef d;
+    d.center = {0, 0, -0.0015};
+    d.radius = 0.03;
+    d.material = id;
+    must(w.add_hatched_plate(d));
+  }
+  if (surface == Surface::mesh) {
+    MeshWallDef d;
+    d.vertices = mesh.vertices.data();
+    d.vertex_count = mesh.vertices.size();
+    d.triangles = mesh.triangles.data();
+    d.triangle_count = mesh.triangles.size() / 3;
+    d.material = id;
+    must(w.add_mesh_wall(d));
+  }
   if (wall) {
-    must(w.add_plane_wall({{0, 0, 0}, {0, 0, 1}, {}, id}));
     must(w.add_sphere({{0, 0, kR - 1e-6}, kR, {0, 0, speed}, {}, id}));
   } else {
     must(w.add_sphere({{0, 0, 0}, kR, {-0.5 * speed, 0, 0}, {}, id}));
@@ -83,13 +113,15 @@ Trace part(bool wall, double viscosity, double speed) {
   return t;
 }
 
+// On every kind of surface: pairs, analytic walls, and the features of a hatched plate and of a
+// mesh (their geometry pass keeps a bridged feature's contact across the gap).
 TEST(LiquidBridge, ForceAgainstTheGapIsWillettsAndTheBridgeHoldsUntilLiansRupture) {
-  for (const bool wall : {false, true})
+  for (const Surface surface : {Surface::pair, Surface::plane, Surface::stud, Surface::mesh})
     for (const double viscosity : {0.0, 1e-3}) {
-      const Trace t = part(wall, viscosity, 1.0);
-      std::printf("[bridge] %s, eta %.0e Pa s: held %d steps, %d compared, worst %.1e relative\n",
-                  wall ? "wall" : "pair", viscosity, t.steps_held, t.checked, t.worst);
-      EXPECT_TRUE(t.ended_at_rupture) << (wall ? "wall" : "pair");
+      const Trace t = part(surface, viscosity, 1.0);
+      std::printf("[bridge] %s, eta %.0e Pa s: held %d steps, %d compared, worst %.1e relative\n", name_of(surface),
+                  viscosity, t.steps_held, t.checked, t.worst);
+      EXPECT_TRUE(t.ended_at_rupture) << name_of(surface);
       EXPECT_GT(t.checked, 500);
       EXPECT_LT(t.worst, 1e-12);  // the gap from the positions against the law's own: rounding (4e-16 seen)
     }

@@ -106,8 +106,8 @@ enum class RollingModel : std::uint8_t {
 //   (kernels/laws/liquid_bridge.inl): formed at touch, held until the gap exceeds Lian's rupture
 //   distance (1 + theta/2) V^(1/3); Willett et al.'s (2000) closed-form capillary force -4 pi R*
 //   gamma cos(theta) / (1 + 2.1 S+ + 10 S+^2), S+ = (S/2) sqrt(2 R* / V), and an optional viscous
-//   force 6 pi eta R*^2 v_n / max(S, bridge_min_gap). Pairs and analytic walls; on a hatched plate
-//   or mesh the bridge to a stud or patch ends when they part.
+//   force 6 pi eta R*^2 v_n / max(S, bridge_min_gap). Between pellets and on every wall (a hatched
+//   plate's stud or floor, a mesh's patch: held across the gap as on an analytic wall).
 enum class CohesionModel : std::uint8_t {
 #define DEM_ENUM_X(name) name,
   DEM_COHESION_MODELS(DEM_ENUM_X)
