@@ -1,5 +1,6 @@
 // Per-pass benchmarks on the settled 12,000-pellet dense bed, per kernel path:
 //   BM_ContactForce/<isa>  the contact law over the live pair contacts (items = contacts)
+//   BM_LawPartPerContact/part  each law part's cost per contact on the same rows
 //   BM_PairFilter/<isa>    the touch test over the candidate pairs (items = candidates)
 //   BM_WallContacts/<isa>  wall filter + law (items = wall candidates)
 //   BM_Kick/<isa>, BM_Drift/<isa>  the integration passes (items = particles)
@@ -12,6 +13,8 @@
 #include "kernel_table.hpp"
 #include "bench_main.hpp"
 #include "scenes.hpp"
+#include "laws/cohesion.hpp"
+#include "laws/rolling.hpp"
 #include "world_test_access.hpp"
 
 namespace {
@@ -62,6 +65,56 @@ void BM_ContactForce(benchmark::State& state, Isa isa) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
   state.counters["contacts"] = static_cast<double>(rows.size());
 }
+
+// Each law part's cost per contact: the pair law pass (and the rolling pass, for a rolling part)
+// over the same live rows of the settled bed (so no part changes which contacts there are), the
+// production path; part 0 none, 1 cdt, 2 epsd, 3 epsd2 (mu_r 0.1, eta_r 0.3), 4 sjkr, 5 sjkr2
+// (k 2e4 J/m^3), 6 liquid bridge (10 nL of water, eta 1e-3 Pa s). The seed's law. The difference of
+// ns per contact to part 0 is the part's own cost.
+void BM_LawPartPerContact(benchmark::State& state) {
+  auto& w = impl();
+  const dem::kernels::KernelTable* t = dem::kernels::table_for(dem::kernels::best_supported_isa());
+  const int part = static_cast<int>(state.range(0));
+  const dem::RollingModel rolling[] = {dem::RollingModel::none, dem::RollingModel::cdt, dem::RollingModel::epsd,
+                                       dem::RollingModel::epsd2};
+  const dem::CohesionModel cohesion[] = {dem::CohesionModel::sjkr, dem::CohesionModel::sjkr2,
+                                         dem::CohesionModel::liquid_bridge};
+  std::vector<dem::kernels::LawRecord> laws = w.law_table;
+  dem::ContactLaw l;
+  l.rolling = part >= 1 && part <= 3 ? rolling[part] : dem::RollingModel::none;
+  l.rolling_friction = 0.1;
+  l.rolling_damping = 0.3;
+  l.cohesion = part >= 4 ? cohesion[part - 4] : dem::CohesionModel::none;
+  l.cohesion_energy_density = 2e4;
+  l.bridge_volume = 1e-11;
+  l.liquid_viscosity = 1e-3;
+  for (auto& r : laws) dem::detail::fill_rolling(l, r), dem::detail::fill_cohesion(l, r);
+  dem::detail::LiveContacts rows = w.pair_rows;  // a copy: the law updates history
+  const auto cols = columns(w.store);
+  const auto rc = rows.columns();
+  const dem::kernels::LawArgs args{cols,
+                                   rc,
+                                   laws.data(),
+                                   w.walls_now.data(),
+                                   w.dt,
+                                   0,
+                                   rows.size(),
+                                   w.contact_model,
+                                   w.hooke_iterations,
+                                   static_cast<std::uint32_t>(l.rolling),
+                                   static_cast<std::uint32_t>(l.cohesion)};
+  for (auto _ : state) {
+    t->pair_law(args);
+    if (l.rolling != dem::RollingModel::none) t->pair_rolling(args);
+  }
+  const char* names[] = {"none", "cdt", "epsd", "epsd2", "sjkr", "sjkr2", "liquid_bridge"};
+  state.SetLabel(std::string(names[part]) + " " + t->name);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * rows.size()));
+  state.counters["ns_per_contact"] = benchmark::Counter(static_cast<double>(state.iterations() * rows.size()),
+                                                        benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["contacts"] = static_cast<double>(rows.size());
+}
+BENCHMARK(BM_LawPartPerContact)->ArgName("part")->DenseRange(0, 6);
 
 void BM_PairFilter(benchmark::State& state, Isa isa) {
   if (!usable(state, isa)) return;
