@@ -47,10 +47,18 @@ std::string state_path(int load_g, const std::string& plate) {
   return std::string(DEM_BENCH_CACHE) + "/spheronizer_" + plate + "_" + std::to_string(load_g) + "g.state";
 }
 
-/// The cached spun-up state, made if missing (2 threads).
+/// The cached spun-up state, made if missing or if this build's vessel refuses it (a state of
+/// another world layout, e.g. written before the plate had a material of its own), 2 threads.
 void ensure_state(int load_g, const std::string& plate) {
   const std::string path = state_path(load_g, plate);
-  if (std::filesystem::exists(path)) return;
+  if (std::filesystem::exists(path)) {
+    auto v = spheronizer::build_vessel(config_for(load_g, plate, 2));
+    std::ifstream in(path, std::ios::binary);
+    if (!v) throw std::runtime_error(v.status().message);
+    const dem::Status s = v->world.read_state(in);
+    if (s.ok()) return;
+    std::fprintf(stderr, "  bench-cache: %s is refused (%s): made again\n", path.c_str(), s.message.c_str());
+  }
   std::filesystem::create_directories(DEM_BENCH_CACHE);
   spheronizer::Config c = config_for(load_g, plate, 2);
   auto v = spheronizer::build_vessel(c);
@@ -94,8 +102,12 @@ void BM_Spheronizer(benchmark::State& state) {
   spheronizer::Config c = config_for(load, plate, threads);
   auto v = spheronizer::build_vessel(c);
   std::ifstream in(state_path(load, plate), std::ios::binary);
-  if (!v || !v->world.read_state(in).ok()) {
-    state.SkipWithError("cannot read the cached state");
+  if (!v) {
+    state.SkipWithError(v.status().message.c_str());
+    return;
+  }
+  if (const dem::Status s = v->world.read_state(in); !s.ok()) {
+    state.SkipWithError(("cannot read the cached state: " + s.message).c_str());
     return;
   }
   dem::World& w = v->world;
