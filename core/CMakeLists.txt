@@ -15,6 +15,8 @@ add_library(dem_core STATIC
   src/time_step_check.cpp
   src/laws/rolling.cpp
   src/laws/cohesion.cpp
+  src/laws/walton_braun.cpp
+  src/laws/hooke.cpp
   src/build_info.cpp)
 target_include_directories(dem_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>

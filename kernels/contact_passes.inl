@@ -477,7 +477,10 @@ DEM_KERNEL_INLINE void rolling_batch(const LawArgs& g, std::size_t r, const type
   const ParticleColumns& p = g.particles;
   RollingInputs<V> in;
   in.nx = P::load(c.nx + r), in.ny = P::load(c.ny + r), in.nz = P::load(c.nz + r);
-  in.normal_force = P::load(c.normal_force + r) - P::load(c.cohesion_force + r);  // the normal part's alone
+  // the cap's normal force: the normal part's alone, or with tangential_reduce with cohesion
+  const V total = P::load(c.normal_force + r);
+  in.normal_force = vselect(law_field<P>(g.laws, &LawRecord::cohesion_reduce, lw) > P::broadcast(0.0), total,
+                            total - P::load(c.cohesion_force + r));
   in.elastic_force = P::load(c.elastic_force + r);
   in.kn = P::load(c.normal_stiffness + r);
   in.kt = P::load(c.tangential_stiffness + r);

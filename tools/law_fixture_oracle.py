@@ -67,7 +67,13 @@ def geometry(case, law):
                 mb=0.0, wa=a["w"], wb=[0.0, 0.0, 0.0])
 
 
-def walton_braun(law, g, h, dt):
+def limit_force(law, fn, coh):
+    """The normal force the Coulomb (and rolling) limit sees: F_n, or |F_n + F_coh| with
+    LIGGGHTS' tangential_reduce."""
+    return abs(fn + coh) if law["cohesion"] != "none" and law["cohesion_tangential_reduce"] else fn
+
+
+def walton_braun(law, g, h, dt, coh=0.0):
     k1 = law["k_load"]
     k2 = k1 / law["restitution"] ** 2
     zeta = law["normal_damping_ratio"]
@@ -85,13 +91,14 @@ def walton_braun(law, g, h, dt):
     s = add(mul(norm(s) / norm(p), p) if norm(p) > 0 else [0.0] * 3, mul(dt, vt))
     gamma_t = 2 * law["tangential_damping_ratio"] * math.sqrt(g["m_eff"] * kt)
     ft = sub(mul(-kt, s), mul(gamma_t, vt))
-    if norm(ft) > law["friction"] * fn:
-        ft = mul(law["friction"] * fn / norm(ft), ft)
+    fl = limit_force(law, fn, coh)
+    if norm(ft) > law["friction"] * fl:
+        ft = mul(law["friction"] * fl / norm(ft), ft)
         s = mul(-1.0 / kt, ft)
     return dict(fn=fn, ft=ft, overlap_max=dmax, spring=s, kn=k1, kt=kt, elastic=f_ep)
 
 
-def hooke(law, g, h, dt):
+def hooke(law, g, h, dt, coh=0.0):
     y, vc, e = law["young_modulus"], law["characteristic_velocity"], law["restitution"]
     r, m = g["r_eff"], g["m_eff"]
     kn = 16.0 / 15.0 * math.sqrt(r) * y * math.pow(15.0 * m * vc * vc / (16.0 * math.sqrt(r) * y), 0.2)
@@ -103,7 +110,7 @@ def hooke(law, g, h, dt):
     s = add(h["spring"], mul(dt, vt))
     s = sub(s, mul(dot(s, g["n"]), g["n"]))
     ft = mul(-kn, s)
-    limit = law["friction"] * abs(fn)
+    limit = law["friction"] * abs(limit_force(law, fn, coh))
     if dot(ft, ft) > limit * limit:
         ft = mul(limit / norm(ft), ft)
         s = mul(-1.0 / kn, ft)
@@ -130,7 +137,7 @@ def cohesion_force(law, g, pair):
     return -k * area
 
 
-def rolling(law, g, h, out, dt, pair):
+def rolling(law, g, h, out, dt, pair, coh=0.0):
     """The torque b gets (a gets its opposite) and the new spring."""
     model, mu, eta = law["rolling"], law["rolling_friction"], law["rolling_damping"]
     n = g["n"]
@@ -149,7 +156,8 @@ def rolling(law, g, h, out, dt, pair):
     wt = sub(wr, mul(dot(wr, n), n))
     kr = 2.25 * out["kn"] * mu * mu * rs * rs if model == "epsd" else out["kt"] * rs * rs
     m = add(m, mul(kr * dt, wt))
-    limit = mu * rs * abs(out["fn"])  # the normal part's F_n, without cohesion
+    # the normal part's F_n, without cohesion (with tangential_reduce: with it)
+    limit = mu * rs * abs(out["fn"] + coh if law["cohesion"] != "none" and law["cohesion_tangential_reduce"] else out["fn"])
     capped = norm(m) > limit
     if capped:
         m = mul(limit / norm(m), m)
@@ -162,15 +170,15 @@ def evaluate(law, case):
     g = geometry(case, law)
     h = case["history"]
     pair = case["kind"] == "pair"
-    out = (hooke if law["model"] == "hooke" else walton_braun)(law, g, h, case["dt"])
     coh = cohesion_force(law, g, pair)
+    out = (hooke if law["model"] == "hooke" else walton_braun)(law, g, h, case["dt"], coh)
     fn = out["fn"] + coh
     fa = sub(out["ft"], mul(fn, g["n"]))
     c = cross(g["n"], out["ft"])
     ta, tb = mul(g["la"], c), mul(g["lb"], c)
     rt, rspring = [0.0] * 3, h["rolling"]
     if law["rolling"] != "none":
-        t, rspring = rolling(law, g, h, out, case["dt"], pair)
+        t, rspring = rolling(law, g, h, out, case["dt"], pair, coh)
         rt = mul(-1.0, t)
         ta = sub(ta, t)
         if pair:
@@ -185,14 +193,16 @@ def vec(v):
 
 LAW_KEYS = ["model", "density", "k_load", "restitution", "friction", "tangential_stiffness_ratio",
             "normal_damping_ratio", "tangential_damping_ratio", "young_modulus", "characteristic_velocity",
-            "rolling", "rolling_friction", "rolling_damping", "cohesion", "cohesion_energy_density"]
+            "rolling", "rolling_friction", "rolling_damping", "cohesion", "cohesion_energy_density",
+            "cohesion_tangential_reduce"]
 
 
 def base_law(**kw):
     law = dict(model="walton_braun", density=1500.0, k_load=800.0, restitution=0.25, friction=0.5,
                tangential_stiffness_ratio=2.0 / 7.0, normal_damping_ratio=0.1, tangential_damping_ratio=0.05,
                young_modulus=2.0 / (2 * (1 - 0.09) / 5e6), characteristic_velocity=0.1, rolling="none",
-               rolling_friction=0.0, rolling_damping=0.0, cohesion="none", cohesion_energy_density=0.0)
+               rolling_friction=0.0, rolling_damping=0.0, cohesion="none", cohesion_energy_density=0.0,
+               cohesion_tangential_reduce=0)
     law.update(kw)
     return law
 
@@ -269,6 +279,11 @@ def main():
                                                                      cohesion_energy_density=2e4)),
         ("cohesion_sjkr2", "cohesion sjkr2 on the seed's law", base_law(cohesion="sjkr2",
                                                                          cohesion_energy_density=2e4)),
+        ("cohesion_sjkr_reduce", "cohesion sjkr with tangential_reduce on the hooke law, with epsd rolling",
+         base_law(**hooke_law, cohesion="sjkr", cohesion_energy_density=1e5, cohesion_tangential_reduce=1,
+                  rolling="epsd", rolling_friction=0.05, rolling_damping=0.3)),
+        ("cohesion_sjkr2_reduce", "cohesion sjkr2 with tangential_reduce on the seed's law",
+         base_law(cohesion="sjkr2", cohesion_energy_density=1e5, cohesion_tangential_reduce=1)),
     ]
     for name, title, law in parts:
         write(os.path.join(out_dir, name + ".txt"), title, law, cases())

@@ -5,19 +5,12 @@
 #include <sstream>
 
 #include "laws/cohesion.hpp"
+#include "laws/hooke.hpp"
 #include "laws/rolling.hpp"
 #include "validate.hpp"
 #include "world_impl.hpp"
 
 namespace dem {
-
-namespace {
-/// LIGGGHTS' hooke stiffness for R_eff, m_eff: 16/15 sqrt(R) Y (15 m v^2 / (16 sqrt(R) Y))^(1/5).
-double hooke_kn(const ContactLaw& l, double r_eff, double m_eff) {
-  const double v = l.characteristic_velocity, y = l.young_modulus;
-  return 16.0 / 15.0 * std::sqrt(r_eff) * y * std::pow(15.0 * m_eff * v * v / (16.0 * std::sqrt(r_eff) * y), 0.2);
-}
-}  // namespace
 
 Status World::Impl::rebuild_law_table() {
   const std::size_t n = materials.size();
@@ -81,49 +74,20 @@ Status World::Impl::rebuild_law_table() {
         !s.ok())
       return s;
     kernels::LawRecord& r = law_table[i];
-    r.k_load = l.k_load;
-    r.k_unload = l.k_load / (l.restitution * l.restitution);  // eq. 4: K2 = K1 / e^2
-    r.plastic_fraction = 1.0 - r.k_load / r.k_unload;         // delta_0 = delta_max (1 - K1/K2)
-    r.damping_load = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_load);
-    r.damping_unload = 2.0 * l.normal_damping_ratio * std::sqrt(r.k_unload);
-    r.k_tangential = l.tangential_stiffness_ratio * l.k_load;
-    r.inv_k_tangential = 1.0 / r.k_tangential;
-    r.damping_tangential = 2.0 * l.tangential_damping_ratio * std::sqrt(r.k_tangential);
-    r.friction = l.friction;
+    detail::fill_walton_braun(l, r);
     detail::fill_rolling(l, r);
     detail::fill_cohesion(l, r);
-    if (l.model == ContactModel::hooke) {
-      const double v = l.characteristic_velocity, y = l.young_modulus;
-      r.hooke_prefactor = 16.0 / 15.0 * std::pow(y, 0.8) * std::pow(15.0 * v * v / 16.0, 0.2);
-      const std::size_t a = i / n, b = i % n;
-      double lo = INFINITY, hi = 0.0;
-      if (q_hi[a] > 0 &&
-          q_hi[b] > 0) {  // pairs: (r_a r_b / (r_a + r_b))^2 m_a m_b / (m_a + m_b), within r^2 m / 8 of the two
-        lo = std::min(lo, 0.125 * std::min(q_lo[a], q_lo[b]) * 0.25);
-        hi = std::max(hi, 0.125 * std::max(q_hi[a], q_hi[b]) * 4.0);
-        if (q_lo[a] == q_hi[a] && q_lo[b] == q_hi[b] && q_lo[a] == q_lo[b]) lo = hi = 0.125 * q_lo[a];  // one size
-      }
-      if (wall_material[b] && q_hi[a] > 0) lo = std::min(lo, q_lo[a]), hi = std::max(hi, q_hi[a]);
-      if (wall_material[a] && q_hi[b] > 0) lo = std::min(lo, q_lo[b]), hi = std::max(hi, q_hi[b]);
-      if (!(hi > 0)) lo = hi = 1e-12;
-      const double start = std::pow(std::sqrt(lo * hi), 0.2);
-      r.hooke_root_start = start;
-      for (const double q : {lo, hi}) {  // iterations until the map settles at the extremes
-        const double root = std::pow(q, 0.2);
-        double y = start;
-        int k = 0;
-        while (std::abs(y / root - 1.0) > 1e-15 && k < 60) {
-          const double y2 = y * y;
-          y = (4.0 * y + q / (y2 * y2)) / 5.0;
-          ++k;
-        }
-        hooke_iterations = std::max(hooke_iterations, k + 1);
-      }
-      const double ln_e = std::log(l.restitution);
-      r.hooke_damping = l.restitution >= 1.0 ? 0.0 : 2.0 / std::sqrt(1.0 + (M_PI / ln_e) * (M_PI / ln_e));
-    } else {
-      r.hooke_prefactor = r.hooke_root_start = r.hooke_damping = 0.0;
+    // hooke's fifth-root range: q = R_eff^2 m_eff over the contacts this law can have
+    const std::size_t a = i / n, b = i % n;
+    double lo = INFINITY, hi = 0.0;
+    if (q_hi[a] > 0 && q_hi[b] > 0) {  // pairs: (r_a r_b / (r_a + r_b))^2 m_a m_b / (m_a + m_b), within r^2 m / 8
+      lo = std::min(lo, 0.125 * std::min(q_lo[a], q_lo[b]) * 0.25);
+      hi = std::max(hi, 0.125 * std::max(q_hi[a], q_hi[b]) * 4.0);
+      if (q_lo[a] == q_hi[a] && q_lo[b] == q_hi[b] && q_lo[a] == q_lo[b]) lo = hi = 0.125 * q_lo[a];  // one size
     }
+    if (wall_material[b] && q_hi[a] > 0) lo = std::min(lo, q_lo[a]), hi = std::max(hi, q_hi[a]);
+    if (wall_material[a] && q_hi[b] > 0) lo = std::min(lo, q_lo[b]), hi = std::max(hi, q_hi[b]);
+    hooke_iterations = std::max(hooke_iterations, detail::fill_hooke(l, lo, hi, r));
   }
   // liquid bridges reach beyond touching: the candidate search must cover it (a rebuild if it grew)
   const double reach = detail::bridge_reach(law_table);
@@ -153,23 +117,19 @@ QuarterPeriods quarter_periods(const World::Impl& w) {
     particle_material[w.store.material[i]] = 1;
   }
   for (const auto& wall : w.walls) wall_material[wall.material.value] = 1;
+  double r_min = INFINITY;
+  for (std::size_t i = 0; i < w.store.size(); ++i) r_min = std::min(r_min, w.store.radius[i]);
   for (std::size_t a = 0; a < n; ++a) {
     if (!particle_material[a]) continue;
     for (std::size_t b = 0; b < n; ++b) {
       if (!particle_material[b] && !wall_material[b]) continue;
       const ContactLaw& l = w.pair_laws[a * n + b];
-      double k2 = l.k_load / (l.restitution * l.restitution);
-      double kt = l.tangential_stiffness_ratio * l.k_load;
-      const double m_eff = 0.5 * m_min;      // the smallest pair; wall contacts (m_eff = m) are slower
-      if (l.model == ContactModel::hooke) {  // kn of the smallest pair (and of its wall contact), kt = kn
-        double r_min = INFINITY;
-        for (std::size_t i = 0; i < w.store.size(); ++i) r_min = std::min(r_min, w.store.radius[i]);
-        k2 = kt = std::max(hooke_kn(l, 0.5 * r_min, m_eff), hooke_kn(l, r_min, m_min) * 0.5);
-      }
+      const double m_eff = 0.5 * m_min;  // the smallest pair; wall contacts (m_eff = m) are slower
+      const detail::StiffestModes k =
+          l.model == ContactModel::hooke ? detail::hooke_stiffest(l, r_min, m_min) : detail::walton_braun_stiffest(l);
+      const double k2 = k.normal, kt = k.tangential;
       q.unloading = std::min(q.unloading, 0.5 * M_PI * std::sqrt(m_eff / k2));
       q.tangential = std::min(q.tangential, 0.5 * M_PI / std::sqrt(3.5 * kt / m_eff));
-      double r_min = INFINITY;
-      for (std::size_t i = 0; i < w.store.size(); ++i) r_min = std::min(r_min, w.store.radius[i]);
       q.rolling = std::min(q.rolling, detail::rolling_quarter_period(l, l.model == ContactModel::hooke ? k2 : l.k_load,
                                                                      kt, m_min, r_min));
     }

@@ -76,15 +76,25 @@ struct ComposedLaw {
                                                              const ContactKinematics<typename P::V>& k,
                                                              ContactHistory<typename P::V>& h, const typename P::V& dt,
                                                              int iterations) {
-    const NormalForce<typename P::V> n = Normal::template evaluate<P>(laws, lw, k, h, iterations);
-    ContactForce<typename P::V> f;
+    using V = typename P::V;
+    const NormalForce<V> n = Normal::template evaluate<P>(laws, lw, k, h, iterations);
+    ContactForce<V> f;
     f.normal = n.force;
     f.approach_speed = n.approach_speed;
     f.elastic = n.elastic;
     f.normal_stiffness = n.stiffness;
-    Tangential::template evaluate<P>(laws, lw, k, h, n, dt, f);
     f.cohesion = Cohesion::template force<P, Pair>(laws, lw, k);
-    if constexpr (Cohesion::acts) f.normal = f.normal + f.cohesion;  // after the tangential limit
+    if constexpr (Cohesion::acts) {
+      // the Coulomb limit sees F_n alone, or with tangential_reduce |F_n + F_coh| (LIGGGHTS' sidata.Fn)
+      NormalForce<V> limit = n;
+      const V reduced = n.force + f.cohesion;
+      limit.force = vselect(law_field<P>(laws, &LawRecord::cohesion_reduce, lw) > V(0.0),
+                            vmax(reduced, V(0.0) - reduced), n.force);
+      Tangential::template evaluate<P>(laws, lw, k, h, limit, dt, f);
+      f.normal = f.normal + f.cohesion;
+    } else {
+      Tangential::template evaluate<P>(laws, lw, k, h, n, dt, f);
+    }
     return f;
   }
 };

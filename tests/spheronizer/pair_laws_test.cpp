@@ -47,6 +47,7 @@ void expect_same_law(const dem::ContactLaw& a, const dem::ContactLaw& b, const s
   EXPECT_EQ(a.contact_angle, b.contact_angle) << what;
   EXPECT_EQ(a.liquid_viscosity, b.liquid_viscosity) << what;
   EXPECT_EQ(a.bridge_min_gap, b.bridge_min_gap) << what;
+  EXPECT_EQ(a.cohesion_tangential_reduce, b.cohesion_tangential_reduce) << what;
 }
 
 constexpr Pair kPairs[3] = {Pair::particle_particle, Pair::particle_wall, Pair::particle_plate};

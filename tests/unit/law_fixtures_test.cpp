@@ -112,6 +112,7 @@ ContactLaw law_of(const Fields& f) {
   l.rolling_damping = std::stod(f.at("rolling_damping"));
   l.cohesion = c == "sjkr" ? CohesionModel::sjkr : c == "sjkr2" ? CohesionModel::sjkr2 : CohesionModel::none;
   l.cohesion_energy_density = std::stod(f.at("cohesion_energy_density"));
+  l.cohesion_tangential_reduce = f.at("cohesion_tangential_reduce") == "1";
   return l;
 }
 
@@ -184,9 +185,60 @@ TEST_P(LawFixture, EveryCaseGivesTheOraclesForceTorqueAndHistoryOnEveryPath) {
   }
 }
 
+// LIGGGHTS 3.8's `tangential_reduce` beside LIGGGHTS itself (Debian liggghts, the deck
+// bench/peer/laws/in.coh_wall with wall.data, its figures in liggghts_tangential_reduce_summary.txt:
+// a sphere r 2 mm, rho 1500, held
+// at delta 2e-5 m on the plane z = 0 and dragged at 0.01 m/s, hooke Y 5e6, nu 0.3, e 0.5, mu 0.5,
+// v_c 0.1, dt 1e-5; fz and fx once sliding, as LIGGGHTS printed them, 7 digits). Here the sliding
+// spring is given as history and the law evaluated once: kn delta = 1.365331e-2 N, and
+// fx = -mu F_n (off) or -mu |F_n + F_coh| (on).
+TEST(CohesionTangentialReduce, ASphereDraggedOnAPlaneFeelsLiggghtsFriction) {
+  struct Row {
+    const char* cohesion;
+    double k;
+    bool reduce;
+    double fz, fx;  // LIGGGHTS' [N]
+  };
+  const Row rows[] = {
+      {"none", 0.0, false, 1.365331e-2, -6.826653e-3},  {"sjkr", 1e5, false, -1.135377e-2, -6.826653e-3},
+      {"sjkr", 1e5, true, -1.135377e-2, -5.676886e-3},  {"sjkr2", 1e5, false, -1.147943e-2, -6.826653e-3},
+      {"sjkr2", 1e5, true, -1.147943e-2, -5.739717e-3}, {"sjkr", 2e4, true, 8.651891e-3, -4.325945e-3},
+      {"sjkr2", 2e4, true, 8.626758e-3, -4.313379e-3}};
+  for (const Row& row : rows) {
+    Fixture fx;
+    fx.law = {{"model", "hooke"},
+              {"density", "1500"},
+              {"k_load", "800"},
+              {"restitution", "0.5"},
+              {"friction", "0.5"},
+              {"tangential_stiffness_ratio", "0.2857142857142857"},
+              {"normal_damping_ratio", "0"},
+              {"tangential_damping_ratio", "0"},
+              {"young_modulus", std::to_string(1.0 / (2 * (1 - 0.09) / 5e6))},
+              {"characteristic_velocity", "0.1"},
+              {"rolling", "none"},
+              {"rolling_friction", "0"},
+              {"rolling_damping", "0"},
+              {"cohesion", row.cohesion},
+              {"cohesion_energy_density", std::to_string(row.k)},
+              {"cohesion_tangential_reduce", row.reduce ? "1" : "0"}};
+    Case c;
+    c.kind = "wall";
+    c.name = "dragged";
+    c.dt = 1e-5;
+    c.bodies = {{0.002, {0, 0, 0.002 - 2e-5}, {0.01, 0, 0}, {0, 0, 0}}};
+    c.history = {{"overlap_max", "2e-5"}, {"spring", "1e-4,0,0"}, {"rolling", "0,0,0"}};  // sliding
+    const auto got = run_case(fx, c, kernels::Isa::reference);
+    const std::string what = std::string(row.cohesion) + " k " + std::to_string(row.k) + (row.reduce ? " on" : " off");
+    EXPECT_NEAR(got.at("force_a")[2] / row.fz, 1.0, 1e-6) << what;
+    EXPECT_NEAR(got.at("force_a")[0] / row.fx, 1.0, 1e-6) << what;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryPart, LawFixture,
                          ::testing::Values("walton_braun", "hooke", "rolling_cdt", "rolling_epsd", "rolling_epsd2",
-                                           "rolling_epsd_walton_braun", "cohesion_sjkr", "cohesion_sjkr2"),
+                                           "rolling_epsd_walton_braun", "cohesion_sjkr", "cohesion_sjkr2",
+                                           "cohesion_sjkr_reduce", "cohesion_sjkr2_reduce"),
                          [](const auto& info) { return std::string(info.param); });
 
 }  // namespace

@@ -42,6 +42,7 @@ rolling_damping = 0.0         # eta_r, epsd's dashpot (LIGGGHTS' coefficientRoll
 cohesion = "none"             # none | sjkr | sjkr2 (LIGGGHTS' cohesion, tangential_reduce off) | liquid_bridge
 cohesion_energy_density = 0.0      # sjkr, sjkr2: k of pellet pairs [J/m^3] (LIGGGHTS' cohesionEnergyDensity)
 cohesion_energy_density_wall = 0.0 # sjkr, sjkr2: k of pellets on the wall, lid and plate [J/m^3]
+cohesion_tangential_reduce = 0     # 1: the Coulomb and rolling limits see F_n + F_coh (LIGGGHTS' tangential_reduce on)
 bridge_volume = 10.0          # liquid_bridge: volume of one bridge [nL] (Willett's force, Lian's rupture)
 surface_tension = 0.072       # liquid_bridge: [N/m] (water)
 contact_angle = 0.0           # liquid_bridge: [deg]
@@ -221,6 +222,13 @@ const std::map<std::string, Key>& keys() {
     num("material.rolling_damping", 0.0, 10.0, 1.0, &Config::rolling_damping);
     num("material.cohesion_energy_density", 0.0, 1e12, 1.0, &Config::cohesion_energy_density);
     num("material.cohesion_energy_density_wall", 0.0, 1e12, 1.0, &Config::cohesion_energy_density_wall);
+    m["material.cohesion_tangential_reduce"] = {
+        0.0,
+        1.0,
+        [](Config& c, double v) { c.cohesion_tangential_reduce = v >= 0.5; },
+        [](const Config& c) { return c.cohesion_tangential_reduce ? 1.0 : 0.0; },
+        nullptr,
+        nullptr};
     num("material.bridge_volume", 1e-9, 1e9, 1e-12, &Config::bridge_volume);  // nL
     num("material.surface_tension", 0.0, 10.0, 1.0, &Config::surface_tension);
     num("material.contact_angle", 0.0, 90.0, M_PI / 180.0, &Config::contact_angle);  // deg
@@ -281,6 +289,8 @@ const std::map<std::string, Key>& keys() {
             [](L l) { return kCohesionNames[static_cast<int>(l.cohesion)]; });
       pnum("cohesion_energy_density", 0.0, 1e12, 1.0, &PairKeys::cohesion_energy_density,
            [](L l) { return l.cohesion_energy_density; });
+      pnum("cohesion_tangential_reduce", 0.0, 1.0, 1.0, &PairKeys::cohesion_tangential_reduce,
+           [](L l) { return l.cohesion_tangential_reduce ? 1.0 : 0.0; });
       pnum("bridge_volume", 1e-9, 1e9, 1e-12, &PairKeys::bridge_volume, [](L l) { return l.bridge_volume; });  // nL
       pnum("surface_tension", 0.0, 10.0, 1.0, &PairKeys::surface_tension, [](L l) { return l.surface_tension; });
       pnum("contact_angle", 0.0, 90.0, M_PI / 180.0, &PairKeys::contact_angle,
@@ -471,6 +481,8 @@ dem::ContactLaw resolved_law(const Config& c, Pair p) {
   l.cohesion = static_cast<dem::CohesionModel>(std::max(0, code_of(kCohesionNames, cohesion)));
   l.cohesion_energy_density =
       k.cohesion_energy_density.value_or(pellets ? c.cohesion_energy_density : c.cohesion_energy_density_wall);
+  l.cohesion_tangential_reduce =
+      k.cohesion_tangential_reduce ? *k.cohesion_tangential_reduce >= 0.5 : c.cohesion_tangential_reduce;
   l.bridge_volume = k.bridge_volume.value_or(c.bridge_volume);
   l.surface_tension = k.surface_tension.value_or(c.surface_tension);
   l.contact_angle = k.contact_angle.value_or(c.contact_angle);

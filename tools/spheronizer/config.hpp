@@ -28,6 +28,7 @@ struct PairKeys {
   std::optional<double> damping;        ///< zeta of the viscous term
   std::optional<double> young_modulus;  ///< hooke: the pair's effective Y [Pa]
   std::optional<double> rolling_friction, rolling_damping, cohesion_energy_density;
+  std::optional<double> cohesion_tangential_reduce;  ///< 0 or 1
   std::optional<double> bridge_volume, surface_tension, contact_angle, liquid_viscosity, bridge_min_gap;
 };
 
@@ -58,6 +59,7 @@ struct Config {
   /// on the walls and plate [J/m^3]
   std::string cohesion_model = "none";
   double cohesion_energy_density = 0.0, cohesion_energy_density_wall = 0.0;
+  bool cohesion_tangential_reduce = false;  ///< LIGGGHTS' tangential_reduce: the caps see F_n + F_coh
   /// liquid bridges (cohesion = liquid_bridge), SI: volume [m^3], surface tension [N/m], contact
   /// angle [rad], viscosity [Pa s], the viscous term's smallest gap [m]
   double bridge_volume = 1e-11, surface_tension = 0.072, contact_angle = 0.0, liquid_viscosity = 0.0,
@@ -127,7 +129,7 @@ struct Config {
 /// process.ST_wall (wall, plate; it follows ST unless given); CoR, CoF <- process.CoR, CoF;
 /// damping <- material.damping; young_modulus <- Y_eff of material.young_particle with itself
 /// (particle_particle) or with material.young_wall (wall, plate), both with material.poisson;
-/// rolling, rolling_damping <- material's; rolling_friction <- material.rolling_friction or
+/// rolling, rolling_damping, cohesion_tangential_reduce <- material's; rolling_friction <- material.rolling_friction or
 /// rolling_friction_wall; cohesion <- material.cohesion; cohesion_energy_density <- material's or
 /// its _wall; the liquid bridge's keys <- material's. The hooke law takes material.characteristic_velocity.
 dem::ContactLaw resolved_law(const Config& c, Pair p);

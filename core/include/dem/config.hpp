@@ -95,10 +95,11 @@ enum class RollingModel : std::uint8_t {
 #undef DEM_ENUM_X
 };
 
-/// Cohesion of a contact, as LIGGGHTS 3.8 defines it (`cohesion` sjkr, sjkr2 with tangential_reduce
-/// off; kernels/laws/cohesion.inl has the equations): an attractive normal force -k A while the
-/// spheres overlap, k the cohesion energy density, A a contact area from the overlap; the
-/// Coulomb and rolling limits do not see it. The normal force may then be negative (views,
+/// Cohesion of a contact, as LIGGGHTS 3.8 defines it (`cohesion` sjkr, sjkr2, its tangential_reduce
+/// as ContactLaw::cohesion_tangential_reduce; kernels/laws/cohesion.inl has the equations): an
+/// attractive normal force -k A while the spheres overlap, k the cohesion energy density, A a
+/// contact area from the overlap; the Coulomb and rolling limits do not see it unless
+/// tangential_reduce is on. The normal force may then be negative (views,
 /// statistics). Per material pair; mixing a material with `none` gives the other's model (k halved),
 /// two different models need a pair law.
 // none; sjkr: A = pi a^2, a the radius of the spheres' intersection circle (a wall: pi (2 r delta
@@ -137,6 +138,9 @@ struct ContactLaw {
   double characteristic_velocity = 1.0;
   RollingModel rolling = RollingModel::none;
   CohesionModel cohesion = CohesionModel::none;
+  /// LIGGGHTS' `tangential_reduce`: true, the Coulomb limit and the rolling limit see the normal
+  /// force with the cohesion force, |F_n + F_coh|; false (LIGGGHTS' default), F_n alone
+  bool cohesion_tangential_reduce = false;
   // the parts' parameters (rolling_friction, rolling_damping, cohesion_energy_density,
   // bridge_volume, surface_tension, contact_angle, liquid_viscosity, bridge_min_gap): their
   // meaning, unit, default and range in dem/contact_models.hpp (DEM_PART_PARAMETERS)

@@ -59,5 +59,6 @@
   X(bridge_tension,          "4 pi gamma cos(theta) [N/m]")                               \
   X(bridge_inv_volume,       "1 / V [1/m^3]")                                             \
   X(bridge_viscous,          "6 pi eta [Pa s]")                                           \
-  X(bridge_min_gap,          "the viscous term's smallest gap [m] (1 without a bridge)")
+  X(bridge_min_gap,          "the viscous term's smallest gap [m] (1 without a bridge)")     \
+  X(cohesion_reduce,         "1: the Coulomb and rolling caps see F_n + F_coh (tangential_reduce), else 0")
 // clang-format on

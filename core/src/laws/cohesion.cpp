@@ -17,6 +17,8 @@ void mix_cohesion(const ContactLaw& a, const ContactLaw& b, ContactLaw& m) {
   m.cohesion = a.cohesion != CohesionModel::none ? a.cohesion : b.cohesion;
   auto energy = [](const ContactLaw& l) { return l.cohesion == CohesionModel::none ? 0.0 : l.cohesion_energy_density; };
   m.cohesion_energy_density = mean(energy(a), energy(b));
+  m.cohesion_tangential_reduce = (a.cohesion != CohesionModel::none && a.cohesion_tangential_reduce) ||
+                                 (b.cohesion != CohesionModel::none && b.cohesion_tangential_reduce);
   // a liquid bridge's liquid and volume: the mean of the two that have one (else the one's own)
   const bool wa = a.cohesion == CohesionModel::liquid_bridge, wb = b.cohesion == CohesionModel::liquid_bridge;
   auto wet = [&](double ContactLaw::*f) { return wa && wb ? mean(a.*f, b.*f) : wa ? a.*f : wb ? b.*f : m.*f; };
@@ -37,6 +39,7 @@ void fill_cohesion(const ContactLaw& law, kernels::LawRecord& r) {
   r.bridge_inv_volume = bridge ? 1.0 / law.bridge_volume : 0.0;
   r.bridge_viscous = bridge ? 6.0 * M_PI * law.liquid_viscosity : 0.0;
   r.bridge_min_gap = bridge ? law.bridge_min_gap : 1.0;  // not 0: the viscous term's 0 / 0 at touch
+  r.cohesion_reduce = law.cohesion != CohesionModel::none && law.cohesion_tangential_reduce ? 1.0 : 0.0;
 }
 
 double bridge_reach(const std::vector<kernels::LawRecord>& table) {
