@@ -244,8 +244,8 @@ DEM_KERNEL_INLINE void finish_rows(const ContactColumns& c, std::size_t r, const
 }
 
 template <class P, class Model, bool Rolling>
-DEM_KERNEL_INLINE void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
-                                      const typename P::I& lw) {
+DEM_BATCH_FUNCTION void pair_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia,
+                                       const typename P::I& ib, const typename P::I& lw) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
   const V dt = P::broadcast(g.dt), half = P::broadcast(0.5);
@@ -305,8 +305,8 @@ DEM_KERNEL_INLINE void surface_contact(const LawArgs& g, std::size_t r, const ty
 }
 
 template <class P, class Model, bool Rolling>
-DEM_KERNEL_INLINE void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& wi,
-                                      const typename P::I& lw) {
+DEM_BATCH_FUNCTION void wall_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia,
+                                       const typename P::I& wi, const typename P::I& lw) {
   using V = typename P::V;
   const ParticleColumns& p = g.particles;
   const V half = P::broadcast(0.5);
@@ -329,8 +329,8 @@ DEM_KERNEL_INLINE void wall_law_batch(const LawArgs& g, std::size_t r, const typ
 
 /// Rows whose geometry a geometry pass (the hatched plate's) already stored.
 template <class P, class Model, bool Rolling>
-DEM_KERNEL_INLINE void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I&,
-                                         const typename P::I& lw) {
+DEM_BATCH_FUNCTION void surface_law_batch(const LawArgs& g, std::size_t r, const typename P::I& ia,
+                                          const typename P::I&, const typename P::I& lw) {
   using V = typename P::V;
   const ContactColumns& c = g.rows;
   ContactKinematics<V> k;
@@ -470,8 +470,8 @@ DEM_LAW_PASS(wall_law, wall_law_batch)
 /// the relative spin and R* (pairs, or a particle on a wall), the part's torque T (a gets -T, b +T)
 /// added to the rows' torques and kept in rolling_torque (on a); the part's spring in rolling_*.
 template <class P, class Part, bool Pair>
-DEM_KERNEL_INLINE void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
-                                     const typename P::I& lw) {
+DEM_BATCH_FUNCTION void rolling_batch(const LawArgs& g, std::size_t r, const typename P::I& ia, const typename P::I& ib,
+                                      const typename P::I& lw) {
   using V = typename P::V;
   const ContactColumns& c = g.rows;
   const ParticleColumns& p = g.particles;

@@ -12,6 +12,10 @@
 // memory (seen at 6-9 % of REF's step when GCC stopped inlining them as the parts multiplied).
 #define DEM_KERNEL_INLINE [[gnu::always_inline]] inline
 #define DEM_KERNEL_INLINE_CTOR [[gnu::always_inline]]
+// One batch of rows (a law's whole arithmetic) is a function of its own, called from the row loop,
+// as before the laws were split into parts (the pair law then executes 1.6 % more instructions
+// than before the split: callgrind, avx2 path, BM_ContactForce).
+#define DEM_BATCH_FUNCTION [[gnu::noinline]] inline
 
 namespace dem::kernels {
 
