@@ -90,6 +90,30 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithTheHookeLaw) {
   EXPECT_EQ(wide.hash, ref.hash) << wide.path << " differs from the reference with the hooke law";
 }
 
+/// A quarter-size bed with law parts on (`spec` says which), on `path` with `threads`: its hash after
+/// half the oracle's steps (in `chunks` advances), and what the parts did: |rolling torque| and
+/// |cohesion force| summed over the live contacts after each advance (|F|: a bridge's viscous part
+/// can push while approaching).
+struct PartsRun {
+  std::uint64_t hash;
+  double torque = 0, cohesion = 0;
+};
+PartsRun run_parts(bench::DenseBedSpec spec, KernelPath path, int threads, int chunks = 1) {
+  spec.particles = oracle_particles() / 4;
+  spec.path = path;
+  spec.threads = threads;
+  World w = bench::make_dense_bed(spec);
+  PartsRun out{};
+  for (int k = 0; k < chunks; ++k) {
+    EXPECT_TRUE(w.advance_steps(oracle_steps() / 2 / static_cast<std::uint64_t>(chunks)).ok());
+    for (const ContactView& c : w.contacts())
+      out.torque += std::abs(c.rolling_torque.x) + std::abs(c.rolling_torque.y),
+          out.cohesion += std::abs(c.cohesion_force);
+  }
+  out.hash = w.state_hash();
+  return out;
+}
+
 // Rolling resistance on (each model, the seed's law and hooke's, pairs, walls and the hatched
 // plate's surface rows): every path gives the reference bits, and so do 2 threads.
 TEST_P(Oracle, WidePathGivesTheReferenceBitsWithRollingResistance) {
@@ -98,25 +122,16 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithRollingResistance) {
     GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
   for (const RollingModel rolling : {RollingModel::cdt, RollingModel::epsd, RollingModel::epsd2})
     for (const bool hooke : {false, true}) {
-      auto run_with = [&](KernelPath p, int threads) {
-        bench::DenseBedSpec spec;
-        spec.particles = oracle_particles() / 4;
-        spec.path = p;
-        spec.threads = threads;
-        spec.hatched_plate = true;
-        spec.hooke = hooke;
-        spec.rolling = rolling;
-        World w = bench::make_dense_bed(spec);
-        EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
-        double torque = 0.0;
-        for (const ContactView& c : w.contacts()) torque += std::abs(c.rolling_torque.x) + std::abs(c.rolling_torque.y);
-        return std::pair{w.state_hash(), torque};
-      };
-      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
-      EXPECT_GT(ref.second, 0.0) << "the rolling part acted";
-      EXPECT_EQ(wide.first, ref.first) << kernels::isa_name(isa) << ", rolling model " << static_cast<int>(rolling)
-                                       << (hooke ? ", hooke" : ", Walton-Braun");
-      EXPECT_EQ(threads.first, ref.first) << "2 threads, rolling model " << static_cast<int>(rolling);
+      bench::DenseBedSpec spec;
+      spec.hatched_plate = true;
+      spec.hooke = hooke;
+      spec.rolling = rolling;
+      const PartsRun ref = run_parts(spec, KernelPath::reference, 1), wide = run_parts(spec, path, 1),
+                     threads = run_parts(spec, path, 2);
+      EXPECT_GT(ref.torque, 0.0) << "the rolling part acted";
+      EXPECT_EQ(wide.hash, ref.hash) << kernels::isa_name(isa) << ", rolling model " << static_cast<int>(rolling)
+                                     << (hooke ? ", hooke" : ", Walton-Braun");
+      EXPECT_EQ(threads.hash, ref.hash) << "2 threads, rolling model " << static_cast<int>(rolling);
     }
 }
 
@@ -128,26 +143,17 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithCohesion) {
     GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
   for (const CohesionModel cohesion : {CohesionModel::sjkr, CohesionModel::sjkr2, CohesionModel::liquid_bridge})
     for (const bool hooke : {false, true}) {
-      auto run_with = [&](KernelPath p, int threads) {
-        bench::DenseBedSpec spec;
-        spec.particles = oracle_particles() / 4;
-        spec.path = p;
-        spec.threads = threads;
-        spec.hatched_plate = true;
-        spec.hooke = hooke;
-        spec.cohesion = cohesion;
-        spec.rolling = hooke ? RollingModel::epsd : RollingModel::none;
-        World w = bench::make_dense_bed(spec);
-        EXPECT_TRUE(w.advance_steps(oracle_steps() / 2).ok());
-        double acted = 0.0;  // |F| summed: a bridge's viscous part can push while approaching
-        for (const ContactView& c : w.contacts()) acted += std::abs(c.cohesion_force);
-        return std::pair{w.state_hash(), acted};
-      };
-      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
-      EXPECT_GT(ref.second, 0.0) << "the cohesion part acted";
-      EXPECT_EQ(wide.first, ref.first) << kernels::isa_name(isa) << ", cohesion model " << static_cast<int>(cohesion)
-                                       << (hooke ? ", hooke with epsd" : ", Walton-Braun");
-      EXPECT_EQ(threads.first, ref.first) << "2 threads, cohesion model " << static_cast<int>(cohesion);
+      bench::DenseBedSpec spec;
+      spec.hatched_plate = true;
+      spec.hooke = hooke;
+      spec.cohesion = cohesion;
+      spec.rolling = hooke ? RollingModel::epsd : RollingModel::none;
+      const PartsRun ref = run_parts(spec, KernelPath::reference, 1), wide = run_parts(spec, path, 1),
+                     threads = run_parts(spec, path, 2);
+      EXPECT_GT(ref.cohesion, 0.0) << "the cohesion part acted";
+      EXPECT_EQ(wide.hash, ref.hash) << kernels::isa_name(isa) << ", cohesion model " << static_cast<int>(cohesion)
+                                     << (hooke ? ", hooke with epsd" : ", Walton-Braun");
+      EXPECT_EQ(threads.hash, ref.hash) << "2 threads, cohesion model " << static_cast<int>(cohesion);
     }
 }
 
@@ -160,33 +166,20 @@ TEST_P(Oracle, WidePathGivesTheReferenceBitsWithAModelPerMaterialPair) {
     GTEST_SKIP() << kernels::isa_name(isa) << " is not supported by this CPU";
   for (const bool mesh : {false, true})
     for (const bool hooke : {false, true}) {
-      auto run_with = [&](KernelPath p, int threads) {
-        bench::DenseBedSpec spec;
-        spec.particles = oracle_particles() / 4;
-        spec.path = p;
-        spec.threads = threads;
-        spec.hatched_plate = !mesh;
-        spec.mesh_plate = mesh;
-        spec.hooke = hooke;
-        spec.mixed_models = true;
-        World w = bench::make_dense_bed(spec);
-        double torque = 0.0, cohesion = 0.0;
-        for (int chunk = 0; chunk < 5; ++chunk) {
-          EXPECT_TRUE(w.advance_steps(oracle_steps() / 10).ok());
-          for (const ContactView& c : w.contacts())
-            torque += std::abs(c.rolling_torque.x) + std::abs(c.rolling_torque.y),
-                cohesion += std::abs(c.cohesion_force);
-        }
-        if (oracle_particles() >= 2000) {  // the full bed (under qemu's 600 the few contacts may miss one)
-          EXPECT_GT(torque, 0.0) << "a rolling part acted";
-          EXPECT_GT(cohesion, 0.0) << "the cohesion part acted";
-        }
-        return w.state_hash();
-      };
-      const auto ref = run_with(KernelPath::reference, 1), wide = run_with(path, 1), threads = run_with(path, 2);
-      EXPECT_EQ(wide, ref) << kernels::isa_name(isa) << (mesh ? ", STL plate" : ", hatched plate")
-                           << (hooke ? ", first material hooke" : ", first material Walton-Braun");
-      EXPECT_EQ(threads, ref) << "2 threads";
+      bench::DenseBedSpec spec;
+      spec.hatched_plate = !mesh;
+      spec.mesh_plate = mesh;
+      spec.hooke = hooke;
+      spec.mixed_models = true;
+      const PartsRun ref = run_parts(spec, KernelPath::reference, 1, 5), wide = run_parts(spec, path, 1, 5),
+                     threads = run_parts(spec, path, 2, 5);
+      if (oracle_particles() >= 2000) {  // the full bed (under qemu's 600 the few contacts may miss one)
+        EXPECT_GT(ref.torque, 0.0) << "a rolling part acted";
+        EXPECT_GT(ref.cohesion, 0.0) << "the cohesion part acted";
+      }
+      EXPECT_EQ(wide.hash, ref.hash) << kernels::isa_name(isa) << (mesh ? ", STL plate" : ", hatched plate")
+                                     << (hooke ? ", first material hooke" : ", first material Walton-Braun");
+      EXPECT_EQ(threads.hash, ref.hash) << "2 threads";
     }
 }
 

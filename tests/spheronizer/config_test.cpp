@@ -3,15 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "config.hpp"
+#include "ref_config.hpp"
 
 namespace spheronizer {
 namespace {
 
-Config ref() {
-  Config c;
-  EXPECT_TRUE(apply_toml(c, ref_toml(), "REF").ok());
-  return c;
-}
+using test::ref;
 
 TEST(SpheronizerConfig, RefIsTheSeedsTable2ReferenceInSi) {
   const Config c = ref();

@@ -16,15 +16,12 @@
 #include <toml++/toml.h>
 
 #include "config.hpp"
+#include "ref_config.hpp"
 
 namespace spheronizer {
 namespace {
 
-Config ref() {
-  Config c;
-  EXPECT_TRUE(apply_toml(c, ref_toml(), "REF").ok());
-  return c;
-}
+using test::ref;
 
 /// Every field of two laws, exactly.
 void expect_same_law(const dem::ContactLaw& a, const dem::ContactLaw& b, const std::string& what) {

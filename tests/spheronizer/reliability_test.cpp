@@ -9,17 +9,14 @@
 
 #include "atomic_file.hpp"
 #include "config.hpp"
+#include "ref_config.hpp"
 #include "restart_file.hpp"
 #include "run.hpp"
 
 namespace spheronizer {
 namespace {
 
-Config ref() {
-  Config c;
-  EXPECT_TRUE(apply_toml(c, ref_toml(), "REF").ok());
-  return c;
-}
+using test::ref;
 
 std::string temp_dir(const std::string& name) {
   const std::string d = testing::TempDir() + "/reliability_" + name + "_" + std::to_string(::getpid());
