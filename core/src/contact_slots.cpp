@@ -35,22 +35,23 @@ void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_
 
 void LiveContacts::sort_by_particles(const std::uint32_t* groups) {
   const std::size_t n = size();
-  std::vector<std::uint64_t> order(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    const std::uint64_t lo = a[r] < b[r] ? a[r] : b[r];
-    order[r] = (lo << 32) | r;  // unique: ties keep their current order
-  }
+  // (lower particle index << 32 | row): unique, so ties keep their current order
+  auto key = [&](std::size_t r) -> std::uint64_t { return std::uint64_t{a[r] < b[r] ? a[r] : b[r]} << 32 | r; };
+  std::vector<std::uint32_t> from(n);
   if (groups == nullptr) {
+    std::vector<std::uint64_t> order(n);
+    for (std::size_t r = 0; r < n; ++r) order[r] = key(r);
     std::sort(order.begin(), order.end());
+    for (std::size_t r = 0; r < n; ++r) from[r] = static_cast<std::uint32_t>(order[r] & 0xffffffffu);
   } else {  // the rows of each law group together, each group by particles
-    std::stable_sort(order.begin(), order.end());
-    std::stable_sort(order.begin(), order.end(), [&](std::uint64_t x, std::uint64_t y) {
-      return groups[law[x & 0xffffffffu]] < groups[law[y & 0xffffffffu]];
-    });
+    std::vector<std::pair<std::uint32_t, std::uint64_t>> order(n);
+    for (std::size_t r = 0; r < n; ++r) order[r] = {groups[law[r]], key(r)};
+    std::sort(order.begin(), order.end());
+    for (std::size_t r = 0; r < n; ++r) from[r] = static_cast<std::uint32_t>(order[r].second & 0xffffffffu);
   }
   for_each_column([&](auto& col) {
     auto copy = col;
-    for (std::size_t r = 0; r < n; ++r) col[r] = copy[order[r] & 0xffffffffu];
+    for (std::size_t r = 0; r < n; ++r) col[r] = copy[from[r]];
   });
 }
 
