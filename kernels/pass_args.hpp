@@ -10,8 +10,22 @@
 // The per-batch helpers of the passes (a law part's equations, the kinematics, the row outputs)
 // are always inlined into the row loop: called out of line, their batch arguments go through
 // memory (seen at 6-9 % of REF's step when GCC stopped inlining them as the parts multiplied).
+// Under AddressSanitizer (the sanitized and fuzz builds) they are left to the compiler: forced into
+// every instantiation there, the instrumented kernel files took over 10 minutes each to compile.
+#if defined(__SANITIZE_ADDRESS__)
+#define DEM_KERNEL_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define DEM_KERNEL_SANITIZED 1
+#endif
+#endif
+#ifdef DEM_KERNEL_SANITIZED
+#define DEM_KERNEL_INLINE inline
+#define DEM_KERNEL_INLINE_CTOR
+#else
 #define DEM_KERNEL_INLINE [[gnu::always_inline]] inline
 #define DEM_KERNEL_INLINE_CTOR [[gnu::always_inline]]
+#endif
 // One batch of rows (a law's whole arithmetic) is a function of its own, called from the row loop,
 // as before the laws were split into parts (the pair law then executes 1.6 % more instructions
 // than before the split: callgrind, avx2 path, BM_ContactForce).

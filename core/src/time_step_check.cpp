@@ -48,7 +48,7 @@ Status World::Impl::rebuild_law_table() {
       return Status::error(StatusCode::invalid_parameter,
                            "contact_law[" + std::to_string(a) + "," + std::to_string(b) + "]." + kind + ": material " +
                                std::to_string(a) + " uses " + na + " and material " + std::to_string(b) + " " + nb +
-                               ", and two different " + kind +
+                               ", and two different " + (why == 1 ? "contact" : kind) +
                                " models have no mixing rule; set this pair's law with set_contact_law");
     }
     codes[i] = kernels::pack_models(static_cast<std::uint32_t>(l.model), static_cast<std::uint32_t>(l.cohesion),
