@@ -93,10 +93,11 @@ Status World::Impl::rebuild_law_table() {
   const double reach = detail::bridge_reach(law_table);
   if (reach > bridge_range) rebuild_needed = true;
   bridge_range = reach;
-  // the law passes keep the cohesion force only with a cohesion model: a former one's is cleared
-  if (!any_cohesion)
-    for (detail::LiveContacts* rows : {&pair_rows, &wall_rows, &feature_rows})
-      std::fill(rows->cohesion_force.begin(), rows->cohesion_force.end(), 0.0);
+  // the law passes keep the cohesion force only with a cohesion model: a row whose law has none
+  // (now) keeps no former one's
+  for (detail::LiveContacts* rows : {&pair_rows, &wall_rows, &feature_rows})
+    for (std::size_t r = 0; r < rows->size(); ++r)
+      if (pair_laws[rows->law[r]].cohesion == CohesionModel::none) rows->cohesion_force[r] = 0.0;
   tables_dirty = false;
   return Status::success();
 }

@@ -93,6 +93,7 @@ Result<WallId> push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<de
   w.feature_wall_of.push_back(features ? static_cast<std::int32_t>(w.feature_walls.size()) : -1);
   if (features) w.feature_walls.push_back(std::move(features));
   w.rebuild_needed = true;
+  w.tables_dirty = true;  // a wall material may meet the particles now: its pairs' laws are checked again
   w.forces_valid = false;
   return WallId{static_cast<std::uint32_t>(w.walls.size() - 1)};
 }

@@ -85,10 +85,11 @@ struct ComposedLaw {
     f.normal_stiffness = n.stiffness;
     f.cohesion = Cohesion::template force<P, Pair>(laws, lw, k);
     if constexpr (Cohesion::acts) {
-      // the Coulomb limit sees F_n alone, or with tangential_reduce |F_n + F_coh| (LIGGGHTS' sidata.Fn)
+      // the Coulomb limit sees F_n alone, or with tangential_reduce |F_n + F_coh| (LIGGGHTS' sidata.Fn;
+      // its cohesion acts only in contact: across a liquid bridge's gap the limit stays F_n = 0)
       NormalForce<V> limit = n;
       const V reduced = n.force + f.cohesion;
-      limit.force = vselect(law_field<P>(laws, &LawRecord::cohesion_reduce, lw) > V(0.0),
+      limit.force = vselect((law_field<P>(laws, &LawRecord::cohesion_reduce, lw) > V(0.0)) & (k.overlap > V(0.0)),
                             vmax(reduced, V(0.0) - reduced), n.force);
       Tangential::template evaluate<P>(laws, lw, k, h, limit, dt, f);
       f.normal = f.normal + f.cohesion;

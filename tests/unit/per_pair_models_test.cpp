@@ -215,6 +215,34 @@ TEST(PerPairModels, TwoMaterialsOfDifferentModelsNeedTheirPairsLawAndThenUseIt) 
   (void)must(v.add_material(hooke));
   must(v.add_sphere({{0, 0, 0}, kR, {}, {}, mp}));
   EXPECT_TRUE(v.advance_steps(1).ok());
+  // until a wall of it is added: then the pair can meet and is refused at the next advance
+  must(v.add_plane_wall({{0, 0, -0.05}, {0, 0, 1}, {}, MaterialId{1}}));
+  const StepStatus s = v.advance_steps(1);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.status.message.find("contact_law[0,1].model"), std::string::npos) << s.status.message;
+}
+
+// A pair whose law loses its cohesion mid-contact reports no cohesion force from then on (the
+// law passes store it only for laws with cohesion; the former value is cleared).
+TEST(PerPairModels, ALawThatLosesItsCohesionLeavesNoCohesionForceBehind) {
+  WorldConfig c = config();
+  c.gravity = {0, 0, 0};
+  World w = must(World::create(c));
+  MaterialDef m;
+  m.contact = hooke_wet();
+  const MaterialId id = must(w.add_material(m));
+  (void)must(w.add_material(m));  // another wet material: the world keeps a law with cohesion
+  must(w.add_sphere({{0, 0, 0}, kR, {}, {}, id}));
+  must(w.add_sphere({{2 * kR - 2e-5, 0, 0}, kR, {}, {}, id}));
+  must(w.advance_steps(1).status);
+  ASSERT_EQ(w.contacts().size(), 1u);
+  EXPECT_LT(w.contacts()[0].cohesion_force, 0.0);
+  ContactLaw dry = hooke_wet();
+  dry.cohesion = CohesionModel::none;
+  must(w.set_contact_law(id, id, dry));
+  must(w.advance_steps(1).status);
+  ASSERT_EQ(w.contacts().size(), 1u);
+  EXPECT_EQ(w.contacts()[0].cohesion_force, 0.0);
 }
 
 }  // namespace
