@@ -14,6 +14,7 @@ add_executable(dem_tests
   unit/health_test.cpp
   unit/hatched_plate_test.cpp
   unit/mesh_test.cpp
+  unit/liggghts_mesh_contact_test.cpp
   unit/state_test.cpp
   unit/hooke_law_test.cpp
   unit/speed_dependent_laws_test.cpp

@@ -19,7 +19,11 @@ struct FeatureTouch {
   double velocity[3];  ///< wall surface velocity at the contact point, lab frame [m/s]
   double frozen[3];    ///< outward normal of the side, wall frame (kept from first touch)
   bool tunnelled;      ///< the centre is past the feature's mid-plane along its side
+  /// A new contact's history comes from this feature's live contact with the same particle (a mesh
+  /// in LIGGGHTS mode: a face contact takes over a coplanar neighbour's), kNoFeature: fresh.
+  std::uint32_t inherit;
 };
+inline constexpr std::uint32_t kNoFeature = 0xffffffffu;
 
 /// How the touch finder learns an existing contact's frozen side: false if the feature has no
 /// live contact with this particle.

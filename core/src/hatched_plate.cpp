@@ -100,6 +100,7 @@ int HatchedPlate::touches(const WallFrame& f, const double x[3], double r, const
     t.feature = feature;
     t.overlap = overlap;
     t.tunnelled = tunnelled;
+    t.inherit = kNoFeature;
     for (int k = 0; k < 3; ++k) t.frozen[k] = side[k];
     // outward normal back to the lab: rotate by +theta, then out of the plate basis
     const double mu = f.cos_theta * m[0] - f.sin_theta * m[1], mv = f.sin_theta * m[0] + f.cos_theta * m[1];

@@ -44,8 +44,132 @@ std::uint32_t find(std::vector<std::uint32_t>& parent, std::uint32_t i) {
 }
 }  // namespace
 
-MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity)
-    : FeatureWall(0.0, angular_velocity), mesh_(std::move(mesh)) {
+// LIGGGHTS 3.8's activation of edges and corners (SurfaceMesh::buildNeighbours, handleSharedEdge,
+// handleCorner; /work notes of issue 17): rules restated, not its code.
+void MeshBody::set_up_liggghts(
+    const std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>& edges) {
+  const auto& v = mesh_.vertices;
+  const auto& t = mesh_.triangles;
+  const std::size_t nt = t.size();
+  const double curvature = kLiggghtsCurvature;
+  edge_vec_.resize(nt);
+  edge_len_.resize(nt);
+  obtuse_node_.assign(nt, -1);
+  bary_tol_.resize(nt);
+  edge_active_.assign(nt, 7);  // every edge and corner active to begin with
+  corner_active_.assign(nt, 0);
+  for (std::size_t i = 0; i < nt; ++i) {
+    V3 c{0, 0, 0};
+    for (int e = 0; e < 3; ++e) {
+      const V3 d = sub(v[t[i][(e + 1) % 3]], v[t[i][e]]);
+      const double len = std::sqrt(dot(d, d));
+      edge_len_[i][e] = len;
+      for (int a = 0; a < 3; ++a) edge_vec_[i][3 * e + a] = d[a] / len;
+      c = axpy(c, 1.0 / 3.0, v[t[i][e]]);
+    }
+    double rbound = 0.0;  // the largest distance of a node from the centroid
+    for (int e = 0; e < 3; ++e) rbound = std::max(rbound, std::sqrt(dot(sub(v[t[i][e]], c), sub(v[t[i][e]], c))));
+    bary_tol_[i] = kLiggghtsPrecision / (2.0 * rbound);
+    // LIGGGHTS sets the obtuse node for node 0, 1, 2 in turn, each call overwriting the last: only
+    // an obtuse angle at node 2 survives
+    if (dot(sub(v[t[i][0]], v[t[i][2]]), sub(v[t[i][1]], v[t[i][2]])) < 0.0) obtuse_node_[i] = 2;
+  }
+  auto edge_index = [&](std::uint32_t tri, std::uint32_t a, std::uint32_t b) {
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t x = t[tri][e], y = t[tri][(e + 1) % 3];
+      if ((x == a && y == b) || (x == b && y == a)) return e;
+    }
+    return -1;
+  };
+  auto third = [&](std::uint32_t tri, std::uint32_t a, std::uint32_t b) {
+    for (int e = 0; e < 3; ++e)
+      if (t[tri][e] != a && t[tri][e] != b) return t[tri][e];
+    return t[tri][0];
+  };
+  // edges: coplanar neighbours (unless folded over each other) make it inactive on both, any other
+  // shared edge is active on the larger index only; an unshared edge stays active
+  std::vector<std::vector<std::uint32_t>> edge_neighbours(nt);
+  for (const auto& [edge, tris] : edges)
+    for (std::size_t x = 0; x < tris.size(); ++x)
+      for (std::size_t y = x + 1; y < tris.size(); ++y) {
+        const std::uint32_t lo = std::min(tris[x], tris[y]), hi = std::max(tris[x], tris[y]);
+        edge_neighbours[lo].push_back(hi);
+        edge_neighbours[hi].push_back(lo);
+        const int elo = edge_index(lo, edge.first, edge.second), ehi = edge_index(hi, edge.first, edge.second);
+        const bool coplanar = std::abs(dot(normal_[lo], normal_[hi])) >= curvature;
+        bool folded = false;  // the two far nodes on the same side of the edge, in lo's plane
+        if (coplanar) {
+          const V3 ev = sub(v[edge.second], v[edge.first]);
+          const double s1 = dot(cross(ev, sub(v[third(lo, edge.first, edge.second)], v[edge.first])), normal_[lo]);
+          const double s2 = dot(cross(ev, sub(v[third(hi, edge.first, edge.second)], v[edge.first])), normal_[lo]);
+          folded = s1 * s2 > 0.0;
+        }
+        edge_active_[lo] = static_cast<std::uint8_t>(edge_active_[lo] & ~(1u << elo));
+        if (coplanar && !folded)
+          edge_active_[hi] = static_cast<std::uint8_t>(edge_active_[hi] & ~(1u << ehi));
+        else
+          edge_active_[hi] = static_cast<std::uint8_t>(edge_active_[hi] | (1u << ehi));
+      }
+  for (auto& n : edge_neighbours) {
+    std::sort(n.begin(), n.end());
+    n.erase(std::unique(n.begin(), n.end()), n.end());
+  }
+  // corners: the fan of a node (triangles around it joined by shared edges); active on its largest
+  // index only, if some edge at the node is active and no two edges through it are colinear
+  std::vector<std::uint32_t> fan, stack;
+  for (std::uint32_t i = 0; i < nt; ++i)
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t node = t[i][k];
+      fan.assign(1, i);
+      stack.assign(1, i);
+      while (!stack.empty()) {
+        const std::uint32_t a = stack.back();
+        stack.pop_back();
+        for (std::uint32_t b : edge_neighbours[a])
+          if ((t[b][0] == node || t[b][1] == node || t[b][2] == node) &&
+              std::find(fan.begin(), fan.end(), b) == fan.end())
+            fan.push_back(b), stack.push_back(b);
+      }
+      bool any_active = false, colinear = false;
+      std::vector<std::pair<V3, std::uint32_t>> rays;  // direction from the node, far node
+      for (std::uint32_t a : fan)
+        for (int e = 0; e < 3; ++e) {
+          const std::uint32_t x = t[a][e], y = t[a][(e + 1) % 3];
+          if (x != node && y != node) continue;
+          any_active = any_active || (edge_active_[a] >> e & 1u);
+          const std::uint32_t far = x == node ? y : x;
+          const V3 d = sub(v[far], v[node]);
+          const double len = std::sqrt(dot(d, d));
+          rays.push_back({{d[0] / len, d[1] / len, d[2] / len}, far});
+        }
+      for (std::size_t x = 0; x < rays.size() && !colinear; ++x)
+        for (std::size_t y = x + 1; y < rays.size() && !colinear; ++y)
+          colinear = rays[x].second != rays[y].second && std::abs(dot(rays[x].first, rays[y].first)) > curvature;
+      if (!colinear && any_active && i == *std::max_element(fan.begin(), fan.end()))
+        corner_active_[i] = static_cast<std::uint8_t>(corner_active_[i] | (1u << k));
+    }
+  // coplanar neighbours: sharing an edge or a node, |n . n'| > curvature (LIGGGHTS' strict test)
+  std::vector<std::vector<std::uint32_t>> at_node(v.size());
+  for (std::uint32_t i = 0; i < nt; ++i)
+    for (int k = 0; k < 3; ++k) at_node[t[i][k]].push_back(i);
+  coplanar_start_.assign(nt + 1, 0);
+  coplanar_.clear();
+  std::vector<std::uint32_t> near;
+  for (std::uint32_t i = 0; i < nt; ++i) {
+    near.clear();
+    for (int k = 0; k < 3; ++k)
+      for (std::uint32_t j : at_node[t[i][k]])
+        if (j != i && std::abs(dot(normal_[i], normal_[j])) > curvature) near.push_back(j);
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    coplanar_.insert(coplanar_.end(), near.begin(), near.end());
+    coplanar_start_[i + 1] = static_cast<std::uint32_t>(coplanar_.size());
+  }
+}
+
+MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity,
+                   MeshContact contact)
+    : FeatureWall(0.0, angular_velocity), mesh_(std::move(mesh)), contact_(contact) {
   for (int k = 0; k < 3; ++k) {
     origin_[k] = origin[k];
     axis_[k] = axis[k];
@@ -90,6 +214,7 @@ MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[
         const double side = dot(normal_[t1], sub(v[far], v[edge.first]));
         if (side <= flat) parent[find(parent, t1)] = find(parent, t2);
       }
+  if (contact_ == MeshContact::liggghts) set_up_liggghts(edges);
   patch_.resize(nt);
   std::map<std::uint32_t, std::uint32_t> id;
   for (std::uint32_t i = 0; i < nt; ++i) {
@@ -217,6 +342,8 @@ MeshBody::MeshBody(TriangleMesh mesh, const double origin[3], const double axis[
 }
 
 double MeshBody::feature_height(std::uint32_t feature) const {
+  if (contact_ == MeshContact::liggghts)  // a feature is a triangle: its patch's height
+    feature = feature < patch_.size() ? patch_[feature] : patches_;
   const double h = feature < patches_ ? patch_height_[feature] : 0.0;
   return h > 0.0 ? h : INFINITY;  // a flat patch (a floor) has no stud height
 }
@@ -285,6 +412,7 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
   const double kd = dot(k, q);
   const V3 p{o[0] + q[0] * c + kq[0] * s + k[0] * kd * (1 - c), o[1] + q[1] * c + kq[1] * s + k[1] * kd * (1 - c),
              o[2] + q[2] * c + kq[2] * s + k[2] * kd * (1 - c)};
+  if (contact_ == MeshContact::liggghts) return touches_triangles(f, x, p.data(), r, frozen, out, capacity, gap);
   // candidate triangles from the bins; per patch, the closest point
   const double rg = r + gap;  // the reach: touching, or within a liquid bridge's gap
   int lo_c[3], hi_c[3];
@@ -376,6 +504,7 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
     tch.feature = b.patch;
     tch.overlap = overlap;
     tch.tunnelled = tunnelled;
+    tch.inherit = kNoFeature;
     for (int a = 0; a < 3; ++a) tch.frozen[a] = side[a];
     // outward normal back to the lab (rotate by +theta), the contact normal points particle -> wall
     const V3 kn = cross(k, mo);
@@ -385,6 +514,145 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
     const double lever = r - 0.5 * overlap;
     const V3 cpt{x[0] + lever * tch.normal[0] - o[0], x[1] + lever * tch.normal[1] - o[1],
                  x[2] + lever * tch.normal[2] - o[2]};
+    const V3 u = cross(omega, cpt);
+    for (int a = 0; a < 3; ++a) tch.velocity[a] = u[a];
+  }
+  return count;
+}
+
+bool MeshBody::liggghts_closest(std::uint32_t i, const double pc[3], double q[3], bool& face) const {
+  // TriMesh::resolveTriSphereContactBary: the region of the centre's projection by its
+  // barycentric coordinates, then the closest point of that face, edge or corner
+  const auto& v = mesh_.vertices;
+  const auto& t = mesh_.triangles;
+  const V3 c{pc[0], pc[1], pc[2]};
+  const auto& ev = edge_vec_[i];
+  auto edge = [&](int e) { return V3{ev[3 * e], ev[3 * e + 1], ev[3 * e + 2]}; };
+  auto node = [&](int k) { return v[t[i][((k % 3) + 3) % 3]]; };
+  const V3 e0 = edge(0), e2 = edge(2), rel = sub(c, node(0));
+  const double a = dot(rel, e0), b = dot(rel, e2), c02 = dot(e0, e2);
+  const double b1 = (a - b * c02) / (edge_len_[i][0] * (1.0 - c02 * c02));
+  const double b2 = (a * c02 - b) / (edge_len_[i][2] * (1.0 - c02 * c02));
+  const double b0 = 1.0 - b1 - b2;
+  const double tol = -bary_tol_[i];
+  const int sign = (b0 > tol ? 1 : 0) + (b1 > tol ? 2 : 0) + (b2 > tol ? 4 : 0);
+  constexpr double kClamp = 1e-10;  // LIGGGHTS' SMALL_TRIMESH [m]
+  auto at_node = [&](int k) {
+    const int kk = ((k % 3) + 3) % 3;
+    if (!(corner_active_[i] >> kk & 1u)) return false;
+    const V3 n = node(kk);
+    q[0] = n[0], q[1] = n[1], q[2] = n[2];
+    return true;
+  };
+  auto on_edge = [&](int e, const V3& from, double s) {
+    const int ee = ((e % 3) + 3) % 3;
+    if (!(edge_active_[i] >> ee & 1u)) return false;
+    const V3 d = edge(ee);
+    q[0] = from[0] + s * d[0], q[1] = from[1] + s * d[1], q[2] = from[2] + s * d[2];
+    return true;
+  };
+  face = sign == 7;
+  if (face) {  // the projection on the plane
+    const double h = dot(rel, normal_[i]);
+    q[0] = c[0] - h * normal_[i][0], q[1] = c[1] - h * normal_[i][1], q[2] = c[2] - h * normal_[i][2];
+    return true;
+  }
+  int e = -1, k = -1;
+  if (sign == 3) e = 0;
+  if (sign == 6) e = 1;
+  if (sign == 5) e = 2;
+  if (sign == 1) k = 0;
+  if (sign == 2) k = 1;
+  if (sign == 4) k = 2;
+  if (e >= 0) {
+    const double s = dot(sub(c, node(e)), edge(e));
+    if (s < -kClamp) return at_node(e);
+    if (s > edge_len_[i][e] + kClamp) return at_node(e + 1);
+    return on_edge(e, node(e), s);
+  }
+  if (k < 0) return false;  // cannot happen (b0 + b1 + b2 = 1)
+  if (obtuse_node_[i] != k) return at_node(k);
+  // an obtuse corner: the edge coming in (k-1 -> k), then the edge going out (k -> k+1)
+  const V3 nk = node(k);
+  const int in = (k + 2) % 3;
+  const double s_in = dot(sub(c, nk), edge(in));
+  if (s_in < kClamp) return s_in > -edge_len_[i][in] ? on_edge(in, nk, s_in) : at_node(k - 1);
+  const double s_out = dot(sub(c, nk), edge(k));
+  if (s_out > -kClamp) return s_out < edge_len_[i][k] ? on_edge(k, nk, s_out) : at_node(k + 1);
+  return at_node(k);
+}
+
+int MeshBody::touches_triangles(const WallFrame& f, const double x[3], const double pc[3], double r,
+                                const FrozenSide& frozen, FeatureTouch* out, int capacity, double gap) const {
+  const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
+  const V3 p{pc[0], pc[1], pc[2]};
+  const double rg = r + gap;
+  int lo_c[3], hi_c[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
+  }
+  // the triangles near the sphere, in index order (LIGGGHTS' order of evaluation, which its
+  // suppression of a second face contact depends on)
+  thread_local std::vector<std::uint32_t> seen, near;
+  thread_local std::uint32_t epoch = 0;
+  if (seen.size() < mesh_.triangles.size()) seen.assign(mesh_.triangles.size(), 0);
+  if (++epoch == 0) std::fill(seen.begin(), seen.end(), 0u), epoch = 1;
+  near.clear();
+  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
+    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
+      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
+        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
+          const std::uint32_t i = bin_tri_[b];
+          if (seen[i] == epoch) continue;
+          seen[i] = epoch;
+          const V3 dc = sub(p, V3{bound_[i][0], bound_[i][1], bound_[i][2]});
+          const double reach = bound_[i][3] + rg;
+          if (dot(dc, dc) <= reach * reach) near.push_back(i);
+        }
+      }
+  std::sort(near.begin(), near.end());
+  const V3 omega{omega_ * axis_[0], omega_ * axis_[1], omega_ * axis_[2]};
+  const double cs = f.cos_theta, sn = f.sin_theta;
+  int count = 0;
+  double unused[3];
+  for (std::uint32_t i : near) {
+    double qa[3];
+    bool face = false;
+    if (!liggghts_closest(i, p.data(), qa, face)) continue;  // on an inactive edge or corner: no contact
+    const V3 q{qa[0], qa[1], qa[2]};
+    const V3 d = sub(p, q);
+    const double dist = std::sqrt(dot(d, d));
+    if (!(dist < rg) || dist == 0.0) continue;
+    const bool live = frozen.of(i, unused);
+    std::uint32_t inherit = kNoFeature;
+    if (!live && face) {
+      // a new face contact: dropped if a coplanar neighbour already touches in this step (found
+      // earlier in this loop); else it takes over the history of a coplanar neighbour's live
+      // contact (LIGGGHTS takes the last in its list; here the largest index)
+      bool taken = false;
+      for (std::uint32_t c = coplanar_start_[i]; c < coplanar_start_[i + 1] && !taken; ++c)
+        for (int m = 0; m < count && !taken; ++m) taken = out[m].feature == coplanar_[c];
+      if (taken) continue;
+      for (std::uint32_t c = coplanar_start_[i]; c < coplanar_start_[i + 1]; ++c)
+        if (frozen.of(coplanar_[c], unused)) inherit = coplanar_[c];
+    }
+    if (count == capacity) break;
+    FeatureTouch& tch = out[count++];
+    tch.feature = i;
+    tch.overlap = r - dist;
+    tch.tunnelled = false;  // two-sided: the normal follows the centre
+    tch.inherit = inherit;
+    const V3 mo{d[0] / dist, d[1] / dist, d[2] / dist};  // closest point -> centre, mesh frame
+    for (int a = 0; a < 3; ++a) tch.frozen[a] = mo[a];
+    // back to the lab (rotate by +theta); the contact normal points particle -> wall
+    const V3 kn = cross(k, mo);
+    const double kdn = dot(k, mo);
+    for (int a = 0; a < 3; ++a) tch.normal[a] = 0.0 - (mo[a] * cs + kn[a] * sn + k[a] * kdn * (1 - cs));
+    // the wall's velocity at the closest point (LIGGGHTS: the nodes' velocities interpolated there)
+    const V3 cpt{x[0] + dist * tch.normal[0] - o[0], x[1] + dist * tch.normal[1] - o[1],
+                 x[2] + dist * tch.normal[2] - o[2]};
     const V3 u = cross(omega, cpt);
     for (int a = 0; a < 3; ++a) tch.velocity[a] = u[a];
   }

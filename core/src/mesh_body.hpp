@@ -7,11 +7,15 @@
 // the closest face (deep overlap), the patch acts as the plane through its support point along
 // the frozen normal, so the normal never flips to a far face. The mesh is binned once in its own
 // frame; particles are rotated into that frame (no moving geometry).
+// MeshContact::liggghts replaces the patches by LIGGGHTS 3.8's per-triangle contacts (walls.hpp);
+// the patches stay for the set-up check (behind) and the stud heights of the overlap classes.
 #pragma once
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
+#include "dem/walls.hpp"
 #include "feature_wall.hpp"
 #include "stl_reader.hpp"
 
@@ -20,7 +24,8 @@ namespace dem::detail {
 class MeshBody final : public FeatureWall {
  public:
   /// `origin`, `axis`: the rotation axis (axis normalised by the caller); omega about it [rad/s].
-  MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity);
+  MeshBody(TriangleMesh mesh, const double origin[3], const double axis[3], double angular_velocity,
+           MeshContact contact = MeshContact::patches);
 
   int touches(const WallFrame& f, const double x[3], double r, const FrozenSide& frozen, FeatureTouch* out,
               int capacity, double gap = 0.0) const override;
@@ -31,9 +36,33 @@ class MeshBody final : public FeatureWall {
 
   [[nodiscard]] std::uint32_t patch_count() const { return patches_; }
   [[nodiscard]] std::size_t triangle_count() const { return mesh_.triangles.size(); }
+  /// LIGGGHTS mode's activation flags (bit k: edge k = node k to node k+1, corner k = node k).
+  [[nodiscard]] std::uint8_t edge_active(std::uint32_t triangle) const { return edge_active_[triangle]; }
+  [[nodiscard]] std::uint8_t corner_active(std::uint32_t triangle) const { return corner_active_[triangle]; }
+
+  /// LIGGGHTS 3.8's default curvature: two faces are coplanar when |n . n'| reaches cos(0.256 deg).
+  static constexpr double kLiggghtsCurvature = 1.0 - 1e-5;
+  /// LIGGGHTS' node precision [m] (fix mesh/surface default), which sets the barycentric tolerance.
+  static constexpr double kLiggghtsPrecision = 1e-8;
 
  private:
+  void set_up_liggghts(const std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>& edges);
+  int touches_triangles(const WallFrame& f, const double x[3], const double p[3], double r, const FrozenSide& frozen,
+                        FeatureTouch* out, int capacity, double gap) const;
+  /// LIGGGHTS' closest point of triangle i to p (mesh frame): false if it lies on an inactive edge or corner.
+  bool liggghts_closest(std::uint32_t i, const double p[3], double q[3], bool& face) const;
+
+  // LIGGGHTS mode, per triangle: unit edge vectors (node k to node k+1), lengths, flags, the node
+  // whose obtuse angle LIGGGHTS honours (only node 2, -1 if none), the barycentric tolerance, and
+  // the coplanar neighbours (sharing an edge or a node, |n . n'| > curvature) as CSR, ascending
+  std::vector<std::array<double, 9>> edge_vec_;
+  std::vector<std::array<double, 3>> edge_len_;
+  std::vector<std::uint8_t> edge_active_, corner_active_;
+  std::vector<std::int8_t> obtuse_node_;
+  std::vector<double> bary_tol_;
+  std::vector<std::uint32_t> coplanar_start_, coplanar_;
   TriangleMesh mesh_;
+  MeshContact contact_;
   std::vector<std::array<double, 3>> normal_;  ///< per triangle, from the vertex order (right hand)
   std::vector<std::array<double, 4>> bound_;   ///< per triangle: bounding sphere centre and radius
   std::vector<std::uint32_t> patch_;           ///< per triangle

@@ -337,6 +337,10 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
     if (s.ok()) s = detail::check_direction("mesh.axis", d.axis);
     if (s.ok()) s = check_range("mesh.angular_velocity", d.angular_velocity, -1e5, Bound::closed, 1e5, Bound::closed);
     if (s.ok()) s = check_material(w, "mesh.material", d.material);
+    if (s.ok() && d.contact != MeshContact::patches && d.contact != MeshContact::liggghts)
+      s = Status::error(StatusCode::invalid_parameter,
+                        "parameter 'mesh.contact' = " + std::to_string(static_cast<int>(d.contact)) +
+                            " is not a MeshContact: allowed patches (0) or liggghts (1)");
     if (!s.ok()) return s;
     detail::TriangleMesh mesh;
     if (d.stl_path) {
@@ -369,6 +373,10 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
         mesh.triangles.push_back(tri);
       }
     }
+    if (mesh.triangles.size() > 0xffffffu)  // a contact's key holds its feature (triangle or patch) in 24 bits
+      return Status::error(
+          StatusCode::invalid_parameter,
+          "parameter 'mesh' has " + std::to_string(mesh.triangles.size()) + " triangles (allowed at most 16777215)");
     for (auto& p : mesh.vertices) {
       p[0] += d.offset.x;
       p[1] += d.offset.y;
@@ -384,7 +392,8 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
                   d.angular_velocity,
                   {0.0, 0.0, 0.0}},
                  d.material};
-    return push_wall(w, r, std::make_unique<detail::MeshBody>(std::move(mesh), origin, axis, d.angular_velocity),
+    return push_wall(w, r,
+                     std::make_unique<detail::MeshBody>(std::move(mesh), origin, axis, d.angular_velocity, d.contact),
                      {"mesh", "axis", "origin"});
   });
 }

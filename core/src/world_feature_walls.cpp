@@ -147,7 +147,18 @@ void World::Impl::feature_filter() {
             ++out.tunnelled;
           }
         }
-        if (!found && tch.overlap > 0.0) out.began.push_back({static_cast<std::uint32_t>(c), tch});  // at touch only
+        if (!found && tch.overlap > 0.0) {  // at touch only
+          FeatureBegin b{static_cast<std::uint32_t>(c), tch};
+          for (std::uint32_t k = 0; k < live && tch.inherit != detail::kNoFeature; ++k) {
+            const std::uint32_t r = feature_row_list[frozen.begin + k];
+            if ((rows.key[r] & 0xffffffu) != tch.inherit) continue;
+            b.inherited = true;
+            const double h[7] = {rows.overlap_max[r], rows.spring_x[r],  rows.spring_y[r], rows.spring_z[r],
+                                 rows.rolling_x[r],   rows.rolling_y[r], rows.rolling_z[r]};
+            std::copy(h, h + 7, b.history);
+          }
+          out.began.push_back(b);
+        }
       }
       for (std::uint32_t k = 0; k < live; ++k)
         if (k >= kMaxTouches || !matched[k]) out.ended.push_back(feature_row_list[frozen.begin + k]);
@@ -180,6 +191,15 @@ void World::Impl::update_feature_rows() {
       rows.frozen_x[r] = t.frozen[0];
       rows.frozen_y[r] = t.frozen[1];
       rows.frozen_z[r] = t.frozen[2];
+      if (pb.inherited) {
+        rows.overlap_max[r] = pb.history[0];
+        rows.spring_x[r] = pb.history[1];
+        rows.spring_y[r] = pb.history[2];
+        rows.spring_z[r] = pb.history[3];
+        rows.rolling_x[r] = pb.history[4];
+        rows.rolling_y[r] = pb.history[5];
+        rows.rolling_z[r] = pb.history[6];
+      }
       if (t.tunnelled) {
         rows.tunnelled[r] = 1;
         ++overlaps.tunnelled_contacts;

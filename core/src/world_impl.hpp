@@ -90,6 +90,10 @@ struct World::Impl {
   struct FeatureBegin {
     std::uint32_t candidate;
     detail::FeatureTouch touch;
+    /// a history taken over from a live contact of the same particle (touch.inherit): the law's
+    /// state that LIGGGHTS keeps per contact (delta_max, the tangential spring, the rolling spring)
+    bool inherited = false;
+    double history[7] = {0, 0, 0, 0, 0, 0, 0};
   };
   struct FeatureBlock {
     std::vector<FeatureBegin> began;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -210,23 +211,28 @@ TEST(SpheronizerTables, TableMeansFollowTheSummaryConventions) {
   c.add(CollisionClass::particle, 0.0505, 0.0105, 0.2, 0, 0, 0, 0);
   c.add(CollisionClass::particle, 0.0505, 0.0105, 0.4, 0, 0, 0, 0);
   c.add(CollisionClass::plate, 0.0405, 0.0, 0.6, 0, 0, 0, 0);
-  const auto m = table_means(f, c, 2.0, 10);
+  TableBins bins;
+  bins.cells = {10 * 100 + 50, 10 * 100 + 60};  // the occupied cell and an empty one
+  bins.annuli = {40};
+  const auto m = table_means(f, c, 2.0, 10, bins);
   EXPECT_DOUBLE_EQ(m.at("v_poloidal"), 0.25);
   EXPECT_DOUBLE_EQ(m.at("v_toroidal"), 1.5);
   EXPECT_DOUBLE_EQ(m.at("Fcp"), 0.3);
   EXPECT_DOUBLE_EQ(m.at("Fcf"), 0.6);
   EXPECT_DOUBLE_EQ(m.at("Fcw"), 0.0);  // no wall collision
-  // one occupied particle cell (r 50-51 mm, z 10-11 mm): eq. 5, 2 N / (dz pi (r_i^2 - r_{i-1}^2) dt
-  // N_p) = 2 * 2 / (1 mm * pi (51^2 - 50^2) mm^2 * 2 s * 10) = 4 / (2020 pi) /(s mm^3), in 1e-4 units
-  EXPECT_NEAR(m.at("Ncp"), 4.0 / (2020.0 * M_PI) / 1e-4, 1e-12);
+  EXPECT_DOUBLE_EQ(m.at("Ncw"), 0.0);  // no band: an empty mean is 0
+  // the occupied cell (r 50-51 mm, z 10-11 mm): eq. 5, 2 N / (dz pi (r_i^2 - r_{i-1}^2) dt N_p)
+  // = 2 * 2 / (1 mm * pi (51^2 - 50^2) mm^2 * 2 s * 10) = 4 / (2020 pi) /(s mm^3), in 1e-4 units;
+  // the empty cell of the set counts as a zero
+  EXPECT_NEAR(m.at("Ncp"), 0.5 * 4.0 / (2020.0 * M_PI) / 1e-4, 1e-12);
   // one plate annulus (40-41 mm): eq. 6, 1 / (pi (41^2 - 40^2) mm^2 * 2 s * 10) = 1 / (1620 pi)
   EXPECT_NEAR(m.at("Ncf"), 1.0 / (1620.0 * M_PI) / 1e-4, 1e-12);
 }
 
 // eq. 5-7 by hand on constructed collisions in several bins (mm and s throughout, the rates in the
-// seed's 1e-4 /(s mm^3) and 1e-4 /(s mm^2)); the Tables 3-4 rate is the mean over the bins with at
-// least one collision. Window 4 s, 25 particles, wall radius r_a = 100 mm, 1 mm cells. Rounding
-// only: 1e-12 relative.
+// seed's 1e-4 /(s mm^3) and 1e-4 /(s mm^2)); the Tables 3-4 rate is the mean over the given bins,
+// empty ones included, collisions outside them not. Window 4 s, 25 particles, wall radius r_a =
+// 100 mm, 1 mm cells. Rounding only: 1e-12 relative.
 TEST(SpheronizerCollisions, RatesFollowEq5To7ByHand) {
   const PoloidalGrid grid(0.001, 0.1, 0.05);
   CollisionStatistics c(grid, 0.1, 0.28);
@@ -234,6 +240,7 @@ TEST(SpheronizerCollisions, RatesFollowEq5To7ByHand) {
   const std::uint64_t np = 25;
   for (int k = 0; k < 3; ++k) c.add(CollisionClass::particle, 0.0205, 0.0052, 0.1, 0, 0, 0, 0);  // r 20-21, z 5-6
   c.add(CollisionClass::particle, 0.0999, 0.0491, 0.1, 0, 0, 0, 0);                              // r 99-100, z 49-50
+  c.add(CollisionClass::particle, 0.0305, 0.0305, 0.1, 0, 0, 0, 0);                              // not in the bins
   for (int k = 0; k < 5; ++k) c.add(CollisionClass::plate, 0.0003, 0.0, 0.1, 0, 0, 0, 0);        // r 0-1
   c.add(CollisionClass::plate, 0.0731, 0.0, 0.1, 0, 0, 0, 0);                                    // r 73-74
   for (int k = 0; k < 7; ++k) c.add(CollisionClass::wall, 0.1, 0.0128, 0.1, 0, 0, 0, 0);         // z 12-13
@@ -248,16 +255,161 @@ TEST(SpheronizerCollisions, RatesFollowEq5To7ByHand) {
   const double ncf_a = 5.0 / (M_PI * 1 * 4.0 * 25), ncf_b = 1.0 / (M_PI * (74 * 74 - 73 * 73) * 4.0 * 25);
   EXPECT_NEAR(c.plate_rate(0, window, np) * 1e-6 / ncf_a, 1.0, 1e-12);
   EXPECT_NEAR(c.plate_rate(73, window, np) * 1e-6 / ncf_b, 1.0, 1e-12);
-  // eq. 7 as printed: N / ((z_i - z_{i-1}) r_a 4 s 25) = N / (1 mm 100 mm 100 s) = N / 10^4
+  // eq. 7 as printed: N / ((z_i - z_{i-1}) r_a 4 s 25) = N / (1 mm 100 mm 100 s) = N / 10^4;
+  // per true area: N / (1 mm 2 pi 100 mm 100 s)
   EXPECT_NEAR(c.wall_rate_as_printed(12, window, np) * 1e-6 / 7e-4, 1.0, 1e-12);
   EXPECT_NEAR(c.wall_rate_as_printed(0, window, np) * 1e-6 / 1e-4, 1.0, 1e-12);
+  EXPECT_NEAR(c.wall_rate(12, window, np) * 1e-6 / (7.0 / (2 * M_PI * 1e4)), 1.0, 1e-12);
   EXPECT_EQ(c.particle_rate(5 * 100 + 21, window, np), 0.0);
-  const auto m = table_means(PoloidalFields(grid), c, window, np);
-  EXPECT_NEAR(m.at("Ncp") / (0.5 * (ncp_a + ncp_b) / 1e-4), 1.0, 1e-12);
-  EXPECT_NEAR(m.at("Ncf") / (0.5 * (ncf_a + ncf_b) / 1e-4), 1.0, 1e-12);
-  EXPECT_NEAR(m.at("Ncw") / (0.5 * (7e-4 + 1e-4) / 1e-4), 1.0, 1e-12);
+  TableBins bins;
+  bins.cells = {5 * 100 + 20, 5 * 100 + 21, 49 * 100 + 99};  // one without collisions
+  bins.annuli = {0, 1, 73};
+  bins.bands = {0, 12, 13, 14};
+  const auto m = table_means(PoloidalFields(grid), c, window, np, bins);
+  EXPECT_NEAR(m.at("Ncp") / ((ncp_a + ncp_b) / 3 / 1e-4), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("Ncf") / ((ncf_a + ncf_b) / 3 / 1e-4), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("Ncw") / ((7e-4 + 1e-4) / (2 * M_PI) / 4 / 1e-4), 1.0, 1e-12);
+  EXPECT_NEAR(m.at("Ncw_eq7_as_printed") / ((7e-4 + 1e-4) / 4 / 1e-4), 1.0, 1e-12);
 }
 
+// The torus bins on a hand-made field (1 mm cells, r_a = 20 mm, r_p = 2 mm): a block of cells r
+// 10-19 mm, z 0-5 mm with 100 samples each (6000 in all), one stray sample in each of 30 cells
+// higher up (0.5 % of 6030): the 99 % set is the block alone, the annuli under it are r 10-19 (its
+// cells z 0-3 reach below 2 r_p = 4 mm), the bands beside it z 0-5 (its cells r 16-19 reach beyond
+// r_a - 2 r_p = 16 mm).
+TEST(SpheronizerTables, TorusBinsHoldTheFlowNotItsStrays) {
+  const PoloidalGrid grid(0.001, 0.02, 0.05);
+  PoloidalFields f(grid);
+  for (int iz = 0; iz < 6; ++iz)
+    for (int ir = 10; ir < 20; ++ir)
+      for (int k = 0; k < 100; ++k) f.add((ir + 0.5) * 1e-3, (iz + 0.5) * 1e-3, 0, 0, 0);
+  for (int k = 0; k < 30; ++k) f.add((k % 20 + 0.5) * 1e-3, (10 + k / 20 + 0.5) * 1e-3, 0, 0, 0);
+  const TableBins b = table_bins(f, 0.002, 0.02);
+  std::vector<int> cells, annuli, bands;
+  for (int iz = 0; iz < 6; ++iz)
+    for (int ir = 10; ir < 20; ++ir) cells.push_back(iz * grid.nr + ir);
+  for (int ir = 10; ir < 20; ++ir) annuli.push_back(ir);
+  for (int iz = 0; iz < 6; ++iz) bands.push_back(iz);
+  EXPECT_EQ(b.cells, cells);
+  EXPECT_EQ(b.annuli, annuli);
+  EXPECT_EQ(b.bands, bands);
+  // at 99.9 % the strays are needed (6000 < 0.999 * 6030 = 6023.97): 24 of them, the first in cell order
+  const TableBins all = table_bins(f, 0.002, 0.02, 0.999);
+  EXPECT_EQ(all.cells.size(), 60u + 24u);
+  EXPECT_TRUE(table_bins(PoloidalFields(grid), 0.002, 0.02).cells.empty());
+}
+
+// Doubling the averaging window moves no Tables 3-4 rate beyond its standard error: a stationary
+// flow made by hand (1 mm cells, r_a = 20 mm, 100 pellets): pellet samples and Poisson collisions
+// per cell at fixed rates, a torus of busy cells (r 10-19 mm, z 0-5 mm, 40 (ir - 9) collisions per
+// second) and a spray above it (z 6-29 mm, every r, 0.04 per second, 0.8 % of the samples) that a
+// short window mostly misses; each collision also hits the plate at its r and the wall at its z.
+// Windows of 1 s and 2 s (the first half of the second), 0.1 s blocks as the run makes them, 40
+// independent replicas. In units of the 1 s mean's block standard error (SE), over the replicas:
+// the 2 s mean's shift from the 1 s mean has an r.m.s. below 1 (expected 0.7, the second half's
+// own scatter halved, a little more from SE's own scatter over 10 blocks), and the 1 s mean's
+// distance from the rates the process was built with (by hand below, eq. 5-7 in mm) one below 1.5
+// (expected 1); the mean over "the bins with at least one collision" (the earlier rule) moves by a
+// median of more than 5 SE, as the longer window reaches more of the spray: the test tells the
+// rules apart.
+TEST(SpheronizerTables, DoublingTheWindowMovesNoRateBeyondItsStandardError) {
+  const PoloidalGrid grid(0.001, 0.02, 0.03);
+  const double r_a = 0.02, r_p = 0.002, block_s = 0.1;
+  const std::uint64_t np = 100;
+  const int blocks = 20;  // 2 s; the 1 s window is the first 10
+  auto in_torus = [](int ir, int iz) { return ir >= 10 && iz < 6; };
+  auto per_second = [&](int ir, int iz) { return in_torus(ir, iz) ? 40.0 * (ir - 9) : (iz >= 6 ? 0.04 : 0.0); };
+  // the built-in rates, in the tables' units (1e-4 /(s mm^3), 1e-4 /(s mm^2)), by hand: eq. 5
+  // 2 lambda / (1 mm pi ((r+1)^2 - r^2) N_p), eq. 6 lambda_r / (pi ((r+1)^2 - r^2) N_p) with
+  // lambda_r the column's sum, eq. 7 lambda_z / (1 mm 2 pi 20 mm N_p) with lambda_z the row's sum
+  double ncp = 0, ncf = 0, ncw = 0;
+  for (int iz = 0; iz < 6; ++iz)
+    for (int ir = 10; ir < 20; ++ir) ncp += 2 * per_second(ir, iz) / (M_PI * (2 * ir + 1) * 100) / 1e-4 / 60;
+  for (int ir = 10; ir < 20; ++ir) {
+    double column = 0;
+    for (int iz = 0; iz < 30; ++iz) column += per_second(ir, iz);
+    ncf += column / (M_PI * (2 * ir + 1) * 100) / 1e-4 / 10;
+  }
+  for (int iz = 0; iz < 6; ++iz) {
+    double row = 0;
+    for (int ir = 0; ir < 20; ++ir) row += per_second(ir, iz);
+    ncw += row / (2 * M_PI * 20 * 100) / 1e-4 / 6;
+  }
+  const std::map<std::string, double> built{{"Ncp", ncp}, {"Ncf", ncf}, {"Ncw", ncw}};
+  TableBins every;  // the earlier rule: every bin of the grid with at least one collision
+  for (int k = 0; k < grid.nr * grid.nz; ++k) every.cells.push_back(k);
+  for (int ir = 0; ir < grid.nr; ++ir) every.annuli.push_back(ir);
+  for (int iz = 0; iz < grid.nz; ++iz) every.bands.push_back(iz);
+  auto occupied_mean = [&](const CollisionStatistics& c, double window, const std::string& q) {
+    std::vector<double> hit;
+    for (double x : table_rates(c, window, np, every)[q])
+      if (x > 0) hit.push_back(x);
+    return mean_std(hit).mean;
+  };
+  const std::vector<std::string> rates{"Ncp", "Ncf", "Ncw"};
+  std::map<std::string, std::vector<double>> shift, off_built, old_shift;  // in SE, per replica
+  const int replicas = 40;
+  for (int replica = 0; replica < replicas; ++replica) {
+    std::mt19937_64 rng(20261223 + replica);
+    PoloidalFields f1(grid), f2(grid);
+    CollisionStatistics c1(grid, r_a, 0.28), c2(grid, r_a, 0.28);
+    std::vector<PoloidalFields> fb(blocks, PoloidalFields(grid));
+    std::vector<CollisionStatistics> cb(blocks, CollisionStatistics(grid, r_a, 0.28));
+    for (int b = 0; b < blocks; ++b)
+      for (int iz = 0; iz < grid.nz; ++iz)
+        for (int ir = 0; ir < grid.nr; ++ir) {
+          const double x = (ir + 0.5) * 1e-3, z = (iz + 0.5) * 1e-3;
+          std::vector<PoloidalFields*> fs{&f2, &fb[b]};
+          std::vector<CollisionStatistics*> cs{&c2, &cb[b]};
+          if (b < blocks / 2) fs.push_back(&f1), cs.push_back(&c1);
+          for (int k = in_torus(ir, iz) ? 1000 : iz >= 6 ? 1 : 0; k > 0; --k)
+            for (PoloidalFields* f : fs) f->add(x, z, 0, 0, 0);
+          std::poisson_distribution<int> n(per_second(ir, iz) * block_s);
+          for (int k = n(rng); k > 0; --k)
+            for (CollisionStatistics* c : cs) {
+              c->add(CollisionClass::particle, x, z, 0.1, 0, 0, 0, 0);
+              c->add(CollisionClass::plate, x, 0.0, 0.1, 0, 0, 0, 0);
+              c->add(CollisionClass::wall, r_a, z, 0.1, 0, 0, 0, 0);
+            }
+        }
+    const TableBins bins1 = table_bins(f1, r_p, r_a), bins2 = table_bins(f2, r_p, r_a);
+    ASSERT_EQ(bins1.cells.size(), 60u);  // the torus, not the spray
+    ASSERT_EQ(bins1.cells, bins2.cells);
+    ASSERT_EQ(bins1.annuli.size(), 10u);
+    ASSERT_EQ(bins1.bands.size(), 6u);
+    const auto m1 = table_means(f1, c1, 1.0, np, bins1), m2 = table_means(f2, c2, 2.0, np, bins2);
+    std::map<std::string, std::vector<double>> block_means;
+    for (int b = 0; b < blocks / 2; ++b)
+      for (const auto& [q, v] : table_means(fb[b], cb[b], block_s, np, bins1)) block_means[q].push_back(v);
+    for (const std::string& q : rates) {
+      const double se = mean_std(block_means[q]).std / std::sqrt(static_cast<double>(blocks / 2));
+      ASSERT_GT(se, 0.0) << q;
+      shift[q].push_back((m2.at(q) - m1.at(q)) / se);
+      off_built[q].push_back((m1.at(q) - built.at(q)) / se);
+      old_shift[q].push_back((occupied_mean(c2, 2.0, q) - occupied_mean(c1, 1.0, q)) / se);
+    }
+  }
+  auto rms = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x * x;
+    return std::sqrt(s / static_cast<double>(v.size()));
+  };
+  for (const std::string& q : rates) {
+    std::vector<double> old = old_shift[q];
+    for (double& x : old) x = std::abs(x);
+    std::nth_element(old.begin(), old.begin() + replicas / 2, old.end());
+    std::printf(
+        "[window] %s over %d replicas: 1 s -> 2 s shift r.m.s. %.2f SE (largest %.2f), 1 s mean off the "
+        "built rate %.2f SE r.m.s.; earlier rule's shift median %.1f SE\n",
+        q.c_str(), replicas, rms(shift[q]),
+        *std::max_element(shift[q].begin(), shift[q].end(),
+                          [](double x, double y) { return std::abs(x) < std::abs(y); }),
+        rms(off_built[q]), old[replicas / 2]);
+    EXPECT_LT(rms(shift[q]), 1.0) << q;
+    EXPECT_LT(rms(off_built[q]), 1.5) << q;
+    EXPECT_GT(old[replicas / 2], 5.0) << q;
+  }
+}
 }  // namespace
 }  // namespace spheronizer
 
@@ -341,7 +493,8 @@ TEST(SpheronizerMoments, StreamingAgreesWithTheStoredTwoPassTo1e12) {
   EXPECT_LT(worst_mean, 1e-12);
   EXPECT_LT(worst_std, 1e-12);
   // Table 3-4 F_c: table_means reads the streamed mean
-  EXPECT_EQ(table_means(PoloidalFields(grid), stats, 1.0, 1).at("Fcp"), stats.force(CollisionClass::particle).mean);
+  EXPECT_EQ(table_means(PoloidalFields(grid), stats, 1.0, 1, TableBins{}).at("Fcp"),
+            stats.force(CollisionClass::particle).mean);
 }
 
 TEST(SpheronizerCollisions, CollisionsAboveTheBreakageForceAreCountedAsTheyCome) {

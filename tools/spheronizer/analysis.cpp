@@ -229,6 +229,9 @@ double CollisionStatistics::plate_rate(int ir, double dt, std::uint64_t np) cons
 double CollisionStatistics::wall_rate_as_printed(int iz, double dt, std::uint64_t np) const {
   return static_cast<double>(wall_n_[iz]) / (g_.cell * wall_radius_ * dt * static_cast<double>(np));
 }
+double CollisionStatistics::wall_rate(int iz, double dt, std::uint64_t np) const {
+  return wall_rate_as_printed(iz, dt, np) / (2.0 * M_PI);
+}
 double CollisionStatistics::mean_particle_force(int c) const {
   return cell_n_[c] ? cell_f_[c] / static_cast<double>(cell_n_[c]) : 0.0;
 }
@@ -264,21 +267,58 @@ void CollisionStatistics::write_distributions(std::ostream& o) const {
     }
 }
 
-std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window,
-                                          std::uint64_t np) {
+TableBins table_bins(const PoloidalFields& f, double pellet_radius, double wall_radius, double fraction) {
   const PoloidalGrid& g = f.grid();
-  std::vector<double> ncp, ncf, ncw;
-  for (int k = 0; k < g.nr * g.nz; ++k)
-    if (c.particle_count(k) > 0) ncp.push_back(c.particle_rate(k, window, np) * 1e-9 / 1e-4);
+  TableBins b;
+  b.sample_fraction = fraction;
+  std::vector<int> order(static_cast<std::size_t>(g.nr) * g.nz);
+  std::uint64_t total = 0;
+  for (int k = 0; k < g.nr * g.nz; ++k) order[k] = k, total += f.samples(k);
+  if (total == 0) return b;
+  std::stable_sort(order.begin(), order.end(), [&](int x, int y) { return f.samples(x) > f.samples(y); });
+  const double wanted = fraction * static_cast<double>(total);
+  std::uint64_t held = 0;
+  for (int k : order) {
+    if (static_cast<double>(held) >= wanted || f.samples(k) == 0) break;
+    b.cells.push_back(k);
+    held += f.samples(k);
+  }
+  std::sort(b.cells.begin(), b.cells.end());
+  std::vector<char> annulus(g.nr, 0), band(g.nz, 0);
+  // in cell units, a cell edge on a limit (a 1 mm grid, r_p = 2 mm) on the outer side of it
+  const double plate_layer = 2.0 * pellet_radius / g.cell - 1e-9;
+  const double wall_layer = (wall_radius - 2.0 * pellet_radius) / g.cell + 1e-9;
+  for (int k : b.cells) {
+    const int ir = k % g.nr, iz = k / g.nr;
+    if (iz < plate_layer) annulus[ir] = 1;  // the cell reaches below 2 r_p
+    if (ir + 1 > wall_layer) band[iz] = 1;  // and beyond r_a - 2 r_p
+  }
   for (int ir = 0; ir < g.nr; ++ir)
-    if (c.plate_count(ir) > 0) ncf.push_back(c.plate_rate(ir, window, np) * 1e-6 / 1e-4);
+    if (annulus[ir]) b.annuli.push_back(ir);
   for (int iz = 0; iz < g.nz; ++iz)
-    if (c.wall_count(iz) > 0) ncw.push_back(c.wall_rate_as_printed(iz, window, np) * 1e-6 / 1e-4);
+    if (band[iz]) b.bands.push_back(iz);
+  return b;
+}
+
+std::map<std::string, std::vector<double>> table_rates(const CollisionStatistics& c, double window, std::uint64_t np,
+                                                       const TableBins& b) {
+  std::map<std::string, std::vector<double>> r;
+  for (int k : b.cells) r["Ncp"].push_back(c.particle_rate(k, window, np) * 1e-9 / 1e-4);
+  for (int ir : b.annuli) r["Ncf"].push_back(c.plate_rate(ir, window, np) * 1e-6 / 1e-4);
+  for (int iz : b.bands) r["Ncw"].push_back(c.wall_rate(iz, window, np) * 1e-6 / 1e-4);
+  return r;
+}
+
+std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window,
+                                          std::uint64_t np, const TableBins& bins) {
+  auto rates = table_rates(c, window, np, bins);
+  const double ncw = mean_std(rates["Ncw"]).mean;
   return {{"v_poloidal", f.poloidal_speed().mean},
           {"v_toroidal", f.toroidal_speed().mean},
-          {"Ncp", mean_std(ncp).mean},
-          {"Ncf", mean_std(ncf).mean},
-          {"Ncw", mean_std(ncw).mean},
+          {"Ncp", mean_std(rates["Ncp"]).mean},
+          {"Ncf", mean_std(rates["Ncf"]).mean},
+          {"Ncw", ncw},
+          {"Ncw_eq7_as_printed", 2.0 * M_PI * ncw},
           {"Fcp", c.force(CollisionClass::particle).mean},
           {"Fcf", c.force(CollisionClass::plate).mean},
           {"Fcw", c.force(CollisionClass::wall).mean}};

@@ -137,9 +137,12 @@ class CollisionStatistics {
   [[nodiscard]] double particle_rate(int cell, double window_s, std::uint64_t particles) const;
   /// eq. 6: N / (pi (r_i^2 - r_{i-1}^2) dt N_p) per plate annulus [1/(s m^2)]
   [[nodiscard]] double plate_rate(int ir, double window_s, std::uint64_t particles) const;
-  /// eq. 7 as printed: N / ((z_i - z_{i-1}) r_a dt N_p) per wall band [1/(s m^2)]; the true
-  /// per-area rate divides by 2 pi in addition.
+  /// eq. 7 as printed: N / ((z_i - z_{i-1}) r_a dt N_p) per wall band [1/(s m^2)]: per area per
+  /// radian of the wall, 2 pi times the rate per area.
   [[nodiscard]] double wall_rate_as_printed(int iz, double window_s, std::uint64_t particles) const;
+  /// eq. 7 per true area, as the seed's words ("per area of the wall") and eq. 5 and 6 read:
+  /// N / ((z_i - z_{i-1}) 2 pi r_a dt N_p) per wall band [1/(s m^2)].
+  [[nodiscard]] double wall_rate(int iz, double window_s, std::uint64_t particles) const;
   [[nodiscard]] std::uint64_t count(CollisionClass c) const { return n_[static_cast<int>(c)]; }
   [[nodiscard]] std::uint64_t particle_count(int cell) const { return cell_n_[cell]; }
   [[nodiscard]] std::uint64_t plate_count(int ir) const { return plate_n_[ir]; }
@@ -193,11 +196,35 @@ class CollisionStatistics {
   std::vector<LogHistogram> hist_[4];  // per class, indexed by CollisionQuantity
 };
 
+/// The bins the Tables 3-4 collision rates are averaged over: fixed by the geometry and the
+/// time-averaged flow (where the torus is), not by where collisions happened to land, so a longer
+/// window reaches no further bins and moves no mean beyond its standard error.
+///   cells  (eq. 5): the torus, the fewest poloidal cells that hold `sample_fraction` of the
+///          particle-centre samples (most visited first, ties by cell index);
+///   annuli (eq. 6): the plate annuli under the torus, those with a torus cell in the first pellet
+///          diameter above the plate (0 <= z < 2 r_p, z = 0 at the stud tops);
+///   bands  (eq. 7): the wall bands beside the torus, those with a torus cell within a pellet
+///          diameter of the wall (r > r_a - 2 r_p).
+/// Each list ascending.
+struct TableBins {
+  std::vector<int> cells, annuli, bands;
+  double sample_fraction = 0;
+};
+/// The seed's torus: 99 % of the samples (the rest are pellets thrown clear of it).
+constexpr double kTorusSampleFraction = 0.99;
+TableBins table_bins(const PoloidalFields& f, double pellet_radius, double wall_radius,
+                     double sample_fraction = kTorusSampleFraction);
+
 /// The Tables 3-4 means of one set of statistics gathered over `window_s` with `particles`
-/// pellets: v_poloidal, v_toroidal [m/s]; Ncp [1e-4 /(s mm^3)], Ncf, Ncw (eq. 7 as printed)
-/// [1e-4 /(s mm^2)], each the mean over the bins with at least one collision; Fcp, Fcf, Fcw [N],
-/// the mean over collisions. The same conventions as summary.json.
+/// pellets: v_poloidal, v_toroidal [m/s] over all samples; Ncp [1e-4 /(s mm^3)], Ncf, Ncw (eq. 7
+/// per true area) [1e-4 /(s mm^2)], each the mean over `bins` (every bin counts, with or without
+/// collisions), and Ncw_eq7_as_printed (2 pi Ncw); Fcp, Fcf, Fcw [N], the mean over collisions.
+/// The same conventions as summary.json.
 std::map<std::string, double> table_means(const PoloidalFields& f, const CollisionStatistics& c, double window_s,
-                                          std::uint64_t particles);
+                                          std::uint64_t particles, const TableBins& bins);
+/// The rates of `bins` as the means run over them, in the tables' units: "Ncp" per torus cell,
+/// "Ncf" per annulus, "Ncw" per band (per true area).
+std::map<std::string, std::vector<double>> table_rates(const CollisionStatistics& c, double window_s,
+                                                       std::uint64_t particles, const TableBins& bins);
 
 }  // namespace spheronizer

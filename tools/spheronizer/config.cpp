@@ -73,6 +73,7 @@ plate = "hatched"        # hatched | flat | stl
 plate_stl = ""           # STL file for plate = "stl"
 plate_stl_scale = 1.0    # file units to metres
 plate_stl_dz = -1.5      # z shift of the file's plate [mm]; -1.5: a floor at z = 0 with 1.5 mm studs has its tops at 0
+mesh_contact = "patches" # plate = "stl": patches (one contact per stud or floor patch) | liggghts (LIGGGHTS 3.8's per-triangle rules)
 stud = 3.0               # [mm]
 groove = 2.0             # [mm]
 groove_depth = 1.5       # [mm]
@@ -466,6 +467,23 @@ const std::map<std::string, Key>& keys() {
         [](const Config& c) -> std::string {
           return c.plate == PlateKind::hatched ? "hatched" : c.plate == PlateKind::flat ? "flat" : "stl";
         }};
+    m["geometry.mesh_contact"] = {0,
+                                  0,
+                                  nullptr,
+                                  nullptr,
+                                  [](Config& c, const std::string& v) -> dem::Status {
+                                    if (v == "patches")
+                                      c.mesh_contact = dem::MeshContact::patches;
+                                    else if (v == "liggghts")
+                                      c.mesh_contact = dem::MeshContact::liggghts;
+                                    else
+                                      return bad("geometry.mesh_contact",
+                                                 "'" + v + "' is not one of patches, liggghts");
+                                    return dem::Status::success();
+                                  },
+                                  [](const Config& c) -> std::string {
+                                    return c.mesh_contact == dem::MeshContact::liggghts ? "liggghts" : "patches";
+                                  }};
     m["geometry.plate_stl"] = {0,
                                0,
                                nullptr,

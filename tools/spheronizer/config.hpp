@@ -8,6 +8,7 @@
 
 #include <dem/config.hpp>
 #include <dem/status.hpp>
+#include <dem/walls.hpp>
 
 namespace spheronizer {
 
@@ -92,6 +93,9 @@ struct Config {
   /// z shift of the file's plate [m]: the default puts the stud tops of a file with its groove floor
   /// at z = 0 and 1.5 mm studs (tools/make_plate_stl.py, the peer deck) at z = 0, as the analytic plate's
   double plate_stl_dz = -0.0015;
+  /// how the STL plate's triangles become contacts (dem::MeshContact): one per stud or floor patch,
+  /// or LIGGGHTS 3.8's one per triangle with its edge and corner rules
+  dem::MeshContact mesh_contact = dem::MeshContact::patches;
   double stud = 0.003, groove = 0.002, groove_depth = 0.0015;  ///< [m]
   double plate_gap = 0.0;  ///< between plate rim and wall [m]; pellets falling through are lost
   // time

@@ -90,6 +90,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
     d.stl_scale = c.plate_stl_scale;
     d.offset = {0.0, 0.0, c.plate_stl_dz};
     d.material = *mplate;
+    d.contact = c.mesh_contact;
     plate = v.world.add_mesh_wall(d);
   }
   (void)omega;
@@ -620,42 +621,51 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   };
   const std::uint64_t np = w.particles().size();
   const double window = out.averaging_time_s;
-  std::vector<double> ncp, ncf, ncw;
+  // the bins the Tables 3-4 rates run over: where the torus is (analysis.hpp, TableBins)
+  double mean_radius = 0.0;  // of the pellets in the vessel (a size distribution's mean by number)
+  for (std::size_t i = 0; i < np; ++i) mean_radius += w.particles().radius[i];
+  mean_radius = np ? mean_radius / static_cast<double>(np) : c.pellet_radius;
+  const TableBins bins = table_bins(fields, mean_radius, R);
+  std::vector<char> in_cells(static_cast<std::size_t>(grid.nr) * grid.nz, 0), in_annuli(grid.nr, 0),
+      in_bands(grid.nz, 0);
+  for (int k : bins.cells) in_cells[k] = 1;
+  for (int ir : bins.annuli) in_annuli[ir] = 1;
+  for (int iz : bins.bands) in_bands[iz] = 1;
+  auto rates = table_rates(collisions, window, np, bins);
   {
     dem_tools::AtomicFile f(c.out_dir + "/fields.csv");
     f << "r_mm,z_mm,samples,residence_per_m3,v_r_m_per_s,v_z_m_per_s,v_theta_m_per_s,"
-         "particle_collisions,particle_collision_rate_1e-4_per_s_mm3,particle_collision_force_N\n";
+         "particle_collisions,particle_collision_rate_1e-4_per_s_mm3,particle_collision_force_N,torus_cell\n";
     for (int iz = 0; iz < grid.nz; ++iz)
       for (int ir = 0; ir < grid.nr; ++ir) {
         const int k = iz * grid.nr + ir;
         const double rate = collisions.particle_rate(k, window, np) * 1e-9 / 1e-4;
-        if (collisions.particle_count(k) > 0) ncp.push_back(rate);
         f << 1e3 * (ir + 0.5) * c.cell << "," << 1e3 * (iz + 0.5) * c.cell << "," << fields.samples(k) << ","
           << fields.residence(k) << "," << fields.mean_vr(k) << "," << fields.mean_vz(k) << "," << fields.mean_vtheta(k)
-          << "," << collisions.particle_count(k) << "," << rate << "," << collisions.mean_particle_force(k) << "\n";
+          << "," << collisions.particle_count(k) << "," << rate << "," << collisions.mean_particle_force(k) << ","
+          << int{in_cells[k]} << "\n";
       }
     output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/plate_profile.csv");
-    f << "r_mm,plate_collisions,plate_collision_rate_1e-4_per_s_mm2,plate_collision_force_N\n";
+    f << "r_mm,plate_collisions,plate_collision_rate_1e-4_per_s_mm2,plate_collision_force_N,under_torus\n";
     for (int ir = 0; ir < grid.nr; ++ir) {
       const double rate = collisions.plate_rate(ir, window, np) * 1e-6 / 1e-4;
-      if (collisions.plate_count(ir) > 0) ncf.push_back(rate);
       f << 1e3 * (ir + 0.5) * c.cell << "," << collisions.plate_count(ir) << "," << rate << ","
-        << collisions.mean_plate_force(ir) << "\n";
+        << collisions.mean_plate_force(ir) << "," << int{in_annuli[ir]} << "\n";
     }
     output_written(f.commit());
   }
   {
     dem_tools::AtomicFile f(c.out_dir + "/wall_profile.csv");
     f << "z_mm,wall_collisions,wall_collision_rate_eq7_as_printed_1e-4_per_s_mm2,"
-         "wall_collision_rate_per_area_1e-4_per_s_mm2,wall_collision_force_N\n";
+         "wall_collision_rate_per_area_1e-4_per_s_mm2,wall_collision_force_N,beside_torus\n";
     for (int iz = 0; iz < grid.nz; ++iz) {
-      const double printed = collisions.wall_rate_as_printed(iz, window, np) * 1e-6 / 1e-4;
-      if (collisions.wall_count(iz) > 0) ncw.push_back(printed);
-      f << 1e3 * (iz + 0.5) * c.cell << "," << collisions.wall_count(iz) << "," << printed << ","
-        << printed / (2.0 * M_PI) << "," << collisions.mean_wall_force(iz) << "\n";
+      f << 1e3 * (iz + 0.5) * c.cell << "," << collisions.wall_count(iz) << ","
+        << collisions.wall_rate_as_printed(iz, window, np) * 1e-6 / 1e-4 << ","
+        << collisions.wall_rate(iz, window, np) * 1e-6 / 1e-4 << "," << collisions.mean_wall_force(iz) << ","
+        << int{in_bands[iz]} << "\n";
     }
     output_written(f.commit());
   }
@@ -686,11 +696,35 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   j << "{\n";
   j << "  \"velocity\": {\"poloidal\": " << ms(fields.poloidal_speed())
     << ", \"toroidal\": " << ms(fields.toroidal_speed()) << ", \"unit\": \"m/s\"},\n";
-  j << "  \"collision_rate\": {\"particle\": " << ms(mean_std(ncp)) << ", \"plate\": " << ms(mean_std(ncf))
-    << ", \"wall\": " << ms(mean_std(ncw))
-    << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 as "
-       "printed "
-       "(true per-area rate = value / 2 pi); mean and std over the bins with at least one collision\"},\n";
+  {
+    std::vector<double> printed;
+    for (double x : rates["Ncw"]) printed.push_back(2.0 * M_PI * x);
+    std::uint64_t in_bins[3] = {0, 0, 0};
+    for (int k : bins.cells) in_bins[0] += collisions.particle_count(k);
+    for (int ir : bins.annuli) in_bins[1] += collisions.plate_count(ir);
+    for (int iz : bins.bands) in_bins[2] += collisions.wall_count(iz);
+    auto share = [&](std::uint64_t part, CollisionClass k) {
+      const std::uint64_t n = collisions.count(k);
+      return n ? static_cast<double>(part) / static_cast<double>(n) : 0.0;
+    };
+    j << "  \"collision_rate\": {\"particle\": " << ms(mean_std(rates["Ncp"]))
+      << ", \"plate\": " << ms(mean_std(rates["Ncf"])) << ", \"wall\": " << ms(mean_std(rates["Ncw"]))
+      << ", \"wall_eq7_as_printed\": " << ms(mean_std(printed))
+      << ", \"unit\": \"particle: 1e-4 /(s mm^3), eq. 5; plate: 1e-4 /(s mm^2), eq. 6; wall: 1e-4 /(s mm^2), eq. 7 "
+         "per true area (N / (dz 2 pi r_a dt N_p)); wall_eq7_as_printed: eq. 7 as printed (dz r_a: per area per "
+         "radian, 2 pi times the wall rate)\", \"bins\": \"mean and std over bins fixed by the time-averaged flow, "
+         "every bin counted with or without collisions: particle over the torus cells (the fewest cells holding "
+      << 100.0 * bins.sample_fraction
+      << " % of the pellet-centre samples; fields.csv torus_cell), plate over the annuli with a torus cell below "
+         "2 r_p (plate_profile.csv under_torus), wall over the bands with a torus cell within 2 r_p of the wall "
+         "(wall_profile.csv beside_torus)\"},\n";
+    j << "  \"table_bins\": {\"torus_cells\": " << bins.cells.size() << ", \"plate_annuli\": " << bins.annuli.size()
+      << ", \"wall_bands\": " << bins.bands.size() << ", \"sample_fraction\": " << bins.sample_fraction
+      << ", \"mean_pellet_radius_mm\": " << 1e3 * mean_radius
+      << ", \"share_of_collisions_in_bins\": {\"particle\": " << share(in_bins[0], CollisionClass::particle)
+      << ", \"plate\": " << share(in_bins[1], CollisionClass::plate)
+      << ", \"wall\": " << share(in_bins[2], CollisionClass::wall) << "}},\n";
+  }
   j << "  \"collision_force\": {\"particle\": " << ms(collisions.force(CollisionClass::particle))
     << ", \"plate\": " << ms(collisions.force(CollisionClass::plate))
     << ", \"wall\": " << ms(collisions.force(CollisionClass::wall))
@@ -711,7 +745,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
   {  // block-averaged standard errors of the Tables 3-4 means
     std::map<std::string, std::vector<double>> per_block;
     for (int b = 0; b < c.blocks; ++b)
-      for (const auto& [q, value] : table_means(block_fields[b], block_collisions[b], window / c.blocks, np))
+      for (const auto& [q, value] : table_means(block_fields[b], block_collisions[b], window / c.blocks, np, bins))
         per_block[q].push_back(value);
     j << "  \"standard_error\": {\"blocks\": " << c.blocks;
     for (const auto& [q, values] : per_block)

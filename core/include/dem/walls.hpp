@@ -64,6 +64,24 @@ struct HatchedPlateDef {
   MaterialId material{};
 };
 
+/// How a mesh wall's triangles become contacts.
+enum class MeshContact {
+  /// One contact per touching patch (connected triangles across flat or convex edges: a stud, the
+  /// floor), its history carried across the patch's triangles, its side frozen at first touch.
+  patches,
+  /// LIGGGHTS 3.8's rules (fix wall/gran on a fix mesh/surface, default curvature 0.256 deg): one
+  /// contact per touching triangle, closest point by the projection's barycentric region; a shared
+  /// edge between coplanar triangles is inactive, any other shared edge active on the triangle of
+  /// the larger index only, a vertex active on the largest index of its fan (none inside a flat
+  /// region or on a straight crease); a triangle whose closest feature is inactive gives no
+  /// contact; a new face contact is dropped if a coplanar neighbour (sharing an edge or a vertex)
+  /// already touches in this step, and takes over the history of a coplanar neighbour's live
+  /// contact; contacts are two-sided (normal from the closest point to the centre), the wall's
+  /// velocity taken at the closest point. Triangle index = the order in the file of the kept
+  /// triangles.
+  liggghts,
+};
+
 /// A triangle mesh as a wall: from an STL file (ASCII or binary) or from arrays, static or
 /// turning about an axis. Triangles' vertex order gives their outward normal (right hand), the
 /// side particles are on. See ARCHITECTURE.md for how patches become contacts. An STL file is
@@ -83,6 +101,7 @@ struct MeshWallDef {
   Vec3 axis{0, 0, 1};           ///< [-], non-zero
   double angular_velocity = 0;  ///< about `axis` [rad/s]
   MaterialId material{};
+  MeshContact contact = MeshContact::patches;
 };
 
 }  // namespace dem
