@@ -164,6 +164,17 @@ def main(out):
     axes[1, 1].set(xlabel="mean force / N", ylabel="z / mm")
     for a in axes[:, 1]:
         a.set_ylim(0, y1)
+    # the bins the summary's means run over (under_torus, beside_torus; older outputs have none)
+    for flag, coord, col, vertical in (("under_torus", p["r_mm"], 0, False), ("beside_torus", w["z_mm"], 1, True)):
+        src = p if col == 0 else w
+        if flag not in src or not (src[flag] > 0).any():
+            continue
+        inside = coord[src[flag] > 0]
+        lo, hi = inside.min() - 0.5, inside.max() + 0.5
+        for a in axes[:, col]:
+            (a.axhspan if vertical else a.axvspan)(lo, hi, color="0.85", zorder=0,
+                                                  label="bins of the summary's mean" if a is axes[0, col] else None)
+        axes[0, col].legend()
     fig.tight_layout()
     fig.savefig(f"{out}/{name}", dpi=130)
 
