@@ -1,12 +1,14 @@
 // dem_peer_engine: our side of bench/peer_side_by_side.sh, on the peer deck's case and law.
 //   dem_peer_engine spin   --dump SETTLED --plate hatched|stl|flat --threads T --spin-s S --out STATE
 //   dem_peer_engine window --state STATE  --plate hatched|stl|flat --threads T --steps N [--path reference]
-//   dem_peer_engine flow   --dump SETTLED --plate hatched|stl|flat --threads T --jitter-seed K --spin-s S
+//   dem_peer_engine flow   --dump SETTLED --plate hatched|stl|stl-liggghts|flat --threads T --jitter-seed K --spin-s S
 //                          --average-s A --frame-s F --out FRAMES.dump
 // --plate stl: the cross-hatched plate as the deck's own triangles (--mesh, default meshes/plate_hatched.stl
 // of the deck: its groove floor at z = 0, moved down 1.5 mm so its stud tops are at our z = 0), the rest
 // as for the analytic plate. --plate flat-stl: the flat plate as the deck's triangles (meshes/plate_flat.stl,
 // turning), so the flat case runs through the same feature-wall contact path as the cross-hatched one.
+// --plate stl-liggghts: the deck's cross-hatched triangles as --plate stl, with LIGGGHTS 3.8's mesh
+// contact (geometry.mesh_contact = liggghts: one contact per triangle, its edge and corner rules).
 // `flow` (the same-flow comparison): the settled state with every coordinate moved by a uniform
 // +-1e-9 m (seed K), S s of spin-up, then A s written as dump frames every F s in the deck's frame.
 // The case: REF with LIGGGHTS' hooke law (material.model = hooke, the deck's Young's moduli, e 0.25,
@@ -70,8 +72,10 @@ int main(int argc, char** argv) {
     else
       return fail("unknown option " + k);
   }
-  if (plate != "hatched" && plate != "stl" && plate != "flat" && plate != "flat-stl")
-    return fail("--plate must be hatched, stl, flat or flat-stl");
+  if (plate != "hatched" && plate != "stl" && plate != "stl-liggghts" && plate != "flat" && plate != "flat-stl")
+    return fail("--plate must be hatched, stl, stl-liggghts, flat or flat-stl");
+  const bool liggghts_mesh = plate == "stl-liggghts";
+  if (liggghts_mesh) plate = "stl";
   const bool hatched = plate == "hatched" || plate == "stl";
   const bool mesh_plate = plate == "stl" || plate == "flat-stl";
   if (plate == "flat-stl" && mesh == "meshes/plate_hatched.stl") mesh = "meshes/plate_flat.stl";
@@ -79,6 +83,7 @@ int main(int argc, char** argv) {
   dem::Status s = spheronizer::apply_toml(c, spheronizer::ref_toml(), "REF");
   if (s.ok() && mesh_plate) s = spheronizer::apply_set(c, "geometry.plate_stl=" + mesh);  // before plate = stl
   if (s.ok() && plate == "flat-stl") s = spheronizer::apply_set(c, "geometry.plate_stl_dz=0");
+  if (s.ok() && liggghts_mesh) s = spheronizer::apply_set(c, "geometry.mesh_contact=liggghts");
   for (const std::string& kv : std::vector<std::string>{
            "material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5",
            std::string("time.skin=") + (std::getenv("DEM_PEER_SKIN_MM") ? std::getenv("DEM_PEER_SKIN_MM") : "3.0"),

@@ -4,12 +4,14 @@
 # per coordinate, SPIN s of spin-up, then AVERAGE s of frames every 0.01 s reduced by the same code
 # (bench/peer_flow.py): mean toroidal and poloidal speed, mean height, height quantiles at the
 # wall, particles seen in a wall sector, occupancy of the poloidal cut (correlation of the maps).
-#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--ours-plate hatched|stl|flat-stl] [--copies 3] [--spin 0.8]
+#   bash bench/peer_same_flow.sh [--plate flat|hatched] [--ours-plate hatched|stl|stl-liggghts|flat-stl] [--copies 3] [--spin 0.8]
 #                                [--average 0.5]
 # --ours-plate stl: our side on the deck's own cross-hatched mesh (the triangles LIGGGHTS moves)
 # instead of the analytic plate (flat-stl: the flat plate's triangles, through the same feature-wall
 # path as the cross-hatched plate), against the same LIGGGHTS copies: which of the differences the
-# plate's representation makes. Writes bench/results/peer-flow-<plate>[-ours-stl]-<date>.json and
+# plate's representation makes; stl-liggghts: those triangles with LIGGGHTS 3.8's mesh contact (one
+# contact per triangle, its edge and corner rules, geometry.mesh_contact = liggghts): which of the
+# differences the mesh-contact model makes. Writes bench/results/peer-flow-<plate>[-ours-stl]-<date>.json and
 # prints the comparison. --liggghts-flat moving: LIGGGHTS' flat plate as a turning mesh (fix
 # move/mesh, as its cross-hatched plate) instead of a static mesh with a surface velocity: which of
 # the differences LIGGGHTS' moving-mesh contacts make (result peer-flow-flat-liggghts-moving-<date>).
@@ -27,15 +29,15 @@ while [ $# -gt 0 ]; do
     --copies) copies=$2; shift ;;
     --spin) spin=$2; shift ;;
     --average) average=$2; shift ;;
-    *) echo "usage: $0 [--plate flat|hatched] [--ours-plate hatched|stl] [--copies N] [--spin S] [--average S]" >&2
+    *) echo "usage: $0 [--plate flat|hatched] [--ours-plate hatched|stl|stl-liggghts|flat-stl] [--copies N] [--spin S] [--average S]" >&2
        exit 2 ;;
   esac
   shift
 done
 [ -n "$ours_plate" ] || ours_plate=$plate
 case "$plate/$ours_plate" in
-  flat/flat | flat/flat-stl | hatched/hatched | hatched/stl) ;;
-  *) echo "--ours-plate $ours_plate does not go with --plate $plate (allowed: flat/flat, flat/flat-stl, hatched/hatched, hatched/stl)" >&2
+  flat/flat | flat/flat-stl | hatched/hatched | hatched/stl | hatched/stl-liggghts) ;;
+  *) echo "--ours-plate $ours_plate does not go with --plate $plate (allowed: flat/flat, flat/flat-stl, hatched/hatched, hatched/stl, hatched/stl-liggghts)" >&2
      exit 2 ;;
 esac
 suffix=""; [ "$ours_plate" = "$plate" ] || suffix="-ours-$ours_plate"

@@ -299,6 +299,35 @@ TEST(SpheronizerTables, TorusBinsHoldTheFlowNotItsStrays) {
   EXPECT_TRUE(table_bins(PoloidalFields(grid), 0.002, 0.02).cells.empty());
 }
 
+// The torus's shape on hand-placed samples (1 mm cells, r_a = 150 mm, r_p = 2 mm): the wall layer
+// (cells reaching beyond 146 mm) holds 10 samples per 1 mm from z = 0 to 40 mm: 95 % of them lie
+// below 38 mm; the plate layer (cells reaching below 4 mm) 10 per 1 mm from r = 110 to 150 mm: 95 %
+// lie within 38 mm of the wall; samples elsewhere change neither. The area is the torus cells'.
+TEST(SpheronizerTables, TorusShapeReadsHeightAtTheWallAndWidthAtThePlate) {
+  const PoloidalGrid grid(0.001, 0.15, 0.1);
+  PoloidalFields f(grid);
+  for (int iz = 0; iz < 40; ++iz)
+    for (int k = 0; k < 10; ++k) f.add(0.1495, (iz + 0.05 + 0.1 * k) * 1e-3, 0, 0, 0);
+  for (int ir = 110; ir < 150; ++ir)
+    for (int k = 0; k < 10; ++k) f.add((ir + 0.05 + 0.1 * k) * 1e-3, 0.0045, 0, 0, 0);  // z 4-5 mm: not the layer
+  for (int ir = 110; ir < 150; ++ir)
+    for (int k = 0; k < 10; ++k) f.add((ir + 0.05 + 0.1 * k) * 1e-3, 0.0025, 0, 0, 0);
+  f.add(0.12, 0.05, 0, 0, 0);  // away from both layers
+  TableBins bins;
+  bins.cells = {1, 2, 3};
+  const TorusShape s = torus_shape(f, bins, 0.002, 0.15);
+  // the wall layer: the column r 149-150 (40 bands of 10) plus the plate-layer samples at r >= 146
+  // mm, z 2-3 and 4-5 mm (4 columns x 10 each, twice): 480 samples, 95 % = 456; below z = 2 mm 20,
+  // in 2-3 mm 10 + 40 = 50 (70), 3-4 mm 10 (80), 4-5 mm 50 (130), then 10 per mm: 456 at 37.6 mm
+  EXPECT_NEAR(s.height_at_wall, 0.0376, 1e-12);
+  // the plate layer (z < 4 mm): the r 110-150 row at z 2-3 mm (400) plus the wall column's z 0-4 mm
+  // (40 at r 149-150): 440, 95 % = 418 from the wall: the first mm holds 10 + 40 = 50, then 10 per
+  // mm: 418 at 1 + 36.8 = 37.8 mm
+  EXPECT_NEAR(s.width_at_plate, 0.0378, 1e-12);
+  EXPECT_NEAR(s.area, 3e-6, 1e-18);
+  EXPECT_EQ(torus_shape(PoloidalFields(grid), bins, 0.002, 0.15).height_at_wall, 0.0);
+}
+
 // Doubling the averaging window moves no Tables 3-4 rate beyond its standard error: a stationary
 // flow made by hand (1 mm cells, r_a = 20 mm, 100 pellets): pellet samples and Poisson collisions
 // per cell at fixed rates, a torus of busy cells (r 10-19 mm, z 0-5 mm, 40 (ir - 9) collisions per

@@ -300,6 +300,43 @@ TableBins table_bins(const PoloidalFields& f, double pellet_radius, double wall_
   return b;
 }
 
+namespace {
+/// Where the cumulative count of `n` (bins of width `cell`, walked from bin 0) reaches `q` of its
+/// total, samples spread evenly within a bin: the distance from the start of bin 0 [m]; 0 if empty.
+double quantile_along(const std::vector<double>& n, double cell, double q) {
+  double total = 0;
+  for (double x : n) total += x;
+  if (total <= 0) return 0.0;
+  const double wanted = q * total;
+  double held = 0;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    if (held + n[k] >= wanted && n[k] > 0) return (static_cast<double>(k) + (wanted - held) / n[k]) * cell;
+    held += n[k];
+  }
+  return static_cast<double>(n.size()) * cell;
+}
+}  // namespace
+
+TorusShape torus_shape(const PoloidalFields& f, const TableBins& bins, double pellet_radius, double wall_radius,
+                       double q) {
+  const PoloidalGrid& g = f.grid();
+  const double plate_layer = 2.0 * pellet_radius / g.cell - 1e-9;
+  const double wall_layer = (wall_radius - 2.0 * pellet_radius) / g.cell + 1e-9;
+  std::vector<double> up(g.nz, 0.0), in(g.nr, 0.0);  // wall layer by height; plate layer from the wall inwards
+  for (int iz = 0; iz < g.nz; ++iz)
+    for (int ir = 0; ir < g.nr; ++ir) {
+      const auto n = static_cast<double>(f.samples(iz * g.nr + ir));
+      if (ir + 1 > wall_layer) up[iz] += n;
+      if (iz < plate_layer) in[g.nr - 1 - ir] += n;
+    }
+  TorusShape s;
+  s.height_at_wall = quantile_along(up, g.cell, q);
+  // the walk inwards starts at the grid's outer edge r_max (= r_a for the vessel's grid)
+  s.width_at_plate = quantile_along(in, g.cell, q) - (g.nr * g.cell - wall_radius);
+  s.area = static_cast<double>(bins.cells.size()) * g.cell * g.cell;
+  return s;
+}
+
 std::map<std::string, std::vector<double>> table_rates(const CollisionStatistics& c, double window, std::uint64_t np,
                                                        const TableBins& b) {
   std::map<std::string, std::vector<double>> r;

@@ -215,6 +215,20 @@ constexpr double kTorusSampleFraction = 0.99;
 TableBins table_bins(const PoloidalFields& f, double pellet_radius, double wall_radius,
                      double sample_fraction = kTorusSampleFraction);
 
+/// The torus's shape in the poloidal cut from the pellet-centre samples, in the seed's words for
+/// Tables 3-4 ("the axial expansion of the torus near the wall", "the radial expansion near the
+/// plate", "slimmer and higher", "wider"); samples spread evenly over their cell:
+///   height_at_wall: the height below which `quantile` of the samples in the wall layer (cells
+///                   reaching beyond r_a - 2 r_p, the bands' rule) lie [m above the stud tops]
+///   width_at_plate: r_a minus the radius beyond which `quantile` of the samples in the plate
+///                   layer (cells reaching below 2 r_p, the annuli's rule) lie [m]
+///   area:           the torus cells' poloidal cross-section [m^2] (its volume / 2 pi r)
+struct TorusShape {
+  double height_at_wall = 0, width_at_plate = 0, area = 0;
+};
+TorusShape torus_shape(const PoloidalFields& f, const TableBins& bins, double pellet_radius, double wall_radius,
+                       double quantile = 0.95);
+
 /// The Tables 3-4 means of one set of statistics gathered over `window_s` with `particles`
 /// pellets: v_poloidal, v_toroidal [m/s] over all samples; Ncp [1e-4 /(s mm^3)], Ncf, Ncw (eq. 7
 /// per true area) [1e-4 /(s mm^2)], each the mean over `bins` (every bin counts, with or without

@@ -52,6 +52,25 @@ viscous term (--damping); --match-restitution adjusts K2 (CoR) or the damping to
 )";
 }  // namespace
 
+namespace {
+/// Runs one of the tools' figure scripts with Debian's matplotlib; a failure is a warning.
+void draw_figures(const std::string& script, const std::string& dir) {
+  const std::string plot = std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/" + script + " '" + dir + "'";
+  if (const int rc = std::system(plot.c_str()); rc != 0) {  // a wait status: exit code in bits 8-15, signal in 0-6
+    const int code = rc == -1 ? -1 : (rc & 0x7f) ? 128 + (rc & 0x7f) : (rc >> 8) & 0xff;
+    const std::string why =
+        code == -1    ? "no shell could be started"
+        : code == 127 ? "/usr/bin/python3 was not found"
+        : code == 3   ? script +
+                          " could not import matplotlib or numpy (Debian: "
+                          "python3-matplotlib, python3-numpy)"
+                    : script + " failed with exit code " + std::to_string(code) + " (its messages are above)";
+    std::fprintf(stderr, "spheronizer: warning: figures not drawn: %s; the results in %s are complete\n", why.c_str(),
+                 dir.c_str());
+  }
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
@@ -153,6 +172,7 @@ int main(int argc, char** argv) {
     const dem::Status s = spheronizer::sweep(
         c, c.out_dir, only, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
+    if (s.ok()) draw_figures("plot_sweep_shapes.py", c.out_dir);  // the tori side by side
     return s.ok() ? 0 : 1;
   }
   if (command == "piv") {
@@ -173,19 +193,6 @@ int main(int argc, char** argv) {
   if (!r->finished) return 0;  // stopped by stop_after_s: a restart file is in the out dir
   std::fprintf(stderr, "spheronizer: done in %.1f s wall time, results in %s\n", r->wall_time_s, c.out_dir.c_str());
   if (!figures) return 0;
-  // figures like the seed's Figs 4-10, drawn by Debian's matplotlib
-  const std::string plot =
-      std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_spheronizer.py '" + c.out_dir + "'";
-  if (const int rc = std::system(plot.c_str()); rc != 0) {  // a wait status: exit code in bits 8-15, signal in 0-6
-    const int code = rc == -1 ? -1 : (rc & 0x7f) ? 128 + (rc & 0x7f) : (rc >> 8) & 0xff;
-    const std::string why =
-        code == -1    ? "no shell could be started"
-        : code == 127 ? "/usr/bin/python3 was not found"
-        : code == 3   ? "plot_spheronizer.py could not import matplotlib or numpy (Debian: "
-                        "python3-matplotlib, python3-numpy)"
-                    : "plot_spheronizer.py failed with exit code " + std::to_string(code) + " (its messages are above)";
-    std::fprintf(stderr, "spheronizer: warning: figures not drawn: %s; the results in %s are complete\n", why.c_str(),
-                 c.out_dir.c_str());
-  }
+  draw_figures("plot_spheronizer.py", c.out_dir);  // figures like the seed's Figs 4-10
   return 0;
 }

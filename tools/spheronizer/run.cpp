@@ -718,6 +718,23 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
       << " % of the pellet-centre samples; fields.csv torus_cell), plate over the annuli with a torus cell below "
          "2 r_p (plate_profile.csv under_torus), wall over the bands with a torus cell within 2 r_p of the wall "
          "(wall_profile.csv beside_torus)\"},\n";
+    {  // the torus's shape, and its block standard error as the means'
+      const TorusShape shape = torus_shape(fields, bins, mean_radius, R);
+      std::vector<double> h, wdt;
+      for (const PoloidalFields& b : block_fields) {
+        const TorusShape bs = torus_shape(b, bins, mean_radius, R);
+        h.push_back(bs.height_at_wall);
+        wdt.push_back(bs.width_at_plate);
+      }
+      const double root = std::sqrt(static_cast<double>(block_fields.size()));
+      j << "  \"torus_shape\": {\"height_at_wall_mm\": " << 1e3 * shape.height_at_wall
+        << ", \"height_at_wall_se_mm\": " << 1e3 * mean_std(h).std / root
+        << ", \"width_at_plate_mm\": " << 1e3 * shape.width_at_plate
+        << ", \"width_at_plate_se_mm\": " << 1e3 * mean_std(wdt).std / root << ", \"area_mm2\": " << 1e6 * shape.area
+        << ", \"unit\": \"height below which 95 % of the pellet centres within 2 r_p of the wall lie (above the stud "
+           "tops); width from the wall within which 95 % of the centres within 2 r_p of the plate lie; area of the "
+           "torus cells in the poloidal cut; se: block standard errors\"},\n";
+    }
     j << "  \"table_bins\": {\"torus_cells\": " << bins.cells.size() << ", \"plate_annuli\": " << bins.annuli.size()
       << ", \"wall_bands\": " << bins.bands.size() << ", \"sample_fraction\": " << bins.sample_fraction
       << ", \"mean_pellet_radius_mm\": " << 1e3 * mean_radius

@@ -105,6 +105,45 @@ double our_standard_error(const std::string& summary, const std::string& quantit
   if (k == std::string::npos) return -1.0;
   return std::stod(summary.substr(k + quantity.size() + 4));
 }
+/// A number of the summary's torus_shape ("height_at_wall_mm", ...), NaN if absent.
+double shape_value(const std::string& summary, const std::string& key) {
+  const auto a = summary.find("\"torus_shape\"");
+  if (a == std::string::npos) return NAN;
+  const auto k = summary.find("\"" + key + "\": ", a);
+  if (k == std::string::npos) return NAN;
+  return std::stod(summary.substr(k + key.size() + 4));
+}
+
+/// The seed's statements on the torus's shape (section 3.2), each as the directions it claims of
+/// our height at the wall (H), width at the plate (W) and area (A) against REF. "barely" (LOAD):
+/// H and W "same" by the tables' rule while A moves.
+struct ShapeStatement {
+  const char* text;
+  const char* case_name;
+  const char* quantity;  // H, W, A
+  const char* direction;
+};
+const std::vector<ShapeStatement>& shape_statements() {
+  static const std::vector<ShapeStatement> s = {
+      {"higher ROT: greater axial expansion near the wall", "ROT+", "H", "up"},
+      {"higher ROT: greater axial expansion near the wall", "ROT-", "H", "down"},
+      {"higher ROT: smaller radial expansion near the plate", "ROT+", "W", "down"},
+      {"higher ROT: smaller radial expansion near the plate", "ROT-", "W", "up"},
+      {"loading barely affects the shape, only the volume", "LOAD+", "H", "same"},
+      {"loading barely affects the shape, only the volume", "LOAD+", "W", "same"},
+      {"loading barely affects the shape, only the volume", "LOAD+", "A", "up"},
+      {"loading barely affects the shape, only the volume", "LOAD-", "H", "same"},
+      {"loading barely affects the shape, only the volume", "LOAD-", "W", "same"},
+      {"loading barely affects the shape, only the volume", "LOAD-", "A", "down"},
+      {"smaller particles: slimmer and higher (PS+ read inversely: wider and lower)", "PS+", "W", "up"},
+      {"smaller particles: slimmer and higher (PS+ read inversely: wider and lower)", "PS+", "H", "down"},
+      {"smaller particles: slimmer and higher", "PS-", "W", "down"},
+      {"smaller particles: slimmer and higher", "PS-", "H", "up"},
+      {"smaller stiffness: greater axial expansion", "ST-", "H", "up"},
+      {"larger stiffness: a wider torus", "ST+", "W", "up"},
+  };
+  return s;
+}
 }  // namespace
 
 dem::Status sweep(const Config& base, const std::string& out_dir, const std::vector<std::string>& only,
@@ -189,7 +228,38 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
       dir << q << "," << c.name << "," << sd_dir << "," << our_dir << "," << (sd_dir == our_dir ? "yes" : "no") << "\n";
     }
   }
-  for (const dem_tools::AtomicFile* f : {&t3, &t4, &dir})
+  // the torus's shape per case, and the seed's statements on it
+  dem_tools::AtomicFile shapes(out_dir + "/torus_shapes.csv"), statements(out_dir + "/shape_statements.csv");
+  shapes << "case,height_at_wall_mm,height_at_wall_se_mm,width_at_plate_mm,width_at_plate_se_mm,torus_area_mm2\n";
+  for (const SweepCase& c : table2_cases()) {
+    if (!summaries.count(c.name)) continue;
+    const std::string& sm = summaries[c.name];
+    shapes << c.name << "," << shape_value(sm, "height_at_wall_mm") << "," << shape_value(sm, "height_at_wall_se_mm")
+           << "," << shape_value(sm, "width_at_plate_mm") << "," << shape_value(sm, "width_at_plate_se_mm") << ","
+           << shape_value(sm, "area_mm2") << "\n";
+  }
+  statements << "statement,case,quantity,ref_value,case_value,seed_direction,our_direction,held\n";
+  for (const ShapeStatement& st : shape_statements()) {
+    if (!summaries.count("REF")) break;
+    const bool have = summaries.count(st.case_name) > 0;
+    const std::string key = std::string(st.quantity) == "H"   ? "height_at_wall"
+                            : std::string(st.quantity) == "W" ? "width_at_plate"
+                                                              : "area";
+    const std::string& ref = summaries["REF"];
+    const double a = shape_value(ref, key + (key == "area" ? "_mm2" : "_mm"));
+    const double b = have ? shape_value(summaries[st.case_name], key + (key == "area" ? "_mm2" : "_mm")) : NAN;
+    // the area has no standard error: the 5 % rule alone
+    const double se_a = key == "area" ? -1.0 : shape_value(ref, key + "_se_mm");
+    const double se_b = key == "area" || !have ? -1.0 : shape_value(summaries[st.case_name], key + "_se_mm");
+    const std::string ours = have && std::isfinite(a) && std::isfinite(b) ? direction(a, b, se_a, se_b) : "";
+    statements << "\"" << st.text << "\"," << st.case_name << "," << key << "," << a << ","
+               << (have ? std::to_string(b) : "") << "," << st.direction << "," << ours << ","
+               << (ours.empty()           ? "not run"
+                   : ours == st.direction ? "yes"
+                                          : "no")
+               << "\n";
+  }
+  for (const dem_tools::AtomicFile* f : {&t3, &t4, &dir, &shapes, &statements})
     if (dem::Status s = f->commit(); !s.ok()) return s;
   progress("sweep: tables written to " + out_dir);
   return dem::Status::success();
