@@ -66,6 +66,9 @@ class FeatureWall {
   /// no contact can start from with the right side. Sets the feature and how far behind [m].
   /// For the check of new spheres (once, before their first step), not the step.
   virtual bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const = 0;
+  /// Touching features a touches() call found beyond its capacity and left out, so far (a count
+  /// the world reports as a warning; 0 for walls that cannot exceed it).
+  [[nodiscard]] virtual std::uint64_t dropped_touches() const { return 0; }
   /// "hatched plate", "mesh": for messages.
   [[nodiscard]] virtual const char* kind_name() const = 0;
   /// The feature's extent along its normal that counts as "deep" (the stud height): overlap

@@ -430,6 +430,7 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
   };
   Best best[64];
   int nbest = 0;
+  bool overflow = false;
   thread_local std::vector<std::uint32_t> seen;
   thread_local std::uint32_t epoch = 0;
   if (seen.size() < mesh_.triangles.size()) seen.assign(mesh_.triangles.size(), 0);
@@ -461,7 +462,10 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
           for (int m = 0; m < nbest; ++m)
             if (best[m].patch == patch_[i]) slot = m;
           if (slot < 0) {
-            if (nbest == 64) continue;
+            if (nbest == 64) {  // more patches near one sphere than it can follow: counted once
+              overflow = true;
+              continue;
+            }
             slot = nbest++;
             best[slot] = {patch_[i], i, INFINITY, cp, false};
           }
@@ -475,9 +479,10 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
           if (!front && e.d2 == INFINITY) e.triangle = std::min(e.triangle, i);  // a face of an inside patch
         }
       }
+  if (overflow) dropped_.fetch_add(1, std::memory_order_relaxed);
   int count = 0;
   const V3 omega{omega_ * axis_[0], omega_ * axis_[1], omega_ * axis_[2]};
-  for (int m = 0; m < nbest && count < capacity; ++m) {
+  for (int m = 0; m < nbest; ++m) {
     const Best& b = best[m];
     double side[3];
     const bool known = frozen.of(b.patch, side);
@@ -498,6 +503,10 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
       if (overlap <= 0.0) continue;
       tunnelled = dot(mo, sub(p, patch_centroid_[b.patch])) < 0.0;
     } else {
+      continue;
+    }
+    if (count == capacity) {  // counted, reported by the world as a warning
+      dropped_.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
     FeatureTouch& tch = out[count++];
@@ -638,7 +647,10 @@ int MeshBody::touches_triangles(const WallFrame& f, const double x[3], const dou
       for (std::uint32_t c = coplanar_start_[i]; c < coplanar_start_[i + 1]; ++c)
         if (frozen.of(coplanar_[c], unused)) inherit = coplanar_[c];
     }
-    if (count == capacity) break;
+    if (count == capacity) {  // counted, reported by the world as a warning
+      dropped_.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
     FeatureTouch& tch = out[count++];
     tch.feature = i;
     tch.overlap = r - dist;

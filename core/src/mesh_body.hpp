@@ -11,6 +11,7 @@
 // the patches stay for the set-up check (behind) and the stud heights of the overlap classes.
 #pragma once
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -33,6 +34,7 @@ class MeshBody final : public FeatureWall {
   bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
   [[nodiscard]] const char* kind_name() const override { return "mesh"; }
   [[nodiscard]] double feature_height(std::uint32_t feature) const override;
+  [[nodiscard]] std::uint64_t dropped_touches() const override { return dropped_.load(std::memory_order_relaxed); }
 
   [[nodiscard]] std::uint32_t patch_count() const { return patches_; }
   [[nodiscard]] std::size_t triangle_count() const { return mesh_.triangles.size(); }
@@ -63,9 +65,10 @@ class MeshBody final : public FeatureWall {
   std::vector<std::uint32_t> coplanar_start_, coplanar_;
   TriangleMesh mesh_;
   MeshContact contact_;
-  std::vector<std::array<double, 3>> normal_;  ///< per triangle, from the vertex order (right hand)
-  std::vector<std::array<double, 4>> bound_;   ///< per triangle: bounding sphere centre and radius
-  std::vector<std::uint32_t> patch_;           ///< per triangle
+  mutable std::atomic<std::uint64_t> dropped_{0};  ///< touching triangles beyond a call's capacity
+  std::vector<std::array<double, 3>> normal_;      ///< per triangle, from the vertex order (right hand)
+  std::vector<std::array<double, 4>> bound_;       ///< per triangle: bounding sphere centre and radius
+  std::vector<std::uint32_t> patch_;               ///< per triangle
   std::uint32_t patches_ = 0;
   std::vector<std::vector<std::uint32_t>> patch_vertices_;
   std::vector<std::array<double, 3>> patch_centroid_;

@@ -166,7 +166,23 @@ void World::Impl::feature_filter() {
   });
 }
 
+void World::Impl::report_dropped_touches() {
+  dropped_touches_seen.resize(feature_walls.size(), 0);
+  for (std::size_t k = 0; k < feature_walls.size(); ++k) {
+    const std::uint64_t n = feature_walls[k]->dropped_touches();
+    if (n == dropped_touches_seen[k]) continue;
+    const std::string text = std::string(feature_walls[k]->kind_name()) + " wall " + std::to_string(k) + ": " +
+                             std::to_string(n - dropped_touches_seen[k]) + " touching features beyond the " +
+                             std::to_string(kMaxTouches) + " one sphere can hold left out by step " +
+                             std::to_string(step) + " (" + std::to_string(n) + " so far)";
+    dropped_touches_seen[k] = n;
+    warnings.push_back(text);
+    if (config.log) config.log(LogLevel::warning, text);
+  }
+}
+
 void World::Impl::update_feature_rows() {
+  report_dropped_touches();
   detail::LiveContacts& rows = feature_rows;
   scratch_rows.clear();
   for (const FeatureBlock& b : feature_blocks) {

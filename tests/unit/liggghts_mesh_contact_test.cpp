@@ -268,6 +268,47 @@ TEST(LiggghtsMeshContact, EdgeAndCornerActivationFollowTheRules) {
   EXPECT_EQ(body.corner_active(0), 0);
 }
 
+// Nothing is left out silently: a sphere resting on 20 separate triangles stacked 1 um apart
+// under it (no shared node: no edge, corner or coplanar-neighbour rule applies) touches all 20,
+// four more than a sphere can hold; the world counts and warns, naming the wall and the count.
+TEST(LiggghtsMeshContact, TouchesBeyondTheCapacityAreWarnedOf) {
+  WorldConfig wc;
+  wc.time_step = 1e-6;
+  wc.gravity = {0, 0, 0};
+  World w = must(World::create(wc));
+  MaterialDef pellet;
+  pellet.density = 1500;
+  pellet.contact = liggghts_hooke_law(5e6, 0.3, 5e6, 0.3, 0.25, 1.0);
+  const MaterialId m = must(w.add_material(pellet));
+  std::vector<Vec3> v;
+  std::vector<std::uint32_t> t;
+  for (int k = 0; k < 20; ++k) {
+    const double z = -0.00099 + 1e-6 * k;
+    const auto base = static_cast<std::uint32_t>(v.size());
+    v.push_back({-0.001, -0.001, z});
+    v.push_back({0.001, -0.001, z});
+    v.push_back({0.0, 0.001, z});
+    t.insert(t.end(), {base, base + 1, base + 2});
+  }
+  MeshWallDef mesh;
+  mesh.vertices = v.data();
+  mesh.vertex_count = v.size();
+  mesh.triangles = t.data();
+  mesh.triangle_count = 20;
+  mesh.material = m;
+  mesh.contact = MeshContact::liggghts;
+  must(w.add_mesh_wall(mesh));
+  must(w.add_sphere({{0, 0, 0}, 0.001, {}, {}, m}));
+  ASSERT_TRUE(w.advance_steps(1).ok());
+  std::size_t touching = 0;
+  for (const ContactView& cv : w.contacts()) touching += cv.kind == ContactKind::particle_wall;
+  EXPECT_EQ(touching, 16u);
+  bool warned = false;
+  for (const std::string& text : w.warnings())
+    warned = warned || (text.find("mesh wall 0") != std::string::npos && text.find("4 touching") != std::string::npos);
+  EXPECT_TRUE(warned);
+}
+
 TEST(LiggghtsMeshContact, AnUnknownModeIsRefusedNamingTheParameter) {
   WorldConfig wc;
   wc.time_step = 1e-6;
