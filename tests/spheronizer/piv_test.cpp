@@ -169,5 +169,31 @@ TEST(MeasuredDistribution, DistancesMatchTheAnalyticGaussianFigures) {
   }
 }
 
+// Where the modes come from: 200 speeds around 0.5 m/s seen at z = 3 mm and 100 around 1.5 m/s at
+// z = 30 mm (spread +-0.05 m/s evenly): two modes, each basin holding its own cluster, the low one
+// 2/3 of the speeds, all below the 6 mm split, the high one 1/3, all above 20 mm, mean heights 3
+// and 30 mm.
+TEST(PivCamera, ModeOriginsSplitEachModesSpeedsByHeight) {
+  SpeedDistribution d;
+  for (int k = 0; k < 200; ++k) d.speeds.push_back(0.45 + 0.1 * k / 199.0), d.speed_heights.push_back(0.003);
+  for (int k = 0; k < 100; ++k) d.speeds.push_back(1.45 + 0.1 * k / 99.0), d.speed_heights.push_back(0.030);
+  finish(d, 0.01, 0.03);
+  ASSERT_EQ(d.modes.size(), 2u);
+  const auto o = mode_origins(d, {-INFINITY, 0.006, 0.020, INFINITY});
+  ASSERT_EQ(o.size(), 2u);
+  EXPECT_NEAR(o[0].mode, 0.5, 0.02);
+  EXPECT_NEAR(o[1].mode, 1.5, 0.02);
+  EXPECT_GT(o[0].basin_hi, 0.55);
+  EXPECT_LT(o[0].basin_hi, 1.45);
+  EXPECT_EQ(o[0].speeds, 200u);
+  EXPECT_EQ(o[1].speeds, 100u);
+  EXPECT_NEAR(o[0].share, 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(o[0].band_share[0], 1.0, 1e-12);
+  EXPECT_NEAR(o[1].band_share[2], 1.0, 1e-12);
+  EXPECT_NEAR(o[0].mean_height, 0.003, 1e-12);
+  EXPECT_NEAR(o[1].mean_height, 0.030, 1e-12);
+  EXPECT_TRUE(mode_origins(SpeedDistribution{}, {0, 1}).empty());
+}
+
 }  // namespace
 }  // namespace spheronizer

@@ -69,6 +69,7 @@ void observe(const CameraView& cam, const dem::ParticleView& p, std::vector<Spee
     const double c = r > 0 ? p.pos_x[i] / r : 1.0, s = r > 0 ? p.pos_y[i] / r : 0.0;
     const double v_theta = c * p.vel_y[i] - s * p.vel_x[i];
     out[k].speeds.push_back(std::hypot(v_theta, p.vel_z[i]));  // the radial component is not seen
+    out[k].speed_heights.push_back(p.pos_z[i]);
     out[k].radii.push_back(p.radius[i]);
     out[k].heights.push_back(p.pos_z[i]);
   });
@@ -105,7 +106,10 @@ void PivLikeCamera::frame(double time, const dem::ParticleView& p, std::vector<S
         sum[1] += v_z;
         sum[2] += 1.0;
       }
-      for (const auto& [key, sum] : windows) out[k].speeds.push_back(std::hypot(sum[0], sum[1]) / sum[2]);
+      for (const auto& [key, sum] : windows) {
+        out[k].speeds.push_back(std::hypot(sum[0], sum[1]) / sum[2]);
+        out[k].speed_heights.push_back(cam_.z_min + (static_cast<double>(key.second) + 0.5) * window_);
+      }
     }
   }
   last_ = std::move(now);
@@ -249,6 +253,47 @@ DistributionDistance compare(const SpeedDistribution& ours, const MeasuredDistri
     d.wasserstein += std::abs(cp - cq) * dv;
   }
   return d;
+}
+
+std::vector<ModeOrigin> mode_origins(const SpeedDistribution& d, const std::vector<double>& edges) {
+  std::vector<ModeOrigin> out;
+  if (d.modes.empty() || d.smooth.size() != d.bin_centre.size()) return out;
+  std::vector<double> modes = d.modes;
+  std::sort(modes.begin(), modes.end());
+  // the basins' bounds: the smooth density's lowest point between neighbouring modes
+  std::vector<double> bounds{-INFINITY};
+  for (std::size_t k = 0; k + 1 < modes.size(); ++k) {
+    double best = INFINITY, at = 0.5 * (modes[k] + modes[k + 1]);
+    for (std::size_t b = 0; b < d.bin_centre.size(); ++b)
+      if (d.bin_centre[b] > modes[k] && d.bin_centre[b] < modes[k + 1] && d.smooth[b] < best)
+        best = d.smooth[b], at = d.bin_centre[b];
+    bounds.push_back(at);
+  }
+  bounds.push_back(INFINITY);
+  const std::size_t bands = edges.size() > 1 ? edges.size() - 1 : 0;
+  for (std::size_t k = 0; k < modes.size(); ++k) {
+    ModeOrigin o;
+    o.mode = modes[k];
+    o.basin_lo = bounds[k];
+    o.basin_hi = bounds[k + 1];
+    o.band_share.assign(bands, 0.0);
+    double z_sum = 0;
+    for (std::size_t i = 0; i < d.speeds.size() && i < d.speed_heights.size(); ++i) {
+      const double v = d.speeds[i], z = d.speed_heights[i];
+      if (!(v >= o.basin_lo && v < o.basin_hi)) continue;
+      ++o.speeds;
+      z_sum += z;
+      for (std::size_t b = 0; b < bands; ++b)
+        if (z >= edges[b] && z < edges[b + 1]) o.band_share[b] += 1.0;
+    }
+    if (o.speeds > 0) {
+      o.mean_height = z_sum / static_cast<double>(o.speeds);
+      for (double& x : o.band_share) x /= static_cast<double>(o.speeds);
+    }
+    o.share = d.speeds.empty() ? 0.0 : static_cast<double>(o.speeds) / static_cast<double>(d.speeds.size());
+    out.push_back(o);
+  }
+  return out;
 }
 
 }  // namespace spheronizer

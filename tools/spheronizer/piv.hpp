@@ -26,13 +26,14 @@ struct CameraView {
 
 struct SpeedDistribution {
   double delta_r = 0;
-  std::vector<double> speeds;      ///< observed speeds [m/s]
-  std::vector<double> heights;     ///< the height z of each particle seen [m] (the torus at the wall)
-  std::vector<double> radii;       ///< the radius of each particle seen, one per observation [m] (the size mix)
-  std::vector<double> bin_centre;  ///< histogram [m/s]
-  std::vector<double> density;     ///< histogram density [s/m], integrates to 1
-  std::vector<double> smooth;      ///< Gaussian kernel density on bin_centre [s/m]
-  std::vector<double> modes;       ///< local maxima of the smooth density [m/s]
+  std::vector<double> speeds;         ///< observed speeds [m/s]
+  std::vector<double> speed_heights;  ///< where each speed was measured: the particle's z, or the window's centre [m]
+  std::vector<double> heights;        ///< the height z of each particle seen [m] (the torus at the wall)
+  std::vector<double> radii;          ///< the radius of each particle seen, one per observation [m] (the size mix)
+  std::vector<double> bin_centre;     ///< histogram [m/s]
+  std::vector<double> density;        ///< histogram density [s/m], integrates to 1
+  std::vector<double> smooth;         ///< Gaussian kernel density on bin_centre [s/m]
+  std::vector<double> modes;          ///< local maxima of the smooth density [m/s]
 };
 
 /// Adds the particles the camera sees in this frame to one distribution per delta_r.
@@ -73,6 +74,19 @@ SizeMix size_mix(const std::vector<double>& bed_radii, const std::vector<SpeedDi
 /// Fills histogram, smooth density (bandwidth [m/s]; <= 0: Silverman's rule) and modes (peaks
 /// above min_peak of the highest one).
 void finish(SpeedDistribution& d, double bin_width, double bandwidth, double min_peak = 0.1);
+
+/// Where a distribution's modes come from: the speeds in each mode's basin (between the smooth
+/// density's lowest points below and above the mode; the first and last basins open-ended), their
+/// share of all the curve's speeds, the mean height they were measured at, and their split over
+/// the height bands edges[k] <= z < edges[k + 1] (shares of the basin's speeds).
+struct ModeOrigin {
+  double mode = 0, basin_lo = 0, basin_hi = 0;  ///< [m/s] (basin bounds +-inf at the ends)
+  std::uint64_t speeds = 0;
+  double share = 0, mean_height = 0;  ///< [-], [m]
+  std::vector<double> band_share;
+};
+/// Needs d.modes and d.smooth (finish()); one entry per mode.
+std::vector<ModeOrigin> mode_origins(const SpeedDistribution& d, const std::vector<double>& edges);
 
 /// Local maxima of y(x) above min_peak of the highest (plateaus count once, at their first point).
 std::vector<double> modes_of(const std::vector<double>& x, const std::vector<double>& y, double min_peak = 0.1);

@@ -130,6 +130,23 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
         f << "measured,," << k + 1 << "," << measured->modes[k] << "\n";
     if (dem::Status s = f.commit(); !s.ok()) return s;
   }
+  {  // where each mode comes from: its basin's speeds by height band (the seed's Fig. 11 areas)
+    const std::vector<double> edges{-INFINITY, c.piv_z_split, 0.020, INFINITY};
+    dem_tools::AtomicFile f(c.out_dir + "/piv_mode_origins.csv");
+    f << "curve,delta_r_mm,mode,speed_m_s,basin_low_m_s,basin_high_m_s,share_of_speeds,mean_height_mm,"
+         "share_below_z_split,share_z_split_to_20mm,share_above_20mm\n";
+    for (const auto& d : curves) {
+      const std::vector<ModeOrigin> origins = mode_origins(d, edges);
+      for (std::size_t k = 0; k < origins.size(); ++k) {
+        const ModeOrigin& o = origins[k];
+        f << curve_name(d.delta_r) << "," << 1e3 * d.delta_r << "," << k + 1 << "," << o.mode << "," << o.basin_lo
+          << "," << o.basin_hi << "," << o.share << "," << 1e3 * o.mean_height;
+        for (double x : o.band_share) f << "," << x;
+        f << "\n";
+      }
+    }
+    if (dem::Status s = f.commit(); !s.ok()) return s;
+  }
   const SizeMix mix = size_mix(bed_radii, curves);
   {  // the camera's apparent size mix: the number fraction of each size class seen, beside the bed's
     dem_tools::AtomicFile f(c.out_dir + "/piv_size_mix.csv");
