@@ -42,9 +42,9 @@ def main(out):
         print(f"plot_sweep_shapes.py: no case with a fields.csv in {out}", file=sys.stderr)
         return 1
     maps = {c: residence(f"{out}/{c}/fields.csv") for c in cases}
-    vmax = max(np.percentile(m[2][m[2] > 0], 99) for m in maps.values() if (m[2] > 0).any())
+    vmax = max([np.percentile(m[2][m[2] > 0], 99) for m in maps.values() if (m[2] > 0).any()] or [1.0])
     ncol = 2
-    nrow = (len(cases) + 1) // ncol + 1
+    nrow = 1 + (len(ORDER) - 1 + 1) // ncol  # REF alone on the first row, each +/- pair on a row
     fig, axes = plt.subplots(nrow, ncol, figsize=(10, 2.6 * nrow), squeeze=False)
     slots = [(0, 0)] + [(1 + k // 2, k % 2) for k in range(len(ORDER) - 1)]
     used = set()

@@ -135,6 +135,9 @@ Status World::Impl::check_new_particles() {
       << fraction(deepest, r) << " of its radius" << limit();
     problems.push_back({p.id[i], 0, c.wall, m.str()});
   }
+  // the check's own touch searches are not the dynamics': their left-out touches are not reported
+  dropped_touches_seen.resize(feature_walls.size(), 0);
+  for (std::size_t k = 0; k < feature_walls.size(); ++k) dropped_touches_seen[k] = feature_walls[k]->dropped_touches();
   if (problems.empty()) {
     unchecked_particles.clear();
     return Status::success();

@@ -642,7 +642,7 @@ int MeshBody::touches_triangles(const WallFrame& f, const double x[3], const dou
       // contact (LIGGGHTS takes the last in its list; here the largest index)
       bool taken = false;
       for (std::uint32_t c = coplanar_start_[i]; c < coplanar_start_[i + 1] && !taken; ++c)
-        for (int m = 0; m < count && !taken; ++m) taken = out[m].feature == coplanar_[c];
+        for (int m = 0; m < count && !taken; ++m) taken = out[m].overlap > 0.0 && out[m].feature == coplanar_[c];
       if (taken) continue;
       for (std::uint32_t c = coplanar_start_[i]; c < coplanar_start_[i + 1]; ++c)
         if (frozen.of(coplanar_[c], unused)) inherit = coplanar_[c];

@@ -39,8 +39,13 @@ class MeshBody final : public FeatureWall {
   [[nodiscard]] std::uint32_t patch_count() const { return patches_; }
   [[nodiscard]] std::size_t triangle_count() const { return mesh_.triangles.size(); }
   /// LIGGGHTS mode's activation flags (bit k: edge k = node k to node k+1, corner k = node k).
-  [[nodiscard]] std::uint8_t edge_active(std::uint32_t triangle) const { return edge_active_[triangle]; }
-  [[nodiscard]] std::uint8_t corner_active(std::uint32_t triangle) const { return corner_active_[triangle]; }
+  /// (0 in patch mode, where they are not set up)
+  [[nodiscard]] std::uint8_t edge_active(std::uint32_t triangle) const {
+    return triangle < edge_active_.size() ? edge_active_[triangle] : 0;
+  }
+  [[nodiscard]] std::uint8_t corner_active(std::uint32_t triangle) const {
+    return triangle < corner_active_.size() ? corner_active_[triangle] : 0;
+  }
 
   /// LIGGGHTS 3.8's default curvature: two faces are coplanar when |n . n'| reaches cos(0.256 deg).
   static constexpr double kLiggghtsCurvature = 1.0 - 1e-5;

@@ -373,6 +373,19 @@ Result<WallId> World::add_mesh_wall(const MeshWallDef& d) noexcept {
         mesh.triangles.push_back(tri);
       }
     }
+    if (d.contact == MeshContact::liggghts)  // its edge vectors and barycentric frame need an area
+      for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+        const auto& a = mesh.vertices[mesh.triangles[t][0]];
+        const auto& b = mesh.vertices[mesh.triangles[t][1]];
+        const auto& c = mesh.vertices[mesh.triangles[t][2]];
+        const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+        if (n[0] == 0.0 && n[1] == 0.0 && n[2] == 0.0)
+          return Status::error(StatusCode::invalid_parameter,
+                               "parameter 'mesh.triangles[" + std::to_string(t) +
+                                   "]' has zero area (repeated or colinear vertices): not allowed with "
+                                   "MeshContact::liggghts");
+      }
     if (mesh.triangles.size() > 0xffffffu)  // a contact's key holds its feature (triangle or patch) in 24 bits
       return Status::error(
           StatusCode::invalid_parameter,

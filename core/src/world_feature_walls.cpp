@@ -168,14 +168,18 @@ void World::Impl::feature_filter() {
 
 void World::Impl::report_dropped_touches() {
   dropped_touches_seen.resize(feature_walls.size(), 0);
+  dropped_touches_warned.resize(feature_walls.size(), 0);
   for (std::size_t k = 0; k < feature_walls.size(); ++k) {
-    const std::uint64_t n = feature_walls[k]->dropped_touches();
-    if (n == dropped_touches_seen[k]) continue;
-    const std::string text = std::string(feature_walls[k]->kind_name()) + " wall " + std::to_string(k) + ": " +
-                             std::to_string(n - dropped_touches_seen[k]) + " touching features beyond the " +
-                             std::to_string(kMaxTouches) + " one sphere can hold left out by step " +
-                             std::to_string(step) + " (" + std::to_string(n) + " so far)";
-    dropped_touches_seen[k] = n;
+    const std::uint64_t n = feature_walls[k]->dropped_touches() - dropped_touches_seen[k];  // by the dynamics
+    // warned at the first and then each time the count doubles: a long run's log stays short
+    if (n == 0 || n < 2 * dropped_touches_warned[k]) continue;
+    dropped_touches_warned[k] = n;
+    std::size_t wall = 0;
+    while (wall < feature_wall_of.size() && feature_wall_of[wall] != static_cast<std::int32_t>(k)) ++wall;
+    const std::string text = std::string(feature_walls[k]->kind_name()) + " wall " + std::to_string(wall) + ": " +
+                             std::to_string(n) + " touching features beyond the " + std::to_string(kMaxTouches) +
+                             " one sphere can hold (or a mesh's 64 nearby patches) left out by step " +
+                             std::to_string(step) + " (warned again when the count doubles)";
     warnings.push_back(text);
     if (config.log) config.log(LogLevel::warning, text);
   }

@@ -120,7 +120,8 @@ struct World::Impl {
   std::vector<LostParticle> lost;
   std::vector<Observer> observers;
   std::vector<std::string> warnings;
-  std::vector<std::uint64_t> dropped_touches_seen;  ///< per feature wall, the count already reported
+  std::vector<std::uint64_t> dropped_touches_seen;    ///< per feature wall, the count of the set-up checks
+  std::vector<std::uint64_t> dropped_touches_warned;  ///< per feature wall, the count last warned of
   void report_dropped_touches();
   std::vector<ContactEvent> events;  ///< of the current step, sorted
   PhaseTimes phase;

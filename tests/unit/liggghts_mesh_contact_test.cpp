@@ -7,12 +7,13 @@
 // the pellet's state every 100 steps and the steps at which its set of touching triangles
 // changes (at its dump's 10-step resolution). Here: the same set of touching triangles in the
 // same order, each change within one dump interval (10 steps) of LIGGGHTS', and the trajectory
-// within 1e-14 m and 1e-11 m/s of LIGGGHTS' through the whole run (its dump prints 13
-// significant digits: 5e-16 m, 5e-14 m/s; measured 5.3e-16 m and 4.2e-13 m/s at most, printed).
-// The top-first roll is the case where LIGGGHTS' rules give a face and an edge contact at once
-// (the side triangle owns the top edge): the patch mode (one contact per stud, printed beside)
-// follows LIGGGHTS on the other five cases to the same digits and misses this one by 8 um and
-// 0.08 m/s; it must miss it by more than the tolerance.
+// within 1e-14 m, 1e-11 m/s and 1e-9 rad/s of LIGGGHTS' through the whole run (its dump prints 13
+// significant digits: 5e-16 m, 5e-14 m/s, 3e-11 rad/s at these magnitudes; measured at most
+// 5.3e-16 m, 4.2e-13 m/s and 6.2e-11 rad/s, printed: positions to the printed digits, velocities
+// and spins within ten times them). The top-first roll is the case where LIGGGHTS' rules give a
+// face and an edge contact at once (the side triangle owns the top edge): the patch mode (one
+// contact per stud) must miss it by more than the tolerance (it misses it by 8 um and 0.08 m/s);
+// on the other five cases it happens to follow LIGGGHTS as closely (printed, not asserted).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -137,7 +138,7 @@ const Case kCases[] = {
 };
 
 struct Outcome {
-  double max_dx = 0, max_dv = 0;
+  double max_dx = 0, max_dv = 0, max_dw = 0;
   std::vector<Change> changes;  // ours, at LIGGGHTS' 10-step resolution
 };
 
@@ -182,9 +183,11 @@ Outcome run(const Case& c, MeshContact mode, const std::vector<Sample>& referenc
       const ParticleView p = w.particles();
       const Sample& r = reference[next];
       const double ours_x[3] = {p.pos_x[0], p.pos_y[0], p.pos_z[0]}, ours_v[3] = {p.vel_x[0], p.vel_y[0], p.vel_z[0]};
+      const double ours_w[3] = {p.omega_x[0], p.omega_y[0], p.omega_z[0]};
       for (int k = 0; k < 3; ++k) {
         o.max_dx = std::max(o.max_dx, std::abs(ours_x[k] - r.x[k]));
         o.max_dv = std::max(o.max_dv, std::abs(ours_v[k] - r.v[k]));
+        o.max_dw = std::max(o.max_dw, std::abs(ours_w[k] - r.w[k]));
       }
     }
   }
@@ -198,7 +201,7 @@ std::string text(const std::vector<std::uint32_t>& ids) {
 }
 
 TEST(LiggghtsMeshContact, SinglePelletOverAStudEdgeAndCornerFollowsLiggghts) {
-  constexpr double kMaxDx = 1e-14, kMaxDv = 1e-11;
+  constexpr double kMaxDx = 1e-14, kMaxDv = 1e-11, kMaxDw = 1e-9;
   for (const Case& c : kCases) {
     const std::vector<Sample> reference = read_trajectory(c.tag);
     std::vector<Change> theirs = read_changes(c.tag);
@@ -214,11 +217,13 @@ TEST(LiggghtsMeshContact, SinglePelletOverAStudEdgeAndCornerFollowsLiggghts) {
     const Outcome ours = run(c, MeshContact::liggghts, reference);
     const Outcome patches = run(c, MeshContact::patches, reference);
     std::printf(
-        "[mesh] %-28s liggghts mode: max |dx| %.2e m, |dv| %.2e m/s, %zu contact-set changes (LIGGGHTS %zu); "
-        "patch mode: |dx| %.2e m, |dv| %.2e m/s\n",
-        c.tag, ours.max_dx, ours.max_dv, ours.changes.size(), theirs.size(), patches.max_dx, patches.max_dv);
+        "[mesh] %-28s liggghts mode: max |dx| %.2e m, |dv| %.2e m/s, |dw| %.2e rad/s, %zu contact-set "
+        "changes (LIGGGHTS %zu); patch mode: |dx| %.2e m, |dv| %.2e m/s\n",
+        c.tag, ours.max_dx, ours.max_dv, ours.max_dw, ours.changes.size(), theirs.size(), patches.max_dx,
+        patches.max_dv);
     EXPECT_LT(ours.max_dx, kMaxDx) << c.tag;
     EXPECT_LT(ours.max_dv, kMaxDv) << c.tag;
+    EXPECT_LT(ours.max_dw, kMaxDw) << c.tag;
     if (ours.changes.size() != theirs.size())
       for (std::size_t k = 0; k < std::max(ours.changes.size(), theirs.size()); ++k)
         std::printf("  change %zu: ours %s at %ld, LIGGGHTS %s at %ld\n", k,

@@ -131,10 +131,11 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
     if (dem::Status s = f.commit(); !s.ok()) return s;
   }
   {  // where each mode comes from: its basin's speeds by height band (the seed's Fig. 11 areas)
-    const std::vector<double> edges{-INFINITY, c.piv_z_split, 0.020, INFINITY};
+    const double split = std::min(c.piv_z_split, 0.020);  // bands in order whatever the split
+    const std::vector<double> edges{-INFINITY, split, 0.020, INFINITY};
     dem_tools::AtomicFile f(c.out_dir + "/piv_mode_origins.csv");
     f << "curve,delta_r_mm,mode,speed_m_s,basin_low_m_s,basin_high_m_s,share_of_speeds,mean_height_mm,"
-         "share_below_z_split,share_z_split_to_20mm,share_above_20mm\n";
+      << "share_z_below_" << 1e3 * split << "mm,share_z_" << 1e3 * split << "_to_20mm,share_z_above_20mm\n";
     for (const auto& d : curves) {
       const std::vector<ModeOrigin> origins = mode_origins(d, edges);
       for (std::size_t k = 0; k < origins.size(); ++k) {

@@ -179,8 +179,17 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
   }
   for (Planned& p : plan) {
     if (fs::exists(p.config.out_dir + "/summary.json")) {
-      progress("sweep: " + p.c.name + " is finished, kept");
-      continue;
+      std::ifstream f(p.config.out_dir + "/summary.json");
+      std::stringstream text;
+      text << f.rdbuf();
+      if (text.str().find("\"torus_shape\"") != std::string::npos) {
+        progress("sweep: " + p.c.name + " is finished, kept");
+        continue;
+      }
+      // a summary of an earlier version (its rates over other bins, the wall's as printed): not mixed in
+      progress("sweep: " + p.c.name + "'s summary.json is of an earlier version (no torus_shape): run again");
+      fs::remove(p.config.out_dir + "/summary.json");
+      fs::remove(p.config.out_dir + "/restart.bin");
     }
     if (fs::exists(p.config.out_dir + "/restart.bin")) {
       p.config.restart_from = p.config.out_dir + "/restart.bin";

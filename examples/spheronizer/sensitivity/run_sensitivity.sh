@@ -11,6 +11,7 @@ set -euo pipefail
 tool=$1
 out=$2
 threads=${3:-2}
+case "$threads" in *[!0-9]* | "") echo "THREADS must be a number (give it before any --set)" >&2; exit 2 ;; esac
 shift 2
 [ $# -gt 0 ] && shift
 extra=("$@")  # e.g. a quick check: --set LOAD=20 --set time.settle_s=0.02 ...
