@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The sweep runs its cases cheapest first (README), with each case's cost relative to REF printed
-before it starts. Every case folder is given a summary.json beforehand, so the sweep keeps them all
-("<case> is finished, kept", in the order it would run them) and no simulation runs.
+before it starts. Every case folder is given a summary.json of this version (with a torus_shape)
+beforehand, so the sweep keeps them all ("<case> is finished, kept", in the order it would run
+them) and no simulation runs.
 
 The cost by hand: particles x steps per simulated second, N / dt with N = LOAD / m,
 m ~ PS^3, and dt ~ sqrt(m_eff / K2), K2 = ST / CoR^2 (ST_wall follows ST): cost ~ LOAD sqrt(ST) /
@@ -27,7 +28,7 @@ def main():
         shutil.rmtree(work)
     for case in COST:
         os.makedirs(os.path.join(work, case))
-        open(os.path.join(work, case, "summary.json"), "w").write("{}\n")
+        open(os.path.join(work, case, "summary.json"), "w").write('{"torus_shape": {}}\n')
     p = subprocess.run([tool, "sweep", "--out", work], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     planned = re.findall(r"^sweep: (\S+) costs (\S+) x REF$", p.stderr, re.M)
