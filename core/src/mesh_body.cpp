@@ -357,6 +357,21 @@ bool MeshBody::near(const double x[3], double r, double margin) const {
   return s > axial_min_ - r - margin && s < axial_max_ + r + margin && dot(radial, radial) < reach * reach;
 }
 
+template <class Visit>
+void MeshBody::for_each_binned(const double p[3], double reach, Visit&& visit) const {
+  int lo_c[3], hi_c[3];
+  for (int a = 0; a < 3; ++a) {
+    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - reach - lo_[a]) / cell_)), 0, dims_[a] - 1);
+    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + reach - lo_[a]) / cell_)), 0, dims_[a] - 1);
+  }
+  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
+    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
+      for (int x = lo_c[0]; x <= hi_c[0]; ++x) {
+        const std::size_t cell = static_cast<std::size_t>(x) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
+        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) visit(bin_tri_[b]);
+      }
+}
+
 bool MeshBody::behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature,
                       double& depth_behind) const {
   const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
@@ -371,28 +386,17 @@ bool MeshBody::behind(const WallFrame& f, const double x[3], double r, std::uint
   std::map<std::uint32_t, std::pair<bool, double>> patch;  // patch -> (any in front, closest distance)
   const auto& v = mesh_.vertices;
   const auto& t = mesh_.triangles;
-  int lo_c[3], hi_c[3];
-  for (int a = 0; a < 3; ++a) {
-    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - r - lo_[a]) / cell_)), 0, dims_[a] - 1);
-    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + r - lo_[a]) / cell_)), 0, dims_[a] - 1);
-  }
-  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
-    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
-      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
-        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
-        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
-          const std::uint32_t i = bin_tri_[b];
-          const V3 d = sub(p, closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]));
-          const double d2 = dot(d, d);
-          if (!(d2 < r * r)) continue;
-          const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;
-          auto [it, fresh] = patch.emplace(patch_[i], std::pair<bool, double>{front, std::sqrt(d2)});
-          if (!fresh) {
-            it->second.first = it->second.first || front;
-            it->second.second = std::min(it->second.second, std::sqrt(d2));
-          }
-        }
-      }
+  for_each_binned(p.data(), r, [&](std::uint32_t i) {
+    const V3 d = sub(p, closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]));
+    const double d2 = dot(d, d);
+    if (!(d2 < r * r)) return;
+    const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;
+    auto [it, fresh] = patch.emplace(patch_[i], std::pair<bool, double>{front, std::sqrt(d2)});
+    if (!fresh) {
+      it->second.first = it->second.first || front;
+      it->second.second = std::min(it->second.second, std::sqrt(d2));
+    }
+  });
   for (const auto& [id, e] : patch)  // the lowest patch index first
     if (!e.first) {
       feature = id;
@@ -415,11 +419,6 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
   if (contact_ == MeshContact::liggghts) return touches_triangles(f, x, p.data(), r, frozen, out, capacity, gap);
   // candidate triangles from the bins; per patch, the closest point
   const double rg = r + gap;  // the reach: touching, or within a liquid bridge's gap
-  int lo_c[3], hi_c[3];
-  for (int a = 0; a < 3; ++a) {
-    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
-    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
-  }
   // per patch: the closest point over the triangles the centre is in front of, and whether the
   // centre is in front of any queried triangle at all (if not, it lies inside the patch)
   struct Best {
@@ -437,48 +436,42 @@ int MeshBody::touches(const WallFrame& f, const double x[3], double r, const Fro
   if (++epoch == 0) std::fill(seen.begin(), seen.end(), 0u), epoch = 1;
   const auto& v = mesh_.vertices;
   const auto& t = mesh_.triangles;
-  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
-    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
-      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
-        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
-        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
-          const std::uint32_t i = bin_tri_[b];
-          if (seen[i] == epoch) continue;  // a triangle in several cells is tested once
-          seen[i] = epoch;
-          // far triangles first by their bounding sphere; a live contact's patch is always tested
-          // (its inside test needs every nearby face)
-          const V3 bc{bound_[i][0], bound_[i][1], bound_[i][2]};
-          const double reach = bound_[i][3] + rg;
-          const V3 dc = sub(p, bc);
-          if (dot(dc, dc) > reach * reach) {
-            double unused[3];
-            if (!frozen.of(patch_[i], unused)) continue;
-          }
-          const V3 cp = closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]);
-          const V3 d = sub(p, cp);
-          const double d2 = dot(d, d);
-          const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;  // the centre's side of the plane
-          int slot = -1;
-          for (int m = 0; m < nbest; ++m)
-            if (best[m].patch == patch_[i]) slot = m;
-          if (slot < 0) {
-            if (nbest == 64) {  // more patches near one sphere than it can follow: counted once
-              overflow = true;
-              continue;
-            }
-            slot = nbest++;
-            best[slot] = {patch_[i], i, INFINITY, cp, false};
-          }
-          Best& e = best[slot];
-          e.any_front = e.any_front || front;
-          if (front && (d2 < e.d2 || (d2 == e.d2 && i < e.triangle))) {
-            e.triangle = i;
-            e.d2 = d2;
-            e.point = cp;
-          }
-          if (!front && e.d2 == INFINITY) e.triangle = std::min(e.triangle, i);  // a face of an inside patch
-        }
+  for_each_binned(p.data(), rg, [&](std::uint32_t i) {
+    if (seen[i] == epoch) return;  // a triangle in several cells is tested once
+    seen[i] = epoch;
+    // far triangles first by their bounding sphere; a live contact's patch is always tested
+    // (its inside test needs every nearby face)
+    const V3 bc{bound_[i][0], bound_[i][1], bound_[i][2]};
+    const double reach = bound_[i][3] + rg;
+    const V3 dc = sub(p, bc);
+    if (dot(dc, dc) > reach * reach) {
+      double unused[3];
+      if (!frozen.of(patch_[i], unused)) return;
+    }
+    const V3 cp = closest_on_triangle(p, v[t[i][0]], v[t[i][1]], v[t[i][2]]);
+    const V3 d = sub(p, cp);
+    const double d2 = dot(d, d);
+    const bool front = dot(sub(p, v[t[i][0]]), normal_[i]) >= 0.0;  // the centre's side of the plane
+    int slot = -1;
+    for (int m = 0; m < nbest; ++m)
+      if (best[m].patch == patch_[i]) slot = m;
+    if (slot < 0) {
+      if (nbest == 64) {  // more patches near one sphere than it can follow: counted once
+        overflow = true;
+        return;
       }
+      slot = nbest++;
+      best[slot] = {patch_[i], i, INFINITY, cp, false};
+    }
+    Best& e = best[slot];
+    e.any_front = e.any_front || front;
+    if (front && (d2 < e.d2 || (d2 == e.d2 && i < e.triangle))) {
+      e.triangle = i;
+      e.d2 = d2;
+      e.point = cp;
+    }
+    if (!front && e.d2 == INFINITY) e.triangle = std::min(e.triangle, i);  // a face of an inside patch
+  });
   if (overflow) dropped_.fetch_add(1, std::memory_order_relaxed);
   int count = 0;
   const V3 omega{omega_ * axis_[0], omega_ * axis_[1], omega_ * axis_[2]};
@@ -596,11 +589,6 @@ int MeshBody::touches_triangles(const WallFrame& f, const double x[3], const dou
   const V3 o{origin_[0], origin_[1], origin_[2]}, k{axis_[0], axis_[1], axis_[2]};
   const V3 p{pc[0], pc[1], pc[2]};
   const double rg = r + gap;
-  int lo_c[3], hi_c[3];
-  for (int a = 0; a < 3; ++a) {
-    lo_c[a] = std::clamp(static_cast<int>(std::floor((p[a] - rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
-    hi_c[a] = std::clamp(static_cast<int>(std::floor((p[a] + rg - lo_[a]) / cell_)), 0, dims_[a] - 1);
-  }
   // the triangles near the sphere, in index order (LIGGGHTS' order of evaluation, which its
   // suppression of a second face contact depends on)
   thread_local std::vector<std::uint32_t> seen, near;
@@ -608,19 +596,13 @@ int MeshBody::touches_triangles(const WallFrame& f, const double x[3], const dou
   if (seen.size() < mesh_.triangles.size()) seen.assign(mesh_.triangles.size(), 0);
   if (++epoch == 0) std::fill(seen.begin(), seen.end(), 0u), epoch = 1;
   near.clear();
-  for (int z = lo_c[2]; z <= hi_c[2]; ++z)
-    for (int y = lo_c[1]; y <= hi_c[1]; ++y)
-      for (int xc = lo_c[0]; xc <= hi_c[0]; ++xc) {
-        const std::size_t cell = static_cast<std::size_t>(xc) + dims_[0] * (static_cast<std::size_t>(y) + dims_[1] * z);
-        for (std::uint32_t b = bin_start_[cell]; b < bin_start_[cell + 1]; ++b) {
-          const std::uint32_t i = bin_tri_[b];
-          if (seen[i] == epoch) continue;
-          seen[i] = epoch;
-          const V3 dc = sub(p, V3{bound_[i][0], bound_[i][1], bound_[i][2]});
-          const double reach = bound_[i][3] + rg;
-          if (dot(dc, dc) <= reach * reach) near.push_back(i);
-        }
-      }
+  for_each_binned(pc, rg, [&](std::uint32_t i) {
+    if (seen[i] == epoch) return;  // a triangle in several cells is tested once
+    seen[i] = epoch;
+    const V3 dc = sub(p, V3{bound_[i][0], bound_[i][1], bound_[i][2]});
+    const double reach = bound_[i][3] + rg;
+    if (dot(dc, dc) <= reach * reach) near.push_back(i);
+  });
   std::sort(near.begin(), near.end());
   const V3 omega{omega_ * axis_[0], omega_ * axis_[1], omega_ * axis_[2]};
   const double cs = f.cos_theta, sn = f.sin_theta;

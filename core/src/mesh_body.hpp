@@ -53,6 +53,9 @@ class MeshBody final : public FeatureWall {
   static constexpr double kLiggghtsPrecision = 1e-8;
 
  private:
+  /// Every triangle binned in a cell within `reach` of p (mesh frame), once per cell it is in.
+  template <class Visit>
+  void for_each_binned(const double p[3], double reach, Visit&& visit) const;
   void set_up_liggghts(const std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::uint32_t>>& edges);
   int touches_triangles(const WallFrame& f, const double x[3], const double p[3], double r, const FrozenSide& frozen,
                         FeatureTouch* out, int capacity, double gap) const;
