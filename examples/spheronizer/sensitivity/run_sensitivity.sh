@@ -41,6 +41,8 @@ branch damping_low --set material.damping=0.05
 branch damping_high --set material.damping=0.2
 branch wall_stiffness_half --set process.ST_wall=0.4
 branch wall_stiffness_double --set process.ST_wall=1.6
+full packing2 --set run.seed=2
+full packing3 --set run.seed=3
 full stud_small --set run.seed=1 --set geometry.stud=2.0
 full stud_large --set run.seed=1 --set geometry.stud=4.0
 full groove_narrow --set run.seed=1 --set geometry.groove=1.5
@@ -49,6 +51,4 @@ full groove_shallow --set run.seed=1 --set geometry.groove_depth=1.0
 full groove_deep --set run.seed=1 --set geometry.groove_depth=2.0
 full density_low --set run.seed=1 --set material.density=1200
 full density_high --set run.seed=1 --set material.density=1800
-full packing2 --set run.seed=2
-full packing3 --set run.seed=3
 echo "all runs in $out" >&2
