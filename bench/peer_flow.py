@@ -9,6 +9,7 @@ Statistics over the frames: mean toroidal and poloidal speed, mean height, heigh
 camera's first layer: surface within 2 mm of the wall, |theta| < 15 deg, 0 < z < 60 mm), and the
 occupancy of the poloidal cut (2 mm cells), compared by correlation."""
 import json
+import os
 import sys
 
 import numpy as np
@@ -81,7 +82,8 @@ def compare(out, runs):
     data = [(json.load(open(p)), p) for p in runs]
     engines = {}
     for d, p in data:
-        engines.setdefault("liggghts" if "liggghts" in p else "ours", []).append(d)
+        # by the file's name: flow/liggghts*_... or flow/ours*_... (ours-stl-liggghts_...: ours)
+        engines.setdefault("liggghts" if os.path.basename(p).startswith("liggghts") else "ours", []).append(d)
     keys = ["v_toroidal", "v_poloidal", "z_mean_mm", "z_wall_q10_mm", "z_wall_q50_mm", "z_wall_q90_mm",
             "seen_in_sector"]
     table = {}
