@@ -371,7 +371,8 @@ TEST(SpheronizerTables, DoublingTheWindowMovesNoRateBeyondItsStandardError) {
   for (int iz = 0; iz < grid.nz; ++iz) every.bands.push_back(iz);
   auto occupied_mean = [&](const CollisionStatistics& c, double window, const std::string& q) {
     std::vector<double> hit;
-    for (double x : table_rates(c, window, np, every)[q])
+    const auto rates_of_every_bin = table_rates(c, window, np, every);  // held: the loop reads into it
+    for (double x : rates_of_every_bin.at(q))
       if (x > 0) hit.push_back(x);
     return mean_std(hit).mean;
   };
