@@ -153,9 +153,7 @@ void World::Impl::feature_filter() {
             const std::uint32_t r = feature_row_list[frozen.begin + k];
             if ((rows.key[r] & 0xffffffu) != tch.inherit) continue;
             b.inherited = true;
-            const double h[7] = {rows.overlap_max[r], rows.spring_x[r],  rows.spring_y[r], rows.spring_z[r],
-                                 rows.rolling_x[r],   rows.rolling_y[r], rows.rolling_z[r]};
-            std::copy(h, h + 7, b.history);
+            for (std::size_t h = 0; h < kHandedOverHistory.size(); ++h) b.history[h] = (rows.*kHandedOverHistory[h])[r];
           }
           out.began.push_back(b);
         }
@@ -212,13 +210,7 @@ void World::Impl::update_feature_rows() {
       rows.frozen_y[r] = t.frozen[1];
       rows.frozen_z[r] = t.frozen[2];
       if (pb.inherited) {
-        rows.overlap_max[r] = pb.history[0];
-        rows.spring_x[r] = pb.history[1];
-        rows.spring_y[r] = pb.history[2];
-        rows.spring_z[r] = pb.history[3];
-        rows.rolling_x[r] = pb.history[4];
-        rows.rolling_y[r] = pb.history[5];
-        rows.rolling_z[r] = pb.history[6];
+        for (std::size_t h = 0; h < kHandedOverHistory.size(); ++h) (rows.*kHandedOverHistory[h])[r] = pb.history[h];
       }
       if (t.tunnelled) {
         rows.tunnelled[r] = 1;

@@ -1,6 +1,7 @@
 // World::Impl: who owns what. The world owns the particle store, the candidate slots and live
 // contact rows (pairs, walls), the walls, the law table, the kernel table and the scheduler.
 #pragma once
+#include <array>
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
@@ -93,8 +94,13 @@ struct World::Impl {
     /// a history taken over from a live contact of the same particle (touch.inherit): the law's
     /// state that LIGGGHTS keeps per contact (delta_max, the tangential spring, the rolling spring)
     bool inherited = false;
-    double history[7] = {0, 0, 0, 0, 0, 0, 0};
+    double history[7] = {0, 0, 0, 0, 0, 0, 0};  ///< kHandedOverHistory's columns, in its order
   };
+  /// The law-state columns a handed-over contact takes with it (one list for reading and writing).
+  static constexpr std::array<detail::AlignedVector<double> detail::LiveContacts::*, 7> kHandedOverHistory{
+      &detail::LiveContacts::overlap_max, &detail::LiveContacts::spring_x,  &detail::LiveContacts::spring_y,
+      &detail::LiveContacts::spring_z,    &detail::LiveContacts::rolling_x, &detail::LiveContacts::rolling_y,
+      &detail::LiveContacts::rolling_z};
   struct FeatureBlock {
     std::vector<FeatureBegin> began;
     std::vector<std::uint32_t> ended;  ///< rows
