@@ -192,3 +192,8 @@ endif()
 add_test(NAME LawFixtures.AreTheOraclesOutput
          COMMAND sh -c "d=$(mktemp -d) && /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/law_fixture_oracle.py $d/laws > /dev/null && diff -r $d/laws ${PROJECT_SOURCE_DIR}/tests/fixtures/laws; r=$?; rm -rf $d; exit $r")
 set_tests_properties(LawFixtures.AreTheOraclesOutput PROPERTIES LABELS unit)
+
+# The diagnosis of a simulation-recording mismatch: recordings, the model's camera, observables.
+add_executable(dem_diagnose_tests diagnose/recording_test.cpp diagnose/camera_observables_test.cpp)
+target_link_libraries(dem_diagnose_tests PRIVATE dem_diagnose GTest::gtest_main)
+gtest_discover_tests(dem_diagnose_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)

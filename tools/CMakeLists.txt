@@ -4,3 +4,4 @@ target_include_directories(dem_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common
 target_link_libraries(dem_tool_io PUBLIC dem::dem)
 add_subdirectory(spheronizer spheronizer-build)
 add_subdirectory(calibration calibration-build)
+add_subdirectory(diagnose diagnose-build)
