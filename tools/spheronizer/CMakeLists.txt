@@ -4,7 +4,7 @@ target_include_directories(dem_spheronizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem_spheronizer PUBLIC dem::dem dem_tool_io PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(dem_spheronizer PRIVATE DEM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_executable(spheronizer main.cpp)
-target_link_libraries(spheronizer PRIVATE dem_spheronizer dem_calibration)
+target_link_libraries(spheronizer PRIVATE dem_spheronizer dem_calibration dem_diagnose)
 target_compile_definitions(spheronizer PRIVATE DEM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 # the tool lives at build/tools/spheronizer
 set_target_properties(spheronizer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tools)

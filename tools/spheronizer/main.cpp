@@ -9,6 +9,7 @@
 
 #include "calibrate.hpp"
 #include "config.hpp"
+#include "diagnose_command.hpp"
 #include "piv_run.hpp"
 #include "run.hpp"
 #include "sweep.hpp"
@@ -21,6 +22,8 @@ const char* kUsage =
        spheronizer calibrate compression FILE... [--out DIR] [--damping Z] [--cor E] [--match-restitution K2|damping]
                          [--density KG_M3] [--sim-speed MM_S] [--no-simulation] [--no-figures]
        spheronizer config [--config FILE] [--set KEY=VALUE]...   (prints the resolved TOML)
+       spheronizer record | diagnose ...   (a model's wall camera as a recording; a recording against a model:
+                                            `spheronizer diagnose --help`)
 
 Runs the seed's spheronizer case: the embedded REF configuration (600 g of r = 2 mm pellets at
 1000 rpm on the cross-hatched plate), overridden by FILE (any subset of its keys) and by --set
@@ -88,6 +91,13 @@ int main(int argc, char** argv) {
         *o, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
     return s.ok() ? 0 : 1;
+  }
+  if (command == "record" || command == "diagnose") {
+    if (args.size() > 1 && (args[1] == "--help" || args[1] == "-h")) {
+      std::fputs(diagnose::kDiagnoseUsage, stdout);
+      return 0;
+    }
+    return diagnose::run_command(args, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   }
   if (command != "run" && command != "config" && command != "sweep" && command != "piv") {
     std::fprintf(stderr, "spheronizer: unknown command '%s'\n%s", command.c_str(), kUsage);

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""End to end: `spheronizer record` makes two recordings of a reduced case (100 g, 1500 rpm, 30
+frames): a control (the model itself, another packing) and one with a concealed friction change
+(CoF 0.3 instead of 1); `spheronizer diagnose` compares each with the model (3 packings). Checked
+here, from the files alone: the seen count per frame against tracks.csv's rows; every z recomputed
+from located.csv's own columns; the verdict from the rows; the concealed change located where the
+physics puts it (pellets that slip more on the plate move slower above it: mean u_theta in the
+lowest band below the model's); the control with at most 5 % of the observables flagged."""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+tool, work = sys.argv[1], sys.argv[2]
+os.makedirs(work, exist_ok=True)
+camera = os.path.join(work, "camera.toml")
+open(camera, "w").write("""[process]
+ROT_rpm = 1500
+LOAD_g = 100
+plate_start = "full speed from rest"
+
+[camera]
+sector_deg = [-45, 45]
+wall_radius_mm = 150
+depth_of_view_mm = 8
+frame_interval_s = 0.005
+first_frame_s = 0.15
+frames = 30
+z_zero = "groove_floor"
+velocity_noise_abs_m_s = 0.01
+velocity_noise_rel = 0.03
+""")
+model = os.path.join(work, "model.toml")
+open(model, "w").write("[time]\nsettle_s = 0.1\n[run]\nthreads = 2\n")
+
+
+def run(*args):
+    r = subprocess.run([tool, *args], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"FAIL: {' '.join(args)} exited {r.returncode}:\n{r.stderr[-2000:]}")
+    return r.stderr
+
+
+run("record", "--config", model, "--camera", camera, "--out", f"{work}/control", "--set", "run.seed=7")
+run("record", "--config", model, "--camera", camera, "--out", f"{work}/friction", "--set", "CoF=0.3", "--set", "run.seed=7")
+failures = []
+results = {}
+for case in ("control", "friction"):
+    out = f"{work}/diag_{case}"
+    run("diagnose", "--recording", f"{work}/{case}", "--config", model, "--out", out)
+    rows = list(csv.DictReader(open(f"{out}/located.csv")))
+    d = json.load(open(f"{out}/diagnosis.json"))
+    thr = d["z_threshold"]
+    tracks = list(csv.DictReader(open(f"{work}/{case}/tracks.csv")))
+    seen_all = [r for r in rows if r["observable"] == "seen_per_frame" and r["band"] == "all"][0]
+    if abs(float(seen_all["recording"]) - len(tracks) / 30.0) > 1e-9:
+        failures.append(f"{case}: seen per frame {seen_all['recording']} != {len(tracks)} rows / 30 frames")
+    flagged = 0
+    for r in rows:
+        if r["z"] == "nan":
+            if r["differs"] != "0":
+                failures.append(f"{case}: {r['observable']} {r['band']} differs without a z")
+            continue
+        z = (float(r["recording"]) - float(r["model"])) / float(r["sigma"])
+        if not math.isclose(z, float(r["z"]), rel_tol=1e-9, abs_tol=1e-12):
+            failures.append(f"{case}: z of {r['observable']} {r['band']}: {r['z']} vs {z} from its columns")
+        if (abs(z) > thr) != (r["differs"] == "1"):
+            failures.append(f"{case}: {r['observable']} {r['band']}: |z| {abs(z):.2f} vs threshold {thr}, differs {r['differs']}")
+        flagged += r["differs"] == "1"
+    if (d["verdict"] == "clean") != (flagged == 0) or len(d["located"]) != flagged:
+        failures.append(f"{case}: verdict {d['verdict']} with {flagged} flagged rows, {len(d['located'])} located")
+    results[case] = (rows, flagged, d)
+
+rows, flagged, d = results["control"]
+if flagged > 0.05 * len(rows):
+    failures.append(f"control: {flagged} of {len(rows)} observables flagged (at most 5 %)")
+rows, flagged, d = results["friction"]
+low = [r for r in rows if r["observable"] == "mean_u_theta" and r["band"].startswith("z 0-")][0]
+if d["verdict"] != "mismatch" or low["differs"] != "1" or not float(low["recording"]) < float(low["model"]):
+    failures.append(f"friction: verdict {d['verdict']}, lowest band mean u_theta {low['recording']} vs model {low['model']} (differs {low['differs']})")
+print(f"control: {results['control'][1]} of {len(results['control'][0])} flagged; friction: {flagged} flagged, "
+      f"lowest band u_theta {float(low['recording']):.3f} vs {float(low['model']):.3f} m/s (z {float(low['z']):.1f})")
+if failures:
+    print("FAIL:\n  " + "\n  ".join(failures))
+    sys.exit(1)
+print("OK")
