@@ -67,7 +67,11 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   out.particles = w.particles().size();
   const double omega = c.plate_rpm * 2.0 * M_PI / 60.0;
   const std::uint64_t settle = steps_of(c.settle_s);
-  const std::uint64_t last_frame = settle + steps_of(cam.frame_time(cam.frames - 1));
+  const double t_first = o.frames_from_s >= 0 ? o.frames_from_s : cam.first_frame;
+  auto frame_step = [&](std::uint32_t k) {
+    return settle + steps_of(t_first + cam.frame_interval * static_cast<double>(k));
+  };
+  const std::uint64_t last_frame = frame_step(cam.frames - 1);
   // the plate: at rest while settling, then at full speed, or ramped up in steps every 100 steps
   const std::uint64_t ramp = c.ramp_s > 0 ? std::max<std::uint64_t>(1, steps_of(c.ramp_s)) : 0;
   auto omega_at = [&](std::uint64_t step) {
@@ -99,7 +103,7 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
         const double left = spent * static_cast<double>(last_frame - w.step()) /
                             static_cast<double>(std::max<std::uint64_t>(w.step(), 1));
         const char* phase = w.step() < settle                               ? "settling"
-                            : w.step() < settle + steps_of(cam.first_frame) ? "spin-up"
+                            : w.step() < frame_step(0) ? "spin-up"
                                                                             : "frames";
         char b[160];
         std::snprintf(b, sizeof b, "  %s: t = %.3f s of %.3f s, ETA %.0f s", phase, w.time(),
@@ -116,7 +120,9 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   r.has_depth = r.has_u_r = r.has_radius = r.has_track = !o.piv_like;
   r.frames.resize(cam.frames);
   for (std::uint32_t k = 0; k < cam.frames; ++k) {
-    if (auto s = advance_to(settle + steps_of(cam.frame_time(k))); !s.ok()) return s;
+    if (auto s = advance_to(frame_step(k)); !s.ok()) return s;
+    if (k == 0 && !o.save_state.empty())
+      if (auto s = spheronizer::write_spun_up_state(o.save_state, v); !s.ok()) return s;
     r.frames[k] = camera.observe(k, w.particles());
   }
   out.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -26,6 +26,11 @@ struct ModelRecordingOptions {
   std::uint64_t noise_seed = 1;                      ///< the camera's noise (with the recording's stated sigma)
   bool piv_like = false;                             ///< windows as the recording's [piv] (a piv/ recording)
   std::function<void(const std::string&)> progress;  ///< progress lines with ETA (may be empty)
+  /// >= 0: take the frames from this time after the plate's start instead of camera.first_frame_s
+  /// (a branch from a spun-up state of a steady flow; the frames keep the camera's time labels)
+  double frames_from_s = -1.0;
+  /// write the state (write_spun_up_state) here when the first frame is taken ("" : not)
+  std::string save_state;
 };
 
 struct ModelRecording {

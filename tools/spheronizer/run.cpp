@@ -303,10 +303,6 @@ constexpr const char* kRestartLayout =
     "World::write_state";
 }  // namespace
 
-namespace {
-/// The spun-up state as a LIGGGHTS dump, turned back about the vessel axis by the plate's angle:
-/// a run that loads it (run.initial_state) starts with its plate at angle 0, so the pellets meet
-/// the studs as they were (the vessel is symmetric about its axis; only the plate's pattern is not).
 dem::Status write_spun_up_state(const std::string& path, const Vessel& v) {
   const dem::Result<double> angle = v.world.wall_angle(v.plate);  // a flat disk keeps none: it needs none
   const double a = angle.ok() ? -*angle : 0.0, ca = std::cos(a), sa = std::sin(a);
@@ -322,7 +318,6 @@ dem::Status write_spun_up_state(const std::string& path, const Vessel& v) {
   turned.pos_x = x, turned.pos_y = y, turned.vel_x = vx, turned.vel_y = vy, turned.omega_x = wx, turned.omega_y = wy;
   return write_liggghts_dump(path, turned, v.world.step(), 0.0);
 }
-}  // namespace
 
 dem::Result<RunResult> run(const Config& c, const std::function<void(const std::string&)>& progress,
                            const std::vector<FrameObserver>& frames) {

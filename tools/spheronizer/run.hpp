@@ -27,6 +27,11 @@ dem::Result<Vessel> build_vessel(const Config& c);
 /// Inserts round(LOAD / m_p) pellets (a size distribution: radii drawn until within one pellet of
 /// LOAD, size_distribution.hpp) on a jittered lattice of the largest diameter, none overlapping.
 dem::Status fill(Vessel& v, const Config& c);
+/// The state as a LIGGGHTS dump, turned back about the vessel axis by the plate's angle: a run
+/// that loads it (run.initial_state) starts with its plate at angle 0, so the pellets meet the
+/// studs as they were (the vessel is symmetric about its axis; only the plate's pattern is not).
+/// The contact history is not in it.
+dem::Status write_spun_up_state(const std::string& path, const Vessel& v);
 /// Checks a loaded state before the first step: duplicate ids, radii outside PS +- the tolerance,
 /// centres outside the vessel, below the plate or above the lid, wall and pair overlaps deeper than
 /// c.initial_state_max_overlap of the radius. An error naming the atoms (up to 20 of them), or a
