@@ -102,9 +102,7 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
         const double spent = std::chrono::duration<double>(now - t0).count();
         const double left = spent * static_cast<double>(last_frame - w.step()) /
                             static_cast<double>(std::max<std::uint64_t>(w.step(), 1));
-        const char* phase = w.step() < settle                               ? "settling"
-                            : w.step() < frame_step(0) ? "spin-up"
-                                                                            : "frames";
+        const char* phase = w.step() < settle ? "settling" : w.step() < frame_step(0) ? "spin-up" : "frames";
         char b[160];
         std::snprintf(b, sizeof b, "  %s: t = %.3f s of %.3f s, ETA %.0f s", phase, w.time(),
                       static_cast<double>(last_frame) * dt, left);
