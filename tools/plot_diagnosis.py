@@ -2,6 +2,7 @@
 """fig_located.png of a diagnosis folder: recording against model per observable and height band,
 the bands that differ shaded; the speed distributions beside each other. Exit 3 without matplotlib."""
 import csv
+import json
 import math
 import os
 import sys
@@ -60,5 +61,57 @@ def main(d):
     fig.savefig(os.path.join(d, "fig_located.png"), dpi=110)
 
 
+def before_after(d):
+    """fig_before_after.png: on the frames the fit did not use, the recording against the baseline
+    and the fitted model per band, and the speed distributions."""
+    path = os.path.join(d, "before_after.csv")
+    if not os.path.exists(path):
+        return
+    rows = list(csv.DictReader(open(path)))
+    if not any(r["fitted"] for r in rows):
+        return
+    banded = ["seen_per_frame", "mean_u_theta", "sd_u_theta", "mean_u_z", "sd_u_z"]
+    fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
+    val = lambda r, k: float(r[k]) if r[k] not in ("", "nan", "null") else math.nan
+    for ax, name in zip(axes.flat, banded):
+        sel = [r for r in rows if r["observable"] == name and r["band"] != "all"]
+        z = [0.5 * sum(float(x) for x in r["band"].split()[1].split("-")) for r in sel]
+        ax.errorbar([val(r, "recording_check") for r in sel], z, xerr=[val(r, "recording_check_sd") for r in sel],
+                    fmt="o-", color="k", ms=3, label="recording (unused frames)")
+        ax.plot([val(r, "baseline") for r in sel], z, "s--", color="tab:red", ms=3, label="baseline")
+        ax.plot([val(r, "fitted") for r in sel], z, "^-", color="tab:blue", ms=3, label="fitted")
+        ax.set_xlabel(f"{name} [{sel[0]['unit'] if sel else ''}]")
+        ax.set_ylabel("z [mm]")
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=8)
+    ax = axes.flat[5]
+    sd = list(csv.DictReader(open(os.path.join(d, "speed_distribution.csv"))))
+    v = [float(r["speed_m_s"]) for r in sd]
+    dens = [float(r["recording"]) for r in sd]
+    ax.plot(v, dens, "k-", label="recording")
+    ax.plot(v, [float(r["model_1"]) for r in sd], "--", color="tab:red", label="baseline (packing 1)")
+    if "fitted" in sd[0]:
+        ax.plot(v, [float(r["fitted"]) for r in sd], "-", color="tab:blue", label="fitted")
+    total, run, vmax = sum(dens), 0.0, v[-1] if v else 1.0
+    for vi, di in zip(v, dens):
+        run += di
+        if total > 0 and run >= 0.995 * total:
+            vmax = vi
+            break
+    ax.set_xlim(0, 1.2 * vmax)
+    ax.set_xlabel("speed seen [m/s]")
+    ax.set_ylabel("density [s/m]")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    j = json.load(open(os.path.join(d, "diagnosis.json")))
+    fit = j.get("fit") or {}
+    title = ", ".join(f"{e} = {v:.4g}" for e, v in zip(fit.get("effects", []), fit.get("values", [])))
+    fig.suptitle(f"before and after the fit ({title}); misfit on unused frames "
+                 f"{fit.get('misfit_before_unused_frames', float('nan')):.3g} -> {fit.get('misfit_after_unused_frames', float('nan')):.3g}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(d, "fig_before_after.png"), dpi=110)
+
+
 if __name__ == "__main__":
     main(sys.argv[1])
+    before_after(sys.argv[1])

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "diagnosis.hpp"
 #include "config.hpp"
 #include "locate.hpp"
 #include "model_recording.hpp"
@@ -20,7 +21,7 @@ namespace diagnose {
 const char* kDiagnoseUsage =
     R"(usage: spheronizer record --config MODEL.toml --camera camera.toml [--set KEY=VALUE]... [--out DIR] [--noise-seed N] [--piv]
        spheronizer diagnose --recording DIR --config MODEL.toml [--set KEY=VALUE]... [--out DIR] [--replicas N]
-                            [--z-threshold Z] [--band-mm W] [--budget-min N]
+                            [--z-threshold Z] [--band-mm W] [--budget-min N] [--relax-s S] [--locate-only]
 
 `record` runs MODEL.toml (the `run` format, over the embedded REF) with camera.toml's process
 (ROT_rpm, LOAD_g, plate_start) and writes what its camera sees as a recording folder (default
@@ -36,6 +37,14 @@ spread of u_theta and u_z; height and speed quantiles; time correlations), their
 (recording: moving-block bootstrap over frames; model: the replicas), and writes into DIR
 (default out/diagnosis) located.csv, diagnosis.json (verdict clean | mismatch, located),
 report.md and fig_located.png. --z-threshold (default 4) is where an observable differs.
+A mismatch is then explained (not with --locate-only): from packing 1's state at its first frame
+the baseline is continued and each candidate effect switched on (rolling resistance, cohesion, a
+size spread (filled anew), wall, plate and pellet friction, restitution, its dependence on the
+impact, stiffness, drag), each run --relax-s (default 0.4 s) before its frames; the candidates are
+ranked by how much of the discrepancy their signature explains, the leader (or a pair) fitted
+with real runs on the first half of the frames and checked on the second half; improved_model.toml,
+before_after.csv and fig_before_after.png are written. Progress and ETA on stderr; --budget-min
+(default 30) stops a diagnosis that would run longer.
 )";
 
 namespace {
@@ -44,26 +53,14 @@ using Clock = std::chrono::steady_clock;
 
 std::string num(double v) { return std::isfinite(v) ? dem_tools::shortest_decimal(v) : std::string("null"); }
 
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    if (ch == '\n') {
-      o += "\\n";
-      continue;
-    }
-    o += ch;
-  }
-  return o + "\"";
-}
-
 struct Args {
   std::string command, config, camera, recording, out;
   std::vector<std::string> sets;
   std::uint64_t noise_seed = 1;
   bool piv = false;
   int replicas = 3;
-  double z_threshold = 4.0, band_mm = 5.0, budget_min = 30.0;
+  double z_threshold = 4.0, band_mm = 5.0, budget_min = 30.0, relax_s = 0.4;
+  bool locate_only = false;
 };
 
 dem::Result<Args> parse(const std::vector<std::string>& a) {
@@ -107,6 +104,10 @@ dem::Result<Args> parse(const std::vector<std::string>& a) {
       s = number(0.5, 100, r.z_threshold);
     } else if (f == "--band-mm" && r.command == "diagnose") {
       s = number(0.5, 100, r.band_mm);
+    } else if (f == "--relax-s" && r.command == "diagnose") {
+      s = number(0, 10, r.relax_s);
+    } else if (f == "--locate-only" && r.command == "diagnose") {
+      r.locate_only = true;
     } else if (f == "--budget-min" && r.command == "diagnose") {
       s = number(1, 1e4, r.budget_min);
     } else {
@@ -166,7 +167,6 @@ int record(const Args& a, const std::function<void(const std::string&)>& progres
 }
 
 int diagnose_recording(const Args& a, const std::function<void(const std::string&)>& progress) {
-  const auto t0 = Clock::now();
   auto fail = [&](const std::string& m) {
     progress("spheronizer: " + m);
     return 1;
@@ -175,136 +175,20 @@ int diagnose_recording(const Args& a, const std::function<void(const std::string
   if (!rec) return fail(rec.status().message);
   auto c = model_config(a);
   if (!c) return fail(c.status().message);
-  const std::vector<std::string> process_notes = apply_recording_process(*c, rec->camera);
-  for (const std::string& line : process_notes) progress("diagnose: " + line);
+  const std::vector<std::string> notes = apply_recording_process(*c, rec->camera);
+  for (const std::string& line : notes) progress("diagnose: " + line);
   if (auto s = check_against_vessel(rec->camera, c->vessel_radius, c->lid_height); !s.ok()) return fail(s.message);
-  std::error_code ec;
-  std::filesystem::create_directories(a.out, ec);
-  if (ec) return fail("--out '" + a.out + "': " + ec.message());
-
-  ObservableOptions opt;
-  opt.bands = default_bands(rec->camera, 1e-3 * a.band_mm);
-  if (!rec->camera.has_piv) {  // tracks: the bands reach up to where 99 % of the recording's pellets were seen
-    std::vector<double> z;
-    for (const Frame& f : rec->frames)
-      for (const Seen& s : f.seen) z.push_back(s.z);
-    if (!z.empty()) {
-      std::sort(z.begin(), z.end());
-      const double top = std::min(c->lid_height, z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size() - 1))]);
-      const double w = 1e-3 * a.band_mm;
-      while (opt.bands.edges.back() + 1e-12 < top) opt.bands.edges.push_back(opt.bands.edges.back() + w);
-    }
-  }
-  const double interval = rec->camera.frame_interval;
-  const auto block_of = [&](const std::vector<Frame>& f) {
-    return static_cast<std::uint32_t>(std::ceil(2.0 * integrated_correlation_frames(f)));
-  };
-  const ObservableSet rec_obs = compute_observables(rec->frames, interval, opt);
-  const std::uint32_t rec_block = block_of(rec->frames);
-  const std::vector<double> rec_sd = bootstrap_sd(rec->frames, interval, opt, rec_block, 200, 1);
-
-  std::vector<ObservableSet> model_obs;
-  std::vector<std::vector<double>> model_sd;
-  std::vector<double> replica_wall;
-  std::uint64_t lost = 0;
-  for (int k = 0; k < a.replicas; ++k) {
-    spheronizer::Config ck = *c;
-    ck.seed = c->seed + static_cast<unsigned>(k);
-    ModelRecordingOptions o;
-    o.noise_seed = 1000 + static_cast<std::uint64_t>(k);
-    o.piv_like = rec->kind == RecordingKind::piv;
-    o.progress = [&](const std::string& line) {
-      progress("replica " + std::to_string(k + 1) + "/" + std::to_string(a.replicas) + line);
-    };
-    const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (k > 0)
-      progress("diagnose: replica " + std::to_string(k + 1) + " of " + std::to_string(a.replicas) + ", ETA " +
-               num(std::round(spent / k * (a.replicas - k))) + " s");
-    if (spent / 60.0 > a.budget_min)
-      return fail("the budget of " + num(a.budget_min) + " min is spent before replica " + std::to_string(k + 1));
-    auto m = record_model(ck, rec->camera, o);
-    if (!m) return fail(m.status().message);
-    lost += m->lost_particles;
-    replica_wall.push_back(m->wall_time_s);
-    model_obs.push_back(compute_observables(m->recording.frames, interval, opt));
-    model_sd.push_back(bootstrap_sd(m->recording.frames, interval, opt, block_of(m->recording.frames), 200, 2 + k));
-    if (auto s = write_recording(m->recording, a.out + "/replica_" + std::to_string(k + 1)); !s.ok())
-      return fail(s.message);
-  }
-  auto located = locate(rec_obs, rec_sd, model_obs, model_sd, a.z_threshold);
-  if (!located) return fail(located.status().message);
-  if (auto s = write_located_csv(*located, a.out + "/located.csv"); !s.ok()) return fail(s.message);
-  {  // the speed distributions side by side (for the figure and a spreadsheet)
-    dem_tools::AtomicFile f(a.out + "/speed_distribution.csv");
-    f << "speed_m_s,recording";
-    for (int k = 0; k < a.replicas; ++k) f << ",model_" << k + 1;
-    f << "\n";
-    std::size_t n = rec_obs.speed_density.size();
-    for (const auto& m : model_obs) n = std::max(n, m.speed_density.size());
-    for (std::size_t b = 0; b < n; ++b) {
-      f << num((static_cast<double>(b) + 0.5) * opt.speed_bin) << ","
-        << num(b < rec_obs.speed_density.size() ? rec_obs.speed_density[b] : 0.0);
-      for (const auto& m : model_obs) f << "," << num(b < m.speed_density.size() ? m.speed_density[b] : 0.0);
-      f << "\n";
-    }
-    if (auto s = f.commit(); !s.ok()) return fail(s.message);
-  }
-  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
-  const bool clean = located->clean();
-  {
-    dem_tools::AtomicFile f(a.out + "/diagnosis.json");
-    f << "{\n  \"verdict\": \"" << (clean ? "clean" : "mismatch") << "\",\n  \"z_threshold\": " << num(a.z_threshold)
-      << ",\n  \"recording\": " << json_string(a.recording) << ",\n  \"model\": " << json_string(a.config)
-      << ",\n  \"process_from_recording\": [";
-    for (std::size_t i = 0; i < process_notes.size(); ++i) f << (i ? ", " : "") << json_string(process_notes[i]);
-    f << "],\n  \"located\": [";
-    bool first = true;
-    for (const Comparison& r : located->rows) {
-      if (!r.differs) continue;
-      f << (first ? "\n" : ",\n") << "    {\"observable\": " << json_string(r.name)
-        << ", \"band\": " << json_string(r.band) << ", \"unit\": " << json_string(r.unit)
-        << ", \"recording\": " << num(r.recording) << ", \"model\": " << num(r.model) << ", \"sigma\": " << num(r.sigma)
-        << ", \"z\": " << num(r.z) << "}";
-      first = false;
-    }
-    f << (first ? "" : "\n  ") << "],\n  \"observables_compared\": " << located->rows.size()
-      << ",\n  \"recording_speed_modes_m_s\": [";
-    for (std::size_t i = 0; i < rec_obs.speed_modes.size(); ++i) f << (i ? ", " : "") << num(rec_obs.speed_modes[i]);
-    f << "],\n  \"model_speed_modes_m_s\": [";
-    for (std::size_t i = 0; i < model_obs[0].speed_modes.size(); ++i)
-      f << (i ? ", " : "") << num(model_obs[0].speed_modes[i]);
-    f << "],\n  \"bootstrap_block_frames\": " << rec_block << ",\n  \"replicas\": " << a.replicas
-      << ",\n  \"simulations\": " << a.replicas << ",\n  \"lost_particles\": " << lost
-      << ",\n  \"wall_time_s\": " << num(wall)
-      << ",\n  \"stage\": \"locate (the explanation by candidate effects is not built yet)\"\n}\n";
-    if (auto s = f.commit(); !s.ok()) return fail(s.message);
-  }
-  {
-    dem_tools::AtomicFile f(a.out + "/report.md");
-    f << "# Diagnosis of " << a.recording << " against " << a.config << "\n\n";
-    f << "**Verdict: " << (clean ? "clean" : "mismatch") << "** — " << located->differing() << " of "
-      << located->rows.size() << " observables differ beyond |z| > " << num(a.z_threshold) << ".\n\n";
-    for (const std::string& line : process_notes) f << "- " << line << "\n";
-    f << "- Model: " << a.replicas << " packings (seeds " << c->seed << "-" << c->seed + a.replicas - 1
-      << "), the recording's camera with its noise; " << lost << " pellets lost.\n";
-    f << "- Recording: " << rec->frames.size() << " frames every " << num(interval) << " s from "
-      << num(rec->camera.first_frame) << " s after the plate started; bootstrap blocks of " << rec_block
-      << " frames.\n\n";
-    f << "| observable | band | recording | model | sigma | z |\n|---|---|---|---|---|---|\n";
-    for (const Comparison& r : located->rows)
-      if (r.differs)
-        f << "| " << r.name << " | " << r.band << " | " << num(r.recording) << " | " << num(r.model) << " | "
-          << num(r.sigma) << " | " << num(std::round(r.z * 100) / 100) << " |\n";
-    if (clean) f << "\nNothing differs beyond the uncertainty: nothing is named.\n";
-    f << "\nAll observables: located.csv; figure: fig_located.png.\n";
-    if (auto s = f.commit(); !s.ok()) return fail(s.message);
-  }
-  const std::string plot = std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_diagnosis.py '" + a.out + "'";
-  if (std::system(plot.c_str()) != 0)
-    progress("spheronizer: warning: fig_located.png not drawn; the results are complete");
-  progress("diagnose: " + std::string(clean ? "clean" : "mismatch") + ", " + std::to_string(located->differing()) +
-           " observables differ; " + std::to_string(a.replicas) + " simulations, " + num(std::round(wall)) +
-           " s wall time; results in " + a.out);
+  DiagnosisOptions o;
+  o.out = a.out;
+  o.model_path = a.config;
+  o.replicas = a.replicas;
+  o.z_threshold = a.z_threshold;
+  o.band_mm = a.band_mm;
+  o.budget_min = a.budget_min;
+  o.relax_s = a.relax_s;
+  o.explain = !a.locate_only;
+  o.progress = progress;
+  if (auto s = run_diagnosis(*rec, *c, notes, o); !s.ok()) return fail(s.message);
   return 0;
 }
 

@@ -1,0 +1,480 @@
+#include "diagnosis.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <limits>
+#include <optional>
+
+#include "atomic_file.hpp"
+#include "candidates.hpp"
+#include "explain.hpp"
+#include "locate.hpp"
+#include "model_recording.hpp"
+#include "observables.hpp"
+
+namespace diagnose {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string num(double v) { return std::isfinite(v) ? dem_tools::shortest_decimal(v) : std::string("null"); }
+std::string js(const std::string& s) {
+  std::string o = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    if (ch == '\n') {
+      o += "\\n";
+      continue;
+    }
+    o += ch;
+  }
+  return o + "\"";
+}
+
+/// Observables of a set of frames with their bootstrap sd.
+struct Side {
+  ObservableSet obs;
+  std::vector<double> sd;
+};
+
+/// The frames [from, to) of a recording, as their own series.
+std::vector<Frame> slice(const std::vector<Frame>& f, std::size_t from, std::size_t to) {
+  return {f.begin() + static_cast<std::ptrdiff_t>(from), f.begin() + static_cast<std::ptrdiff_t>(to)};
+}
+
+/// Mean square z of the recording `r` against one model run `m` (its spread per observable
+/// `model_sd`, the located rows' one-replica sd) over the observables both have.
+double misfit(const Side& r, const ObservableSet& m, const std::vector<double>& model_sd) {
+  double s = 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < r.obs.items.size() && i < m.items.size(); ++i) {
+    const double a = r.obs.items[i].value, b = m.items[i].value;
+    const double sig = std::sqrt(r.sd[i] * r.sd[i] + model_sd[i] * model_sd[i]);
+    if (!std::isfinite(a) || !std::isfinite(b) || !(sig > 0)) continue;
+    s += (a - b) * (a - b) / (sig * sig);
+    ++n;
+  }
+  return n ? s / static_cast<double>(n) : kNaN;
+}
+
+/// The model at p as the replicas' mean moved by what the effect changed in a run against its
+/// reference run (the baseline branch, or packing 1 for a new filling): the runs' shared noise and
+/// the branch's own artefacts (no contact history, the branch's start) cancel in the difference.
+ObservableSet shifted(const ObservableSet& mean, const ObservableSet& run, const ObservableSet& reference) {
+  ObservableSet out = run;
+  for (std::size_t i = 0; i < out.items.size() && i < mean.items.size() && i < reference.items.size(); ++i)
+    out.items[i].value = mean.items[i].value + run.items[i].value - reference.items[i].value;
+  return out;
+}
+
+/// The far end's half way: the branch of a signature.
+double signature_value(const Candidate& k) {
+  const double far = (k.high - k.baseline) >= (k.baseline - k.low) ? k.high : k.low;
+  return k.baseline + 0.5 * (far - k.baseline);
+}
+
+struct Fitted {
+  std::vector<Candidate> candidates;
+  std::vector<double> values, sd;                    ///< fitted, and the curvature's standard deviation
+  double misfit_fit = kNaN;                          ///< on the fit frames
+  double misfit_before = kNaN, misfit_after = kNaN;  ///< on the check frames (unused by the fit)
+  ObservableSet model_after;                         ///< the fitted model's run
+  std::vector<std::pair<double, double>> trials;     ///< (value of the last coordinate, misfit_fit)
+};
+
+}  // namespace
+
+dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model, const std::vector<std::string>& notes,
+                          const DiagnosisOptions& o) {
+  const auto t0 = Clock::now();
+  auto say = [&](const std::string& m) {
+    if (o.progress) o.progress(m);
+  };
+  auto bad = [](const std::string& m) { return dem::Status::error(dem::StatusCode::invalid_parameter, m); };
+  std::error_code ec;
+  std::filesystem::create_directories(o.out, ec);
+  if (ec) return bad("--out '" + o.out + "': " + ec.message());
+  const CameraSpec& cam = rec.camera;
+  const double interval = cam.frame_interval;
+  if (rec.frames.size() < 20)
+    return bad(rec.dir + ": " + std::to_string(rec.frames.size()) + " frames; the diagnosis needs at least 20");
+
+  ObservableOptions opt;
+  opt.bands = default_bands(cam, 1e-3 * o.band_mm);
+  if (!cam.has_piv) {  // tracks: the bands reach up to where 99 % of the recording's pellets were seen
+    std::vector<double> z;
+    for (const Frame& f : rec.frames)
+      for (const Seen& s : f.seen) z.push_back(s.z);
+    if (!z.empty()) {
+      std::sort(z.begin(), z.end());
+      const double top =
+          std::min(model.lid_height, z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size() - 1))]);
+      const double w = 1e-3 * o.band_mm;
+      while (opt.bands.edges.back() + 1e-12 < top) opt.bands.edges.push_back(opt.bands.edges.back() + w);
+    }
+  }
+  auto side = [&](const std::vector<Frame>& f, std::uint64_t seed) {
+    const std::uint32_t block = static_cast<std::uint32_t>(std::ceil(2.0 * integrated_correlation_frames(f)));
+    return Side{compute_observables(f, interval, opt), bootstrap_sd(f, interval, opt, block, 200, seed)};
+  };
+  const std::size_t half = rec.frames.size() / 2;
+  const Side rec_all = side(rec.frames, 1);
+  const Side rec_fit = side(slice(rec.frames, 0, half), 2);
+  const Side rec_check = side(slice(rec.frames, half, rec.frames.size()), 3);
+
+  // the simulations, counted, timed and held to the budget
+  int simulations = 0;
+  std::uint64_t lost = 0;
+  double sim_seconds = 0;
+  const std::string state = o.out + "/packing1_state.dump";
+  auto simulate = [&](const spheronizer::Config& c, bool branch, const std::string& what,
+                      const std::string& save_state = "") -> dem::Result<ModelRecording> {
+    const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (spent > 60.0 * o.budget_min)
+      return bad("the budget of " + num(o.budget_min) + " min is spent (" + std::to_string(simulations) +
+                 " simulations) before " + what + "; rerun with a larger --budget-min");
+    say("diagnose: simulation " + std::to_string(simulations + 1) + ": " + what +
+        (simulations ? ", about " + num(std::round(sim_seconds / simulations)) + " s each" : std::string()));
+    spheronizer::Config ck = c;
+    ModelRecordingOptions mo;
+    mo.noise_seed = 1000 + static_cast<std::uint64_t>(simulations);
+    mo.piv_like = rec.kind == RecordingKind::piv;
+    mo.save_state = save_state;
+    if (branch) {
+      ck.initial_state = state;
+      ck.initial_state_check = "warn";
+      ck.initial_state_max_overlap = 1.0;
+      ck.settle_s = 0.0;
+      ck.ramp_s = 0.0;
+      mo.frames_from_s = o.relax_s;
+    }
+    auto m = record_model(ck, cam, mo);
+    if (m) {
+      ++simulations;
+      lost += m->lost_particles;
+      sim_seconds += m->wall_time_s;
+    }
+    return m;
+  };
+
+  // 1. locate: the packings
+  std::vector<ObservableSet> model_obs;
+  std::vector<std::vector<double>> model_sd;
+  std::optional<ObservableSet> packing1;
+  for (int k = 0; k < o.replicas; ++k) {
+    spheronizer::Config ck = model;
+    ck.seed = model.seed + static_cast<unsigned>(k);
+    // packing 1's state at its first frame is the branch point of the signatures and the fit
+    auto m = simulate(ck, false, "packing " + std::to_string(k + 1) + " of " + std::to_string(o.replicas),
+                      k == 0 ? state : std::string());
+    if (!m) return m.status();
+    const Side s = side(m->recording.frames, 10 + static_cast<std::uint64_t>(k));
+    model_obs.push_back(s.obs);
+    model_sd.push_back(s.sd);
+    if (k == 0) packing1 = s.obs;
+    if (auto st = write_recording(m->recording, o.out + "/replica_" + std::to_string(k + 1)); !st.ok()) return st;
+  }
+  auto located = locate(rec_all.obs, rec_all.sd, model_obs, model_sd, o.z_threshold);
+  if (!located) return located.status();
+  if (auto s = write_located_csv(*located, o.out + "/located.csv"); !s.ok()) return s;
+  std::vector<double> one_replica_sd;
+  ObservableSet model_mean = rec_all.obs;
+  for (std::size_t i = 0; i < located->rows.size(); ++i) {
+    one_replica_sd.push_back(located->rows[i].model_sd);
+    model_mean.items[i].value = located->rows[i].model;
+  }
+  const bool clean = located->clean();
+
+  // 2. explain
+  std::vector<Signature> signatures;
+  Explanation explanation;
+  std::optional<Fitted> fitted;
+  std::optional<ObservableSet> baseline_branch;
+  if (!clean && o.explain) {
+    auto b0 = simulate(model, true, "the baseline continued from the branch point");
+    if (!b0) return b0.status();
+    baseline_branch = compute_observables(b0->recording.frames, interval, opt);
+    for (const Candidate& k : candidate_library(model)) {
+      const double p1 = signature_value(k);
+      auto ck = with_candidate(model, k, p1);
+      if (!ck) return ck.status();
+      auto m = simulate(*ck, !k.needs_refill, "signature of " + k.effect + " (" + k.parameter + " = " + num(p1) + ")");
+      if (!m) return m.status();
+      Signature s;
+      s.candidate = k;
+      s.p0 = k.baseline;
+      s.p1 = p1;
+      s.at_p0 = k.needs_refill ? *packing1 : *baseline_branch;
+      s.at_p1 = compute_observables(m->recording.frames, interval, opt);
+      signatures.push_back(std::move(s));
+    }
+    explanation = explain(*located, signatures);
+
+    // 3. fit the leader (or the leading pair) with real runs on the fit frames
+    std::vector<Candidate> lead;
+    std::vector<double> start;
+    auto find = [&](const std::string& e) -> const Signature* {
+      for (const Signature& s : signatures)
+        if (s.candidate.effect == e) return &s;
+      return nullptr;
+    };
+    if (!explanation.pairs.empty() &&
+        explanation.pairs[0].explained_fraction > explanation.ranked[0].explained_fraction) {
+      lead = {find(explanation.pairs[0].first)->candidate, find(explanation.pairs[0].second)->candidate};
+      start = {explanation.pairs[0].estimate_first, explanation.pairs[0].estimate_second};
+    } else if (!explanation.ranked.empty()) {
+      lead = {explanation.ranked[0].candidate};
+      start = {explanation.ranked[0].estimate};
+    }
+    if (!lead.empty()) {
+      Fitted f;
+      f.candidates = lead;
+      f.values = start;
+      f.sd.assign(lead.size(), kNaN);
+      auto evaluate = [&](const std::vector<double>& v) -> dem::Result<std::pair<double, ObservableSet>> {
+        spheronizer::Config c = model;
+        bool refill = false;
+        std::string what;
+        for (std::size_t j = 0; j < lead.size(); ++j) {
+          auto cj = with_candidate(c, lead[j], v[j]);
+          if (!cj) return cj.status();
+          c = *cj;
+          refill = refill || lead[j].needs_refill;
+          what += (j ? ", " : "") + lead[j].parameter + " = " + num(v[j]);
+        }
+        auto m = simulate(c, !refill, "fit: " + what);
+        if (!m) return m.status();
+        ObservableSet obs = shifted(model_mean, compute_observables(m->recording.frames, interval, opt),
+                                    refill ? *packing1 : *baseline_branch);
+        return std::pair<double, ObservableSet>{misfit(rec_fit, obs, one_replica_sd), std::move(obs)};
+      };
+      auto best = evaluate(f.values);
+      if (!best) return best.status();
+      double best_misfit = best->first;
+      ObservableSet best_obs = best->second;
+      for (std::size_t j = 0; j < lead.size(); ++j) {  // one parabola pass per coordinate
+        const Candidate& k = lead[j];
+        const double h = std::max(0.05 * (k.high - k.low), 0.3 * std::abs(f.values[j] - k.baseline));
+        std::vector<std::pair<double, double>> pts{{f.values[j], best_misfit}};
+        for (double x : {f.values[j] - h, f.values[j] + h}) {
+          const double xc = std::clamp(x, k.low, k.high);
+          if (std::abs(xc - f.values[j]) < 1e-12 * (k.high - k.low)) continue;
+          std::vector<double> v = f.values;
+          v[j] = xc;
+          auto e = evaluate(v);
+          if (!e) return e.status();
+          pts.push_back({xc, e->first});
+          if (e->first < best_misfit) best_misfit = e->first, best_obs = e->second, f.values[j] = xc;
+        }
+        std::sort(pts.begin(), pts.end());
+        if (pts.size() == 3) {  // the parabola's vertex, and the curvature's sd (independent observables)
+          const double x1 = pts[0].first, x2 = pts[1].first, x3 = pts[2].first;
+          const double y1 = pts[0].second, y2 = pts[1].second, y3 = pts[2].second;
+          const double den = (x1 - x2) * (x1 - x3) * (x2 - x3);
+          const double A = (x3 * (y2 - y1) + x2 * (y1 - y3) + x1 * (y3 - y2)) / den;
+          const double B = (x3 * x3 * (y1 - y2) + x2 * x2 * (y3 - y1) + x1 * x1 * (y2 - y3)) / den;
+          if (A > 0) {
+            const double xv = std::clamp(-B / (2 * A), k.low, k.high);
+            const double nobs = static_cast<double>(rec_fit.obs.items.size());
+            f.sd[j] = std::sqrt(2.0 / (2.0 * A * nobs));  // chi^2 = n misfit; sigma^2 = 2 / chi''
+            if (std::abs(xv - f.values[j]) > 0.02 * h) {
+              std::vector<double> v = f.values;
+              v[j] = xv;
+              auto e = evaluate(v);
+              if (!e) return e.status();
+              pts.push_back({xv, e->first});
+              if (e->first < best_misfit) best_misfit = e->first, best_obs = e->second, f.values[j] = xv;
+            }
+          }
+        }
+        for (const auto& p : pts) f.trials.push_back(p);
+      }
+      f.misfit_fit = best_misfit;
+      f.model_after = best_obs;
+      f.misfit_before = misfit(rec_check, model_mean, one_replica_sd);
+      f.misfit_after = misfit(rec_check, best_obs, one_replica_sd);
+      fitted = f;
+      // the improved model
+      spheronizer::Config improved = model;
+      for (std::size_t j = 0; j < lead.size(); ++j) improved = *with_candidate(improved, lead[j], f.values[j]);
+      std::string toml = "# The model improved by `spheronizer diagnose` of " + rec.dir + ":";
+      for (std::size_t j = 0; j < lead.size(); ++j)
+        toml += " " + lead[j].effect + " (" + lead[j].parameter + " = " + num(f.values[j]) + ")";
+      toml += "\n" + spheronizer::to_toml(improved, false);
+      if (auto s = dem_tools::write_file_atomically(o.out + "/improved_model.toml", toml); !s.ok()) return s;
+    }
+  }
+
+  // 4. outputs
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  {  // before/after per observable (check frames): recording, baseline, fitted
+    dem_tools::AtomicFile f(o.out + "/before_after.csv");
+    f << "observable,band,unit,recording_check,recording_check_sd,model_sd,baseline,fitted\n";
+    for (std::size_t i = 0; i < rec_check.obs.items.size(); ++i) {
+      const Observable& it = rec_check.obs.items[i];
+      const ObservableSet* before = &model_mean;
+      f << it.name << "," << it.band << "," << it.unit << "," << num(it.value) << "," << num(rec_check.sd[i]) << ","
+        << num(one_replica_sd[i]) << "," << num(before->items[i].value) << ","
+        << (fitted ? num(fitted->model_after.items[i].value) : std::string("")) << "\n";
+    }
+    if (auto s = f.commit(); !s.ok()) return s;
+  }
+  {
+    dem_tools::AtomicFile f(o.out + "/speed_distribution.csv");
+    f << "speed_m_s,recording";
+    for (std::size_t k = 0; k < model_obs.size(); ++k) f << ",model_" << k + 1;
+    if (fitted) f << ",fitted";
+    f << "\n";
+    std::size_t n = rec_all.obs.speed_density.size();
+    for (const auto& m : model_obs) n = std::max(n, m.speed_density.size());
+    if (fitted) n = std::max(n, fitted->model_after.speed_density.size());
+    auto at = [](const ObservableSet& s, std::size_t b) {
+      return b < s.speed_density.size() ? s.speed_density[b] : 0.0;
+    };
+    for (std::size_t b = 0; b < n; ++b) {
+      f << num((static_cast<double>(b) + 0.5) * opt.speed_bin) << "," << num(at(rec_all.obs, b));
+      for (const auto& m : model_obs) f << "," << num(at(m, b));
+      if (fitted) f << "," << num(at(fitted->model_after, b));
+      f << "\n";
+    }
+    if (auto s = f.commit(); !s.ok()) return s;
+  }
+  {
+    dem_tools::AtomicFile f(o.out + "/diagnosis.json");
+    f << "{\n  \"verdict\": \"" << (clean ? "clean" : "mismatch") << "\",\n  \"z_threshold\": " << num(o.z_threshold)
+      << ",\n  \"recording\": " << js(rec.dir) << ",\n  \"model\": " << js(o.model_path)
+      << ",\n  \"process_from_recording\": [";
+    for (std::size_t i = 0; i < notes.size(); ++i) f << (i ? ", " : "") << js(notes[i]);
+    f << "],\n  \"located\": [";
+    bool first = true;
+    for (const Comparison& r : located->rows) {
+      if (!r.differs) continue;
+      f << (first ? "\n" : ",\n") << "    {\"observable\": " << js(r.name) << ", \"band\": " << js(r.band)
+        << ", \"unit\": " << js(r.unit) << ", \"recording\": " << num(r.recording) << ", \"model\": " << num(r.model)
+        << ", \"sigma\": " << num(r.sigma) << ", \"z\": " << num(r.z) << "}";
+      first = false;
+    }
+    f << (first ? "" : "\n  ") << "],\n  \"observables_compared\": " << located->rows.size()
+      << ",\n  \"candidates\": [";
+    for (std::size_t r = 0; r < explanation.ranked.size(); ++r) {
+      const RankedCandidate& c = explanation.ranked[r];
+      double value = c.estimate, lo = kNaN, hi = kNaN, before = c.misfit_before, after = c.misfit_after;
+      bool is_fitted = false;
+      if (fitted)
+        for (std::size_t j = 0; j < fitted->candidates.size(); ++j)
+          if (fitted->candidates[j].effect == c.candidate.effect) {
+            is_fitted = true;
+            value = fitted->values[j];
+            lo = std::isfinite(fitted->sd[j]) ? std::max(c.candidate.low, value - fitted->sd[j]) : kNaN;
+            hi = std::isfinite(fitted->sd[j]) ? std::min(c.candidate.high, value + fitted->sd[j]) : kNaN;
+            before = fitted->misfit_before;
+            after = fitted->misfit_after;
+          }
+      f << (r ? ",\n" : "\n") << "    {\"rank\": " << r + 1 << ", \"effect\": " << js(c.candidate.effect)
+        << ", \"kind\": \"" << kind_name(c.candidate.kind) << "\", \"parameter\": " << js(c.candidate.parameter)
+        << ", \"unit\": " << js(c.candidate.unit) << ", \"baseline\": " << num(c.candidate.baseline)
+        << ", \"value\": " << num(value) << ", \"low\": " << num(lo) << ", \"high\": " << num(hi) << ", \"prior\": ["
+        << num(c.candidate.low) << ", " << num(c.candidate.high) << "], \"fitted\": " << (is_fitted ? "true" : "false")
+        << ", \"misfit_before\": " << num(before) << ", \"misfit_after\": " << num(after)
+        << ", \"explained_fraction\": " << num(c.explained_fraction) << ", \"indistinguishable_from\": [";
+      for (std::size_t k = 0; k < c.indistinguishable_from.size(); ++k)
+        f << (k ? ", " : "") << js(c.indistinguishable_from[k]);
+      f << "]}";
+    }
+    f << (explanation.ranked.empty() ? "" : "\n  ") << "],\n  \"pairs\": [";
+    for (std::size_t r = 0; r < explanation.pairs.size(); ++r) {
+      const PairedCandidates& p = explanation.pairs[r];
+      f << (r ? ", " : "") << "{\"effects\": [" << js(p.first) << ", " << js(p.second) << "], \"values\": ["
+        << num(p.estimate_first) << ", " << num(p.estimate_second)
+        << "], \"explained_fraction\": " << num(p.explained_fraction) << "}";
+    }
+    f << "],\n  \"fit\": ";
+    if (fitted) {
+      f << "{\"effects\": [";
+      for (std::size_t j = 0; j < fitted->candidates.size(); ++j)
+        f << (j ? ", " : "") << js(fitted->candidates[j].effect);
+      f << "], \"values\": [";
+      for (std::size_t j = 0; j < fitted->values.size(); ++j) f << (j ? ", " : "") << num(fitted->values[j]);
+      f << "], \"sd\": [";
+      for (std::size_t j = 0; j < fitted->sd.size(); ++j) f << (j ? ", " : "") << num(fitted->sd[j]);
+      f << "], \"misfit_fit_frames\": " << num(fitted->misfit_fit)
+        << ", \"misfit_before_unused_frames\": " << num(fitted->misfit_before)
+        << ", \"misfit_after_unused_frames\": " << num(fitted->misfit_after)
+        << ", \"misfit_drop\": " << num(1.0 - fitted->misfit_after / fitted->misfit_before)
+        << ", \"improved_model\": \"improved_model.toml\"}";
+    } else {
+      f << "null";
+    }
+    f << ",\n  \"simulations\": " << simulations << ",\n  \"lost_particles\": " << lost
+      << ",\n  \"wall_time_s\": " << num(wall) << "\n}\n";
+    if (auto s = f.commit(); !s.ok()) return s;
+  }
+  {
+    dem_tools::AtomicFile f(o.out + "/report.md");
+    f << "# Diagnosis of " << rec.dir << " against " << o.model_path
+      << "\n\n**Verdict: " << (clean ? "clean" : "mismatch") << "**: " << located->differing() << " of "
+      << located->rows.size() << " observables differ beyond |z| > " << num(o.z_threshold) << ".\n\n";
+    for (const std::string& line : notes) f << "- " << line << "\n";
+    f << "- Model: " << o.replicas << " packings (seeds " << model.seed << "-" << model.seed + o.replicas - 1
+      << ") with the recording's camera and noise; " << simulations << " simulations, " << lost << " pellets lost, "
+      << num(std::round(wall)) << " s wall time.\n\n";
+    if (clean) {
+      f << "Nothing differs beyond the uncertainty: nothing is named.\n";
+    } else {
+      f << "## Where\n\n| observable | band | recording | model | sigma | z |\n|---|---|---|---|---|---|\n";
+      for (const Comparison& r : located->rows)
+        if (r.differs)
+          f << "| " << r.name << " | " << r.band << " | " << num(r.recording) << " | " << num(r.model) << " | "
+            << num(r.sigma) << " | " << num(std::round(r.z * 100) / 100) << " |\n";
+      if (!explanation.ranked.empty()) {
+        f << "\n## Why: the candidates, ranked by the share of the discrepancy their signature explains\n\n"
+          << "| rank | effect | kind | parameter | baseline | estimate | explained | cannot be told from "
+             "|\n|---|---|---|---|---|---|---|---|\n";
+        for (std::size_t r = 0; r < explanation.ranked.size(); ++r) {
+          const RankedCandidate& c = explanation.ranked[r];
+          std::string same;
+          for (const auto& e : c.indistinguishable_from) same += (same.empty() ? "" : ", ") + e;
+          f << "| " << r + 1 << " | " << c.candidate.effect << " | " << kind_name(c.candidate.kind) << " | "
+            << c.candidate.parameter << " [" << c.candidate.unit << "] | " << num(c.candidate.baseline) << " | "
+            << num(c.estimate) << " | " << num(std::round(1000 * c.explained_fraction) / 10) << " % | " << same
+            << " |\n";
+        }
+        for (const PairedCandidates& p : explanation.pairs)
+          f << "\nTwo effects at once: " << p.first << " (" << num(p.estimate_first) << ") and " << p.second << " ("
+            << num(p.estimate_second) << ") explain " << num(std::round(1000 * p.explained_fraction) / 10) << " %.\n";
+      }
+      if (fitted) {
+        f << "\n## The model, fitted with real runs on the first half of the frames\n\n";
+        for (std::size_t j = 0; j < fitted->candidates.size(); ++j)
+          f << "- " << fitted->candidates[j].effect << ": " << fitted->candidates[j].parameter << " = "
+            << num(fitted->values[j]) << " ± " << num(fitted->sd[j]) << " " << fitted->candidates[j].unit
+            << " (baseline " << num(fitted->candidates[j].baseline) << ")\n";
+        f << "- Misfit (mean square z) on the second half, which the fit did not use: " << num(fitted->misfit_before)
+          << " before, " << num(fitted->misfit_after) << " after ("
+          << num(std::round(1000 * (1 - fitted->misfit_after / fitted->misfit_before)) / 10)
+          << " % lower).\n- The improved model: improved_model.toml (`spheronizer run --config "
+             "improved_model.toml`).\n";
+      }
+    }
+    f << "\nAll observables: located.csv, before_after.csv; figures: fig_located.png, fig_before_after.png.\n";
+    if (auto s = f.commit(); !s.ok()) return s;
+  }
+  const std::string plot = std::string("/usr/bin/python3 ") + DEM_TOOLS_DIR + "/plot_diagnosis.py '" + o.out + "'";
+  if (std::system(plot.c_str()) != 0) say("spheronizer: warning: the figures were not drawn; the results are complete");
+  say("diagnose: " + std::string(clean ? "clean" : "mismatch") + ", " + std::to_string(located->differing()) +
+      " observables differ" +
+      (fitted
+           ? "; " + fitted->candidates[0].effect +
+                 (fitted->candidates.size() > 1 ? " + " + fitted->candidates[1].effect : std::string()) +
+                 " fitted, misfit on unused frames " + num(fitted->misfit_before) + " -> " + num(fitted->misfit_after)
+           : std::string()) +
+      "; " + std::to_string(simulations) + " simulations, " + num(std::round(wall)) + " s; results in " + o.out);
+  return dem::Status::success();
+}
+
+}  // namespace diagnose
