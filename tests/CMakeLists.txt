@@ -197,6 +197,6 @@ set_tests_properties(LawFixtures.AreTheOraclesOutput PROPERTIES LABELS unit)
 add_executable(dem_diagnose_tests diagnose/recording_test.cpp diagnose/camera_observables_test.cpp diagnose/candidates_test.cpp diagnose/explain_test.cpp)
 target_link_libraries(dem_diagnose_tests PRIVATE dem_diagnose GTest::gtest_main)
 gtest_discover_tests(dem_diagnose_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
-add_test(NAME Diagnose.RecordAndLocateAConcealedFrictionChange
+add_test(NAME Diagnose.ConcealedPlateFrictionLocatedNamedAndFitted
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diagnose/check_diagnose.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/diagnose-e2e)
-set_tests_properties(Diagnose.RecordAndLocateAConcealedFrictionChange PROPERTIES LABELS unit TIMEOUT 600)
+set_tests_properties(Diagnose.ConcealedPlateFrictionLocatedNamedAndFitted PROPERTIES LABELS "unit;slow" TIMEOUT 900)

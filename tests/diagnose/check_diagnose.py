@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
-"""End to end: `spheronizer record` makes two recordings of a reduced case (100 g, 1500 rpm, 30
-frames): a control (the model itself, another packing) and one with a concealed friction change
-(CoF 0.3 instead of 1); `spheronizer diagnose` compares each with the model (3 packings). Checked
-here, from the files alone: the seen count per frame against tracks.csv's rows; every z recomputed
-from located.csv's own columns; the verdict from the rows; the concealed change located where the
-physics puts it (pellets that slip more on the plate move slower above it: mean u_theta in the
-lowest band below the model's); the control with at most 5 % of the observables flagged."""
+"""End to end: `spheronizer record` makes two recordings of a reduced case (100 g, 1500 rpm, 60
+frames from 0.6 s after the plate started): a control (the model itself, another packing) and one
+with a concealed change of the pellet-plate friction (0.4 instead of 1); `spheronizer diagnose`
+compares each with the model (3 packings; the control: locate only). Checked here, from the files
+alone: the seen count per frame against tracks.csv's rows; every z recomputed from located.csv's
+own columns; the verdict from the rows; the control with at most 5 % of the observables flagged;
+the concealed change located where the physics puts it (pellets that slip more on the plate move
+slower above it: mean u_theta in the lowest band below the model's), plate_friction ranked first
+as a recalibration, its fitted value within 40 % of the truth (this reduced case's tolerance; the
+full-size proof set is the issue's), the misfit on the frames the fit did not use lower after the
+fit than before, and improved_model.toml carrying the fitted friction."""
 import csv
 import json
 import math
@@ -26,8 +30,8 @@ sector_deg = [-45, 45]
 wall_radius_mm = 150
 depth_of_view_mm = 8
 frame_interval_s = 0.005
-first_frame_s = 0.15
-frames = 30
+first_frame_s = 0.6
+frames = 60
 z_zero = "groove_floor"
 velocity_noise_abs_m_s = 0.01
 velocity_noise_rel = 0.03
@@ -44,19 +48,21 @@ def run(*args):
 
 
 run("record", "--config", model, "--camera", camera, "--out", f"{work}/control", "--set", "run.seed=7")
-run("record", "--config", model, "--camera", camera, "--out", f"{work}/friction", "--set", "CoF=0.3", "--set", "run.seed=7")
+run("record", "--config", model, "--camera", camera, "--out", f"{work}/friction", "--set", "pair.particle_plate.CoF=0.4",
+    "--set", "run.seed=7")
 failures = []
 results = {}
 for case in ("control", "friction"):
     out = f"{work}/diag_{case}"
-    run("diagnose", "--recording", f"{work}/{case}", "--config", model, "--out", out)
+    extra = ["--locate-only"] if case == "control" else ["--relax-s", "0.45"]
+    run("diagnose", "--recording", f"{work}/{case}", "--config", model, "--out", out, *extra)
     rows = list(csv.DictReader(open(f"{out}/located.csv")))
     d = json.load(open(f"{out}/diagnosis.json"))
     thr = d["z_threshold"]
     tracks = list(csv.DictReader(open(f"{work}/{case}/tracks.csv")))
     seen_all = [r for r in rows if r["observable"] == "seen_per_frame" and r["band"] == "all"][0]
-    if abs(float(seen_all["recording"]) - len(tracks) / 30.0) > 1e-9:
-        failures.append(f"{case}: seen per frame {seen_all['recording']} != {len(tracks)} rows / 30 frames")
+    if abs(float(seen_all["recording"]) - len(tracks) / 60.0) > 1e-9:
+        failures.append(f"{case}: seen per frame {seen_all['recording']} != {len(tracks)} rows / 60 frames")
     flagged = 0
     for r in rows:
         if r["z"] == "nan":
@@ -80,6 +86,21 @@ rows, flagged, d = results["friction"]
 low = [r for r in rows if r["observable"] == "mean_u_theta" and r["band"].startswith("z 0-")][0]
 if d["verdict"] != "mismatch" or low["differs"] != "1" or not float(low["recording"]) < float(low["model"]):
     failures.append(f"friction: verdict {d['verdict']}, lowest band mean u_theta {low['recording']} vs model {low['model']} (differs {low['differs']})")
+cands = d["candidates"]
+fit = d["fit"] or {}
+if not cands or cands[0]["effect"] != "plate_friction" or cands[0]["kind"] != "recalibration":
+    failures.append(f"friction: ranked first {cands[0]['effect'] if cands else None}, not plate_friction")
+else:
+    v = cands[0]["value"]
+    if not abs(v - 0.4) <= 0.4 * 0.4:
+        failures.append(f"friction: fitted plate CoF {v} not within 40 % of 0.4")
+    toml = open(f"{work}/diag_friction/improved_model.toml").read()
+    if f"CoF = {v}" not in toml.split("[pair.particle_plate]")[1].split("[")[0] and f"CoF = {v:.17g}" not in toml:
+        failures.append("friction: improved_model.toml does not carry the fitted plate friction")
+if not (fit.get("misfit_after_unused_frames", 1e99) < fit.get("misfit_before_unused_frames", 0)):
+    failures.append(f"friction: misfit on unused frames {fit.get('misfit_before_unused_frames')} -> {fit.get('misfit_after_unused_frames')}")
+print(f"plate friction fitted {cands[0]['value'] if cands else None} (truth 0.4), misfit on unused frames "
+      f"{fit.get('misfit_before_unused_frames')} -> {fit.get('misfit_after_unused_frames')}, {d['simulations']} simulations")
 print(f"control: {results['control'][1]} of {len(results['control'][0])} flagged; friction: {flagged} flagged, "
       f"lowest band u_theta {float(low['recording']):.3f} vs {float(low['model']):.3f} m/s (z {float(low['z']):.1f})")
 if failures:

@@ -62,16 +62,6 @@ double misfit(const Side& r, const ObservableSet& m, const std::vector<double>& 
   return n ? s / static_cast<double>(n) : kNaN;
 }
 
-/// The model at p as the replicas' mean moved by what the effect changed in a run against its
-/// reference run (the baseline branch, or packing 1 for a new filling): the runs' shared noise and
-/// the branch's own artefacts (no contact history, the branch's start) cancel in the difference.
-ObservableSet shifted(const ObservableSet& mean, const ObservableSet& run, const ObservableSet& reference) {
-  ObservableSet out = run;
-  for (std::size_t i = 0; i < out.items.size() && i < mean.items.size() && i < reference.items.size(); ++i)
-    out.items[i].value = mean.items[i].value + run.items[i].value - reference.items[i].value;
-  return out;
-}
-
 /// The far end's half way: the branch of a signature.
 double signature_value(const Candidate& k) {
   const double far = (k.high - k.baseline) >= (k.baseline - k.low) ? k.high : k.low;
@@ -183,11 +173,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   if (!located) return located.status();
   if (auto s = write_located_csv(*located, o.out + "/located.csv"); !s.ok()) return s;
   std::vector<double> one_replica_sd;
-  ObservableSet model_mean = rec_all.obs;
-  for (std::size_t i = 0; i < located->rows.size(); ++i) {
-    one_replica_sd.push_back(located->rows[i].model_sd);
-    model_mean.items[i].value = located->rows[i].model;
-  }
+  for (const Comparison& c : located->rows) one_replica_sd.push_back(c.model_sd);
   const bool clean = located->clean();
 
   // 2. explain
@@ -249,8 +235,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         }
         auto m = simulate(c, !refill, "fit: " + what);
         if (!m) return m.status();
-        ObservableSet obs = shifted(model_mean, compute_observables(m->recording.frames, interval, opt),
-                                    refill ? *packing1 : *baseline_branch);
+        ObservableSet obs = compute_observables(m->recording.frames, interval, opt);
         return std::pair<double, ObservableSet>{misfit(rec_fit, obs, one_replica_sd), std::move(obs)};
       };
       auto best = evaluate(f.values);
@@ -281,7 +266,10 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
           if (A > 0) {
             const double xv = std::clamp(-B / (2 * A), k.low, k.high);
             const double nobs = static_cast<double>(rec_fit.obs.items.size());
-            f.sd[j] = std::sqrt(2.0 / (2.0 * A * nobs));  // chi^2 = n misfit; sigma^2 = 2 / chi''
+            // chi^2 = n misfit, sigma^2 = 2 / chi'' scaled by the reduced chi^2 (the misfit at the
+            // vertex): the observables taken as independent, so a lower bound where they correlate
+            const double at_vertex = std::max(1.0, A * xv * xv + B * xv + (y1 - A * x1 * x1 - B * x1));
+            f.sd[j] = std::sqrt(at_vertex / (A * nobs));
             if (std::abs(xv - f.values[j]) > 0.02 * h) {
               std::vector<double> v = f.values;
               v[j] = xv;
@@ -295,13 +283,16 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         for (const auto& p : pts) f.trials.push_back(p);
       }
       f.misfit_fit = best_misfit;
-      f.model_after = best_obs;
-      f.misfit_before = misfit(rec_check, model_mean, one_replica_sd);
-      f.misfit_after = misfit(rec_check, best_obs, one_replica_sd);
-      fitted = f;
-      // the improved model
+      // the improved model run as a user runs it (filled, settled, spun up: packing 1's seed),
+      // against packing 1 of the baseline, on the frames the fit did not use
       spheronizer::Config improved = model;
       for (std::size_t j = 0; j < lead.size(); ++j) improved = *with_candidate(improved, lead[j], f.values[j]);
+      auto after = simulate(improved, false, "the improved model, filled anew");
+      if (!after) return after.status();
+      f.model_after = compute_observables(after->recording.frames, interval, opt);
+      f.misfit_before = misfit(rec_check, *packing1, one_replica_sd);
+      f.misfit_after = misfit(rec_check, f.model_after, one_replica_sd);
+      fitted = f;
       std::string toml = "# The model improved by `spheronizer diagnose` of " + rec.dir + ":";
       for (std::size_t j = 0; j < lead.size(); ++j)
         toml += " " + lead[j].effect + " (" + lead[j].parameter + " = " + num(f.values[j]) + ")";
@@ -317,7 +308,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
     f << "observable,band,unit,recording_check,recording_check_sd,model_sd,baseline,fitted\n";
     for (std::size_t i = 0; i < rec_check.obs.items.size(); ++i) {
       const Observable& it = rec_check.obs.items[i];
-      const ObservableSet* before = &model_mean;
+      const ObservableSet* before = &*packing1;
       f << it.name << "," << it.band << "," << it.unit << "," << num(it.value) << "," << num(rec_check.sd[i]) << ","
         << num(one_replica_sd[i]) << "," << num(before->items[i].value) << ","
         << (fitted ? num(fitted->model_after.items[i].value) : std::string("")) << "\n";
@@ -406,6 +397,8 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         << ", \"misfit_before_unused_frames\": " << num(fitted->misfit_before)
         << ", \"misfit_after_unused_frames\": " << num(fitted->misfit_after)
         << ", \"misfit_drop\": " << num(1.0 - fitted->misfit_after / fitted->misfit_before)
+        << ", \"before\": \"packing 1 of the baseline\", \"after\": \"the improved model filled anew (packing 1's "
+           "seed)\""
         << ", \"improved_model\": \"improved_model.toml\"}";
     } else {
       f << "null";
@@ -457,7 +450,8 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         f << "- Misfit (mean square z) on the second half, which the fit did not use: " << num(fitted->misfit_before)
           << " before, " << num(fitted->misfit_after) << " after ("
           << num(std::round(1000 * (1 - fitted->misfit_after / fitted->misfit_before)) / 10)
-          << " % lower).\n- The improved model: improved_model.toml (`spheronizer run --config "
+          << " % lower; both full runs with packing 1's seed, the improved one filled anew).\n- The improved model: "
+             "improved_model.toml (`spheronizer run --config "
              "improved_model.toml`).\n";
       }
     }
