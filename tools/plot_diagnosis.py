@@ -5,6 +5,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 try:
@@ -15,24 +16,27 @@ except ImportError:
     sys.exit(3)
 
 
+def band_range(label):
+    """(low, high) [mm] of a band label "z 5-10 mm" (either bound may be negative)."""
+    m = re.match(r"z (-?[0-9.]+)-(-?[0-9.]+) mm", label)
+    return float(m.group(1)), float(m.group(2))
+
+
 def main(d):
     rows = list(csv.DictReader(open(os.path.join(d, "located.csv"))))
     banded = ["seen_per_frame", "mean_u_theta", "sd_u_theta", "mean_u_z", "sd_u_z"]
     fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
     for ax, name in zip(axes.flat, banded):
         sel = [r for r in rows if r["observable"] == name and r["band"] != "all"]
-        z = []
-        for r in sel:
-            lo, hi = r["band"].split()[1].split("-")
-            z.append(0.5 * (float(lo) + float(hi)))
+        z = [0.5 * sum(band_range(r["band"])) for r in sel]
         f = lambda k: [float(r[k]) if r[k] != "nan" else math.nan for r in sel]
         rec, rsd, mod, msd = f("recording"), f("recording_sd"), f("model"), f("model_sd")
         ax.errorbar(rec, z, xerr=rsd, fmt="o-", color="k", ms=3, label="recording")
         ax.errorbar(mod, z, xerr=msd, fmt="s--", color="tab:red", ms=3, label="model")
         for r, zc in zip(sel, z):
             if r["differs"] == "1":
-                lo, hi = r["band"].split()[1].split("-")
-                ax.axhspan(float(lo), float(hi), color="gold", alpha=0.35, lw=0)
+                lo, hi = band_range(r["band"])
+                ax.axhspan(lo, hi, color="gold", alpha=0.35, lw=0)
         unit = sel[0]["unit"] if sel else ""
         ax.set_xlabel(f"{name} [{unit}]")
         ax.set_ylabel("z [mm]")
@@ -75,7 +79,7 @@ def before_after(d):
     val = lambda r, k: float(r[k]) if r[k] not in ("", "nan", "null") else math.nan
     for ax, name in zip(axes.flat, banded):
         sel = [r for r in rows if r["observable"] == name and r["band"] != "all"]
-        z = [0.5 * sum(float(x) for x in r["band"].split()[1].split("-")) for r in sel]
+        z = [0.5 * sum(band_range(r["band"])) for r in sel]
         ax.errorbar([val(r, "recording_check") for r in sel], z, xerr=[val(r, "recording_check_sd") for r in sel],
                     fmt="o-", color="k", ms=3, label="recording (unused frames)")
         ax.plot([val(r, "baseline") for r in sel], z, "s--", color="tab:red", ms=3, label="baseline")

@@ -197,7 +197,7 @@ TEST(Observables, CorrelationsAndBootstrapOfAnAr1Flow) {
   const std::size_t n = 2000;
   const std::vector<Frame> one = ar1_frames(n, phi, sigma, 11);
   const std::uint32_t block = static_cast<std::uint32_t>(std::ceil(2 * diagnose::integrated_correlation_frames(one)));
-  const auto sd = diagnose::bootstrap_sd(one, 0.01, o, 2 * block, 400, 3);
+  const auto sd = diagnose::bootstrap_sd(one, 0.01, o, block, 400, 3);  // the diagnosis's block: 2 tau
   std::size_t at = 0;
   while (!(s.items[at].name == "mean_u_theta" && s.items[at].band == "z 0-10 mm")) ++at;
   const double expected = sigma * std::sqrt(9.0 / static_cast<double>(n));  // 0.0067

@@ -57,7 +57,9 @@ for case in ("control", "friction"):
     extra = ["--locate-only"] if case == "control" else ["--relax-s", "0.45"]
     run("diagnose", "--recording", f"{work}/{case}", "--config", model, "--out", out, *extra)
     rows = list(csv.DictReader(open(f"{out}/located.csv")))
-    d = json.load(open(f"{out}/diagnosis.json"))
+    def no_constant(c):
+        raise ValueError(f"diagnosis.json holds the bare token {c}")
+    d = json.load(open(f"{out}/diagnosis.json"), parse_constant=no_constant)
     thr = d["z_threshold"]
     tracks = list(csv.DictReader(open(f"{work}/{case}/tracks.csv")))
     seen_all = [r for r in rows if r["observable"] == "seen_per_frame" and r["band"] == "all"][0]

@@ -11,7 +11,8 @@ using diagnose::Signature;
 
 diagnose::ObservableSet set(const std::vector<double>& v) {
   diagnose::ObservableSet s;
-  for (std::size_t i = 0; i < v.size(); ++i) s.items.push_back({"o" + std::to_string(i), "all", "-", v[i]});
+  for (std::size_t i = 0; i < v.size(); ++i)
+    s.items.push_back({std::string("o").append(std::to_string(i)), "all", "-", v[i]});
   return s;
 }
 
@@ -20,7 +21,7 @@ diagnose::Located located(const std::vector<double>& z) {  // recording - model 
   l.z_threshold = 4;
   for (std::size_t i = 0; i < z.size(); ++i) {
     diagnose::Comparison c;
-    c.name = "o" + std::to_string(i);
+    c.name = std::string("o").append(std::to_string(i));
     c.band = "all";
     c.recording = 10 + z[i];
     c.model = 10;

@@ -89,7 +89,7 @@ TEST(Recording, TracksReadInTheirHeadersUnitsOnTheCamerasFrames) {
 
 TEST(Recording, PivFramesDropInvalidAndEmptyVectors) {
   Folder f("piv");
-  f.write("camera.toml", std::string(kCamera) + kPiv);
+  f.write("camera.toml", std::string(kCamera) + kPiv + "first_frame_number = 1\n");  // PIVlab counts from 1
   f.write("piv/frame_0001.txt",
           "s [mm]\tz [mm]\tu [m/s]\tv [m/s]\tvalid\n2\t2\t1.0\t0.1\t1\n6\t2\tNaN\tNaN\t0\n10\t2\t0.5\t0\t0\n");
   f.write("piv/frame_0003.txt", "s [mm]\tz [mm]\tu [mm/s]\tv [mm/s]\tvalid\n2\t6\t800\t-50\t1\n");
@@ -97,7 +97,7 @@ TEST(Recording, PivFramesDropInvalidAndEmptyVectors) {
   ASSERT_TRUE(r.ok()) << r.status().message;
   EXPECT_EQ(r->kind, diagnose::RecordingKind::piv);
   ASSERT_EQ(r->frames.size(), 4u);
-  ASSERT_EQ(r->frames[0].seen.size(), 1u);  // frame_0001 is the first: frame 0
+  ASSERT_EQ(r->frames[0].seen.size(), 1u);  // frame_0001 is frame 0
   EXPECT_TRUE(r->frames[1].seen.empty());
   ASSERT_EQ(r->frames[2].seen.size(), 1u);  // frame_0003: two intervals later
   EXPECT_DOUBLE_EQ(r->frames[2].seen[0].u_theta, 0.8);
@@ -213,6 +213,19 @@ TEST(Recording, RefusesNamingFileLineAndReason) {
     f.write("piv/frame_0001.txt", "s [mm]\tz [mm]\tu [m/s]\tv [m/s]\n");
     const std::string m = read_error(f);
     EXPECT_NE(m.find("frame_0001.txt:1"), std::string::npos) << m;
+  }
+  {
+    Folder f("piv_beyond");
+    f.write("camera.toml", std::string(kCamera) + kPiv);
+    f.write("piv/frame_0004.txt", "s [mm]\tz [mm]\tu [m/s]\tv [m/s]\n");  // frames 0-3
+    const std::string m = read_error(f);
+    EXPECT_NE(m.find("frame_0004.txt: frame number 4 lies outside the camera's frames 0 to 3"), std::string::npos) << m;
+  }
+  {
+    Folder f("piv_xy");
+    f.write("camera.toml", std::string(kCamera) + kPiv);
+    f.write("piv/frame_0000.txt", "x [mm]\ty [mm]\tu [m/s]\tv [m/s]\n");  // image axes: orientation unknown
+    EXPECT_NE(read_error(f).find("unknown column 'x [mm]'"), std::string::npos);
   }
   {
     Folder f("ramp");

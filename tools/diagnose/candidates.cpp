@@ -82,7 +82,20 @@ std::vector<Candidate> candidate_library(const spheronizer::Config& c) {
        {},
        {},
        false});
-  add({"restitution", EffectKind::recalibration, "process.CoR", "-", c.restitution, 0.05, 0.95, {}, {}, false});
+  // the pellets' restitution: process.CoR, or the pair's own key where the case gives one
+  if (c.pair[0].restitution)
+    add({"restitution",
+         EffectKind::recalibration,
+         "pair.particle_particle.CoR",
+         "-",
+         *c.pair[0].restitution,
+         0.05,
+         0.95,
+         {},
+         {},
+         false});
+  else
+    add({"restitution", EffectKind::recalibration, "process.CoR", "-", c.restitution, 0.05, 0.95, {}, {}, false});
   // a restitution that falls with the impact: Walton-Braun with K2 stiffening with the peak force
   if (c.contact_model == "walton_braun" || c.contact_model == "walton_braun_peak")
     add({"restitution_speed_dependence",
@@ -147,7 +160,8 @@ dem::Result<spheronizer::Config> with_candidate(const spheronizer::Config& basel
                                                                       " outside its prior range [" + fmt(k.low) + ", " +
                                                                       fmt(k.high) + "] " + k.unit);
   spheronizer::Config c = baseline;
-  if (k.effect == "size_distribution" && value == 0.0) return c;  // no spread: the baseline's one size
+  // a missing term at its neutral value is the baseline itself (no spread, no drag, no rolling, ...)
+  if (k.kind == EffectKind::missing_physics && value == k.baseline) return c;
   for (const std::string& line : candidate_settings(k, value))
     if (auto s = spheronizer::apply_set(c, line); !s.ok()) return s;
   if (auto s = spheronizer::check_config(c); !s.ok()) return s;

@@ -177,7 +177,9 @@ int diagnose_recording(const Args& a, const std::function<void(const std::string
   if (!c) return fail(c.status().message);
   const std::vector<std::string> notes = apply_recording_process(*c, rec->camera);
   for (const std::string& line : notes) progress("diagnose: " + line);
-  if (auto s = check_against_vessel(rec->camera, c->vessel_radius, c->lid_height); !s.ok()) return fail(s.message);
+  if (auto s = check_against_vessel(rec->camera, c->vessel_radius, c->lid_height + recording_z_offset(*c, rec->camera));
+      !s.ok())
+    return fail(s.message);
   DiagnosisOptions o;
   o.out = a.out;
   o.model_path = a.config;

@@ -23,15 +23,20 @@ using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) { return std::isfinite(v) ? dem_tools::shortest_decimal(v) : std::string("null"); }
-std::string js(const std::string& s) {
+std::string js(const std::string& s) {  // a JSON string: quotes, backslashes and control characters escaped
   std::string o = "\"";
   for (char ch : s) {
-    if (ch == '"' || ch == '\\') o += '\\';
-    if (ch == '\n') {
-      o += "\\n";
-      continue;
+    const unsigned char u = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      o += '\\';
+      o += ch;
+    } else if (u < 0x20) {
+      char b[8];
+      std::snprintf(b, sizeof b, "\\u%04x", u);
+      o += b;
+    } else {
+      o += ch;
     }
-    o += ch;
   }
   return o + "\"";
 }
@@ -49,7 +54,7 @@ std::vector<Frame> slice(const std::vector<Frame>& f, std::size_t from, std::siz
 
 /// Mean square z of the recording `r` against one model run `m` (its spread per observable
 /// `model_sd`, the located rows' one-replica sd) over the observables both have.
-double misfit(const Side& r, const ObservableSet& m, const std::vector<double>& model_sd) {
+double misfit(const Side& r, const ObservableSet& m, const std::vector<double>& model_sd, std::size_t* used = nullptr) {
   double s = 0;
   std::size_t n = 0;
   for (std::size_t i = 0; i < r.obs.items.size() && i < m.items.size(); ++i) {
@@ -59,6 +64,7 @@ double misfit(const Side& r, const ObservableSet& m, const std::vector<double>& 
     s += (a - b) * (a - b) / (sig * sig);
     ++n;
   }
+  if (used) *used = n;
   return n ? s / static_cast<double>(n) : kNaN;
 }
 
@@ -106,6 +112,10 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
           std::min(model.lid_height, z[static_cast<std::size_t>(0.99 * static_cast<double>(z.size() - 1))]);
       const double w = 1e-3 * o.band_mm;
       while (opt.bands.edges.back() + 1e-12 < top) opt.bands.edges.push_back(opt.bands.edges.back() + w);
+      // pellets below z = 0 (in the grooves, z_zero = stud_tops): bands down to them
+      const double bottom = z[static_cast<std::size_t>(0.01 * static_cast<double>(z.size() - 1))];
+      while (opt.bands.edges.front() - 1e-12 > bottom)
+        opt.bands.edges.insert(opt.bands.edges.begin(), opt.bands.edges.front() - w);
     }
   }
   auto side = [&](const std::vector<Frame>& f, std::uint64_t seed) {
@@ -119,20 +129,38 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
 
   // the simulations, counted, timed and held to the budget
   int simulations = 0;
-  std::uint64_t lost = 0;
   double sim_seconds = 0;
+  const std::vector<Candidate> library = candidate_library(model);
+  int planned = o.replicas + (o.explain ? 1 + static_cast<int>(library.size()) + 6 : 0);
+  std::string budget_note;  // a stage left out for the budget
+  auto fits_budget = [&](int more, const char* stage) {
+    const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double each = simulations ? sim_seconds / simulations : 0.0;
+    if (spent + each * more <= 60.0 * o.budget_min) return true;
+    budget_note = std::string(stage) + " left out: " + std::to_string(more) + " more simulations of about " +
+                  num(std::round(each)) + " s would pass the budget of " + num(o.budget_min) + " min (--budget-min)";
+    say("diagnose: " + budget_note);
+    return false;
+  };
+  std::uint64_t lost = 0;
   const std::string state = o.out + "/packing1_state.dump";
   auto simulate = [&](const spheronizer::Config& c, bool branch, const std::string& what,
                       const std::string& save_state = "") -> dem::Result<ModelRecording> {
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (spent > 60.0 * o.budget_min)
-      return bad("the budget of " + num(o.budget_min) + " min is spent (" + std::to_string(simulations) +
+    // a hard stop at 1.5 budgets (the stages are started only if their predicted cost fits in one)
+    if (spent > 90.0 * o.budget_min)
+      return bad("the budget of " + num(o.budget_min) + " min is overrun by half (" + std::to_string(simulations) +
                  " simulations) before " + what + "; rerun with a larger --budget-min");
-    say("diagnose: simulation " + std::to_string(simulations + 1) + ": " + what +
-        (simulations ? ", about " + num(std::round(sim_seconds / simulations)) + " s each" : std::string()));
+    const double each = simulations ? sim_seconds / simulations : 0.0;
+    say("diagnose: simulation " + std::to_string(simulations + 1) + " of about " + std::to_string(planned) + ": " +
+        what +
+        (simulations ? ", about " + num(std::round(each)) + " s each, ETA " +
+                           num(std::round(each * std::max(0, planned - simulations))) + " s"
+                     : std::string()));
     spheronizer::Config ck = c;
     ModelRecordingOptions mo;
-    mo.noise_seed = 1000 + static_cast<std::uint64_t>(simulations);
+    mo.noise_seed = 1000;  // one camera noise for every model run: it cancels in a signature's difference
+    mo.progress = [&](const std::string& line) { say("  " + what + ":" + line); };
     mo.piv_like = rec.kind == RecordingKind::piv;
     mo.save_state = save_state;
     if (branch) {
@@ -181,11 +209,11 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   Explanation explanation;
   std::optional<Fitted> fitted;
   std::optional<ObservableSet> baseline_branch;
-  if (!clean && o.explain) {
+  if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()) + 6, "the explanation")) {
     auto b0 = simulate(model, true, "the baseline continued from the branch point");
     if (!b0) return b0.status();
     baseline_branch = compute_observables(b0->recording.frames, interval, opt);
-    for (const Candidate& k : candidate_library(model)) {
+    for (const Candidate& k : library) {
       const double p1 = signature_value(k);
       auto ck = with_candidate(model, k, p1);
       if (!ck) return ck.status();
@@ -217,7 +245,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       lead = {explanation.ranked[0].candidate};
       start = {explanation.ranked[0].estimate};
     }
-    if (!lead.empty()) {
+    if (!lead.empty() && fits_budget(4 * static_cast<int>(lead.size()) + 1, "the fit")) {
       Fitted f;
       f.candidates = lead;
       f.values = start;
@@ -265,7 +293,9 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
           const double B = (x3 * x3 * (y1 - y2) + x2 * x2 * (y3 - y1) + x1 * x1 * (y2 - y3)) / den;
           if (A > 0) {
             const double xv = std::clamp(-B / (2 * A), k.low, k.high);
-            const double nobs = static_cast<double>(rec_fit.obs.items.size());
+            std::size_t used = 0;
+            (void)misfit(rec_fit, best_obs, one_replica_sd, &used);
+            const double nobs = static_cast<double>(std::max<std::size_t>(used, 1));
             // chi^2 = n misfit, sigma^2 = 2 / chi'' scaled by the reduced chi^2 (the misfit at the
             // vertex): the observables taken as independent, so a lower bound where they correlate
             const double at_vertex = std::max(1.0, A * xv * xv + B * xv + (y1 - A * x1 * x1 - B * x1));
@@ -286,7 +316,14 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       // the improved model run as a user runs it (filled, settled, spun up: packing 1's seed),
       // against packing 1 of the baseline, on the frames the fit did not use
       spheronizer::Config improved = model;
-      for (std::size_t j = 0; j < lead.size(); ++j) improved = *with_candidate(improved, lead[j], f.values[j]);
+      for (std::size_t j = 0; j < lead.size(); ++j) {
+        auto cj = with_candidate(improved, lead[j], f.values[j]);
+        if (!cj) return cj.status();
+        improved = *cj;
+      }
+      // paths absolute, so that the TOML works from its own folder (run --config reads them relative to it)
+      for (std::string* path : {&improved.plate_stl, &improved.initial_state})
+        if (!path->empty()) *path = std::filesystem::absolute(*path).lexically_normal().string();
       auto after = simulate(improved, false, "the improved model, filled anew");
       if (!after) return after.status();
       f.model_after = compute_observables(after->recording.frames, interval, opt);
@@ -371,7 +408,9 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         << ", \"unit\": " << js(c.candidate.unit) << ", \"baseline\": " << num(c.candidate.baseline)
         << ", \"value\": " << num(value) << ", \"low\": " << num(lo) << ", \"high\": " << num(hi) << ", \"prior\": ["
         << num(c.candidate.low) << ", " << num(c.candidate.high) << "], \"fitted\": " << (is_fitted ? "true" : "false")
-        << ", \"misfit_before\": " << num(before) << ", \"misfit_after\": " << num(after)
+        << ", \"misfit_before\": " << num(before) << ", \"misfit_after\": " << num(after) << ", \"misfit_basis\": \""
+        << (is_fitted ? "real runs, the recording's unused frames" : "linear signature, all frames, the locate sigma")
+        << "\""
         << ", \"explained_fraction\": " << num(c.explained_fraction) << ", \"indistinguishable_from\": [";
       for (std::size_t k = 0; k < c.indistinguishable_from.size(); ++k)
         f << (k ? ", " : "") << js(c.indistinguishable_from[k]);
@@ -403,6 +442,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
     } else {
       f << "null";
     }
+    f << ",\n  \"budget\": " << (budget_note.empty() ? std::string("null") : js(budget_note));
     f << ",\n  \"simulations\": " << simulations << ",\n  \"lost_particles\": " << lost
       << ",\n  \"wall_time_s\": " << num(wall) << "\n}\n";
     if (auto s = f.commit(); !s.ok()) return s;
@@ -416,6 +456,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
     f << "- Model: " << o.replicas << " packings (seeds " << model.seed << "-" << model.seed + o.replicas - 1
       << ") with the recording's camera and noise; " << simulations << " simulations, " << lost << " pellets lost, "
       << num(std::round(wall)) << " s wall time.\n\n";
+    if (!budget_note.empty()) f << "**Budget:** " << budget_note << ".\n\n";
     if (clean) {
       f << "Nothing differs beyond the uncertainty: nothing is named.\n";
     } else {

@@ -77,6 +77,8 @@ Explanation explain(const Located& located, const std::vector<Signature>& signat
       const double b1 = dot(d, sig[j]), b2 = dot(d, sig[k]);
       const double det = a11 * a22 - a12 * a12;
       if (!(det > 1e-12 * a11 * a22)) continue;
+      if (std::abs(a12) / std::sqrt(a11 * a22) > o.same_direction)
+        continue;  // cannot be told apart: together, not a pair
       const Signature &sj = signatures[j], &sk = signatures[k];
       const double pj = std::clamp(sj.p0 + (b1 * a22 - b2 * a12) / det, sj.candidate.low, sj.candidate.high);
       const double pk = std::clamp(sk.p0 + (a11 * b2 - a12 * b1) / det, sk.candidate.low, sk.candidate.high);

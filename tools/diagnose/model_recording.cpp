@@ -49,7 +49,7 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   auto say = [&](const std::string& m) {
     if (o.progress) o.progress(m);
   };
-  if (auto s = check_against_vessel(cam, c.vessel_radius, c.lid_height); !s.ok()) return s;
+  if (auto s = check_against_vessel(cam, c.vessel_radius, c.lid_height + recording_z_offset(c, cam)); !s.ok()) return s;
   if (o.piv_like && !cam.has_piv)
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               cam.path + ": a PIV-like camera needs the [piv] table");

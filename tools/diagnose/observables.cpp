@@ -186,10 +186,11 @@ std::vector<double> bootstrap_sd(const std::vector<Frame>& frames, double frame_
                                  std::uint32_t block, std::uint32_t resamples, std::uint64_t seed) {
   const std::vector<const Frame*> all = pointers(frames);
   const std::size_t n = all.size();
+  // a block of at most a quarter of the series: longer ones leave the resamples no freedom
   block = std::max<std::uint32_t>(
-      1, std::min<std::uint32_t>(block, static_cast<std::uint32_t>(std::max<std::size_t>(n, 1))));
+      1, std::min<std::uint32_t>(block, static_cast<std::uint32_t>(std::max<std::size_t>(n / 4, 1))));
   std::vector<double> sum, sum2;
-  std::vector<bool> nan;
+  std::vector<std::uint32_t> finite;
   for (std::uint32_t r = 0; r < resamples; ++r) {
     std::vector<const Frame*> pick;
     pick.reserve(n);
@@ -200,21 +201,23 @@ std::vector<double> bootstrap_sd(const std::vector<Frame>& frames, double frame_
     }
     const ObservableSet s = compute(pick, frame_interval, o);
     if (sum.empty())
-      sum.assign(s.items.size(), 0.0), sum2.assign(s.items.size(), 0.0), nan.assign(s.items.size(), false);
+      sum.assign(s.items.size(), 0.0), sum2.assign(s.items.size(), 0.0), finite.assign(s.items.size(), 0);
     for (std::size_t i = 0; i < s.items.size() && i < sum.size(); ++i) {
       const double v = s.items[i].value;
-      if (!std::isfinite(v)) {
-        nan[i] = true;
-        continue;
-      }
+      if (!std::isfinite(v)) continue;
       sum[i] += v;
       sum2[i] += v * v;
+      ++finite[i];
     }
   }
+  // over the resamples where the item could be formed (a sparse band may miss min_samples in a
+  // few), if at least 90 % of them could
   std::vector<double> sd(sum.size(), kNaN);
-  const double R = static_cast<double>(resamples);
-  for (std::size_t i = 0; i < sum.size(); ++i)
-    if (!nan[i] && resamples > 1) sd[i] = std::sqrt(std::max(0.0, (sum2[i] - sum[i] * sum[i] / R) / (R - 1)));
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    const double R = static_cast<double>(finite[i]);
+    if (finite[i] > 1 && R >= 0.9 * static_cast<double>(resamples))
+      sd[i] = std::sqrt(std::max(0.0, (sum2[i] - sum[i] * sum[i] / R) / (R - 1)));
+  }
   return sd;
 }
 

@@ -178,7 +178,7 @@ dem::Result<CameraSpec> read_camera(const std::string& path) {
       "process.ROT_rpm",       "process.LOAD_g",          "process.plate_start",           "camera.sector_deg",
       "camera.wall_radius_mm", "camera.depth_of_view_mm", "camera.frame_interval_s",       "camera.first_frame_s",
       "camera.frames",         "camera.z_zero",           "camera.velocity_noise_abs_m_s", "camera.velocity_noise_rel",
-      "piv.window_mm",         "piv.field_of_view_mm"};
+      "piv.window_mm",         "piv.field_of_view_mm",    "piv.first_frame_number"};
   for (const auto& [section, node] : root) {
     const toml::table* t = node.as_table();
     if (!t) return refuse(path, "'" + std::string(section.str()) + "' must be a [table]");
@@ -287,6 +287,12 @@ dem::Result<CameraSpec> read_camera(const std::string& path) {
       if (!(hi > lo)) return refuse(line_of("piv", "field_of_view_mm"), std::string(axis) + ": need low < high");
       return dem::Status::success();
     };
+    if (root["piv"]["first_frame_number"].node()) {
+      double first = 0;
+      if (auto s = need("piv", "first_frame_number", 0.0, 1e9, first); !s.ok()) return s;
+      if (first != std::floor(first)) return refuse(line_of("piv", "first_frame_number"), "must be a whole number");
+      c.first_frame_number = static_cast<std::uint32_t>(first);
+    }
     if (auto s = pair("s", c.fov_s_lo, c.fov_s_hi); !s.ok()) return s;
     if (auto s = pair("z", c.fov_z_lo, c.fov_z_hi); !s.ok()) return s;
     const double arc = c.arc_length();
@@ -402,11 +408,13 @@ dem::Status read_piv(Recording& r, const std::string& folder) {
   if (files.empty()) return refuse(folder, "no frame_NNNN.txt files");
   std::sort(files.begin(), files.end());
   const CameraSpec& c = r.camera;
-  const long first = files.front().first;
-  if (files.back().first - first >= static_cast<long>(c.frames))
-    return refuse(files.back().second, "frame number " + std::to_string(files.back().first) +
-                                           " lies beyond camera.frames = " + std::to_string(c.frames) +
-                                           " frames from the first file (" + std::to_string(first) + ")");
+  // frame_NNNN.txt is frame NNNN - piv.first_frame_number (a missing file is an empty frame)
+  const long first = static_cast<long>(c.first_frame_number);
+  for (const auto& [number, path] : files)
+    if (number < first || number - first >= static_cast<long>(c.frames))
+      return refuse(path, "frame number " + std::to_string(number) + " lies outside the camera's frames " +
+                              std::to_string(first) + " to " + std::to_string(first + static_cast<long>(c.frames) - 1) +
+                              " (piv.first_frame_number, camera.frames)");
   r.frames.assign(c.frames, Frame{});
   for (std::uint32_t k = 0; k < c.frames; ++k) r.frames[k].t = c.frame_time(k);
   std::size_t columns = 0;
@@ -427,7 +435,7 @@ dem::Status read_piv(Recording& r, const std::string& folder) {
     std::map<std::string, Column> col;
     const std::map<std::string, std::pair<char, bool>> wanted{
         {"s", {'l', true}}, {"z", {'l', true}}, {"u", {'v', true}}, {"v", {'v', true}}, {"valid", {'n', false}}};
-    if (auto s = header_columns(path, head, wanted, {{"x", "s"}, {"y", "z"}}, col); !s.ok()) return s;
+    if (auto s = header_columns(path, head, wanted, {}, col); !s.ok()) return s;
     Frame& fr = r.frames[static_cast<std::size_t>(number_in_name - first)];
     for (std::size_t i = 1; i < lines.size(); ++i) {
       const std::string where = path + ":" + std::to_string(i + 1);
@@ -507,9 +515,9 @@ dem::Status write_recording(const Recording& r, const std::string& dir) {
     if (c.noise_known)
       f << "velocity_noise_abs_m_s = " << fmt(c.noise_abs) << "\nvelocity_noise_rel = " << fmt(c.noise_rel) << "\n";
     if (c.has_piv)
-      f << "\n[piv]\nwindow_mm = " << fmt(1e3 * c.window) << "\nfield_of_view_mm = { s = [" << fmt(1e3 * c.fov_s_lo)
-        << ", " << fmt(1e3 * c.fov_s_hi) << "], z = [" << fmt(1e3 * c.fov_z_lo) << ", " << fmt(1e3 * c.fov_z_hi)
-        << "] }\n";
+      f << "\n[piv]\nfirst_frame_number = 0\nwindow_mm = " << fmt(1e3 * c.window) << "\nfield_of_view_mm = { s = ["
+        << fmt(1e3 * c.fov_s_lo) << ", " << fmt(1e3 * c.fov_s_hi) << "], z = [" << fmt(1e3 * c.fov_z_lo) << ", "
+        << fmt(1e3 * c.fov_z_hi) << "] }\n";
     if (auto s = f.commit(); !s.ok()) return s;
   }
   if (r.kind == RecordingKind::tracks) {

@@ -44,6 +44,7 @@ struct CameraSpec {
   double window = 0;                  ///< interrogation window edge [m]
   double fov_s_lo = 0, fov_s_hi = 0;  ///< field of view along the wall [m]
   double fov_z_lo = 0, fov_z_hi = 0;  ///< and in height [m]
+  std::uint32_t first_frame_number = 0;  ///< piv/frame_NNNN.txt is frame NNNN minus this (PIVlab counts from 1)
 
   double sector_rad() const;  ///< the sector's width [rad]
   double arc_length() const;  ///< the sector's arc along the wall [m]
@@ -86,7 +87,8 @@ double velocity_unit(const std::string& u);
 double time_unit(const std::string& u);
 
 /// The recording's checks that need the model: the camera's wall is the vessel's wall (within
-/// 1 %), and what it sees lies below the lid. `vessel_radius`, `lid_height` [m].
+/// 1 %), and what it sees lies below the lid. `vessel_radius` [m], `lid_height` [m] in the
+/// recording's z (the model's lid height plus recording_z_offset).
 dem::Status check_against_vessel(const CameraSpec& c, double vessel_radius, double lid_height);
 
 /// Writes a recording folder (camera.toml and tracks.csv or piv/), for the generator and tests.
