@@ -107,6 +107,18 @@ TEST(Candidates, ParametersLandInTheLawsTheyName) {
       << bad.status().message;
 }
 
+TEST(Candidates, EveryPriorRangeEndMakesAValidModel) {
+  for (const char* model : {"walton_braun", "hooke"}) {
+    spheronizer::Config c = ref();
+    ASSERT_TRUE(spheronizer::apply_set(c, std::string("material.model=") + model).ok());
+    for (const auto& k : diagnose::candidate_library(c))
+      for (double v : {k.low, k.baseline, k.high}) {
+        auto m = diagnose::with_candidate(c, k, v);
+        EXPECT_TRUE(m.ok()) << model << " " << k.effect << " at " << v << ": " << m.status().message;
+      }
+  }
+}
+
 TEST(Candidates, HookeBaselineFitsTheYoungsModuliTogether) {
   spheronizer::Config c = ref();
   ASSERT_TRUE(spheronizer::apply_set(c, "material.model=hooke").ok());
