@@ -4,7 +4,7 @@ frames from 0.6 s after the plate started): a control (the model itself, another
 with a concealed change of the pellet-plate friction (0.4 instead of 1); `spheronizer diagnose`
 compares each with the model (3 packings; the control: locate only). Checked here, from the files
 alone: the seen count per frame against tracks.csv's rows; every z recomputed from located.csv's
-own columns; the verdict from the rows; the control with at most 5 % of the observables flagged;
+own columns; the verdict from the rows; the control reported clean with nothing named;
 the concealed change located where the physics puts it (pellets that slip more on the plate move
 slower above it: mean u_theta in the lowest band below the model's), plate_friction ranked first
 as a recalibration, its fitted value within 40 % of the truth (this reduced case's tolerance; the
@@ -82,8 +82,8 @@ for case in ("control", "friction"):
     results[case] = (rows, flagged, d)
 
 rows, flagged, d = results["control"]
-if flagged > 0.05 * len(rows):
-    failures.append(f"control: {flagged} of {len(rows)} observables flagged (at most 5 %)")
+if d["verdict"] != "clean" or d["candidates"]:
+    failures.append(f"control: verdict {d['verdict']}, {flagged} of {len(rows)} observables flagged, {len(d['candidates'])} candidates named")
 rows, flagged, d = results["friction"]
 low = [r for r in rows if r["observable"] == "mean_u_theta" and r["band"].startswith("z 0-")][0]
 if d["verdict"] != "mismatch" or low["differs"] != "1" or not float(low["recording"]) < float(low["model"]):
