@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "candidates.hpp"
 #include "diagnosis.hpp"
 #include "config.hpp"
 #include "locate.hpp"
@@ -19,7 +20,8 @@
 namespace diagnose {
 
 const char* kDiagnoseUsage =
-    R"(usage: spheronizer record --config MODEL.toml --camera camera.toml [--set KEY=VALUE]... [--out DIR] [--noise-seed N] [--piv]
+    R"(usage: spheronizer record --config MODEL.toml --camera camera.toml [--set KEY=VALUE]... [--effect EFFECT=VALUE]...
+                          [--out DIR] [--noise-seed N] [--piv]
        spheronizer diagnose --recording DIR --config MODEL.toml [--set KEY=VALUE]... [--out DIR] [--replicas N]
                             [--z-threshold Z] [--band-mm W] [--budget-min N] [--relax-s S] [--locate-only]
 
@@ -27,6 +29,9 @@ const char* kDiagnoseUsage =
 (ROT_rpm, LOAD_g, plate_start) and writes what its camera sees as a recording folder (default
 out/record): camera.toml and tracks.csv (t, s, z, u_theta, u_z, depth, u_r, radius, track), or with
 --piv the [piv] windows' vectors as piv/frame_NNNN.txt; the stated velocity noise is added.
+--effect switches on one of the diagnosis's candidate effects at a value (its parameter's unit):
+rolling_resistance, cohesion, size_distribution, wall_friction, plate_friction, particle_friction,
+restitution, restitution_speed_dependence, stiffness, drag (a recording with a concealed effect).
 
 `diagnose` reads a recording folder (camera.toml and tracks.csv or piv/frame_NNNN.txt, units from
 the headers), runs --replicas packings of MODEL.toml (default 3, seeds run.seed, +1, ...) with
@@ -56,6 +61,7 @@ std::string num(double v) { return std::isfinite(v) ? dem_tools::shortest_decima
 struct Args {
   std::string command, config, camera, recording, out;
   std::vector<std::string> sets;
+  std::vector<std::string> effects;  ///< record --effect EFFECT=VALUE (the candidate library's effects)
   std::uint64_t noise_seed = 1;
   bool piv = false;
   int replicas = 3;
@@ -82,7 +88,11 @@ dem::Result<Args> parse(const std::vector<std::string>& a) {
       return dem::Status::success();
     };
     dem::Status s;
-    if (f == "--config" || f == "--camera" || f == "--recording" || f == "--out" || f == "--set") {
+    if (f == "--effect" && r.command == "record") {
+      const std::string* v = value();
+      if (!v) return bad("--effect needs EFFECT=VALUE");
+      r.effects.push_back(*v);
+    } else if (f == "--config" || f == "--camera" || f == "--recording" || f == "--out" || f == "--set") {
       const std::string* v = value();
       if (!v) return bad(f + " needs a value");
       if (f == "--config") r.config = *v;
@@ -143,6 +153,32 @@ int record(const Args& a, const std::function<void(const std::string&)>& progres
     return 1;
   }
   for (const std::string& line : apply_recording_process(*c, *cam)) progress("record: " + line);
+  // concealed effects, by the candidate library's names (the generator of concealed-effect recordings)
+  for (const std::string& e : a.effects) {
+    const std::size_t eq = e.find('=');
+    char* end = nullptr;
+    const double value = eq == std::string::npos ? 0.0 : std::strtod(e.c_str() + eq + 1, &end);
+    if (eq == std::string::npos || end == e.c_str() + eq + 1 || *end) {
+      progress("spheronizer: --effect '" + e + "': expected EFFECT=VALUE, e.g. plate_friction=0.4");
+      return 2;
+    }
+    const std::string name = e.substr(0, eq);
+    const std::vector<Candidate> lib = candidate_library(*c);
+    const auto k = std::find_if(lib.begin(), lib.end(), [&](const Candidate& x) { return x.effect == name; });
+    if (k == lib.end()) {
+      std::string known;
+      for (const Candidate& x : lib) known += (known.empty() ? "" : ", ") + x.effect;
+      progress("spheronizer: --effect '" + name + "' is not one of this model's effects (" + known + ")");
+      return 2;
+    }
+    auto with = with_candidate(*c, *k, value);
+    if (!with) {
+      progress("spheronizer: --effect: " + with.status().message);
+      return 1;
+    }
+    *c = *with;
+    progress("record: concealed effect " + name + ": " + k->parameter + " = " + num(value) + " " + k->unit);
+  }
   ModelRecordingOptions o;
   o.noise_seed = a.noise_seed;
   o.piv_like = a.piv;

@@ -1,0 +1,202 @@
+#!/usr/bin/env python3
+"""Recordings with concealed effects, to prove the diagnosis on data whose answer is known (issue 18).
+
+  concealed_set.py make SPHERONIZER OUT [--size reduced|full] [--split dev|eval|all]
+  concealed_set.py evaluate SPHERONIZER OUT [--split dev|eval|all] [--z-threshold Z]
+
+`make` writes OUT/<case>/ for every case: a recording made by `spheronizer record` from the
+baseline model with the case's effects switched on (`--effect`, the candidate library's names and
+units) and another packing than the diagnosis's, and truth.json (the effects and values, the split,
+the engine). The cases: every effect of the library at a weak and a strong value, three controls
+(the baseline itself, other packings), two cases with two effects at once. The development split
+(used to set the thresholds) holds, per effect, one of its two strengths (alternating), the first
+control and the first pair; the evaluation split the rest, never used to set anything.
+
+`evaluate` runs `spheronizer diagnose` on every case of a split and writes OUT/evaluation_<split>.csv
+and .md: the concealed effect and truth, what the tool named first, the rank of the truth, the
+fitted value and its error, the misfit before and after on the unused frames, the simulations and
+the wall time."""
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+# effect: (weak, strong) in the candidate's parameter unit (candidates.hpp)
+EFFECTS = {
+    "rolling_resistance": (0.03, 0.1),
+    "cohesion": (3000.0, 12000.0),
+    "size_distribution": (0.2, 0.4),
+    "wall_friction": (0.5, 0.25),
+    "plate_friction": (0.6, 0.35),
+    "particle_friction": (0.5, 0.25),
+    "restitution": (0.45, 0.7),
+    "restitution_speed_dependence": (1e4, 4e4),
+    "stiffness": (0.4, 1.6),
+    "drag": (5.0, 15.0),
+}
+PAIRS = [("plate_friction", 0.5, "rolling_resistance", 0.05), ("wall_friction", 0.4, "cohesion", 6000.0)]
+
+CAMERAS = {
+    "reduced": """[process]
+ROT_rpm = 1500
+LOAD_g = 100
+plate_start = "full speed from rest"
+
+[camera]
+sector_deg = [-45, 45]
+wall_radius_mm = 150
+depth_of_view_mm = 8
+frame_interval_s = 0.005
+first_frame_s = 0.6
+frames = 60
+z_zero = "groove_floor"
+velocity_noise_abs_m_s = 0.01
+velocity_noise_rel = 0.03
+""",
+    "full": """[process]
+ROT_rpm = 1000
+LOAD_g = 600
+plate_start = "full speed from rest"
+
+[camera]
+sector_deg = [-45, 45]
+wall_radius_mm = 150
+depth_of_view_mm = 8
+frame_interval_s = 0.005
+first_frame_s = 1.0
+frames = 100
+z_zero = "groove_floor"
+velocity_noise_abs_m_s = 0.01
+velocity_noise_rel = 0.03
+""",
+}
+MODELS = {
+    "reduced": "[time]\nsettle_s = 0.1\n[run]\nthreads = 2\n",
+    "full": "[material]\nmodel = \"walton_braun\"\n[time]\nsettle_s = 0.2\n[run]\nthreads = 2\n",
+}
+RELAX = {"reduced": 0.45, "full": 0.4}
+
+
+def cases():
+    out = []
+    for i, (effect, (weak, strong)) in enumerate(EFFECTS.items()):
+        for j, value in enumerate((weak, strong)):
+            split = "dev" if (i + j) % 2 == 0 else "eval"
+            out.append({"name": f"{effect}_{'weak' if j == 0 else 'strong'}", "effects": [[effect, value]], "split": split})
+    for k, seed in enumerate((7, 8, 9)):
+        out.append({"name": f"control_{k + 1}", "effects": [], "split": "dev" if k == 0 else "eval", "seed": seed})
+    for k, (a, va, b, vb) in enumerate(PAIRS):
+        out.append({"name": f"pair_{a}_{b}", "effects": [[a, va], [b, vb]], "split": "dev" if k == 0 else "eval"})
+    return out
+
+
+def args_of(argv):
+    opts = {"--size": "reduced", "--split": "all", "--z-threshold": None}
+    pos = []
+    i = 0
+    while i < len(argv):
+        if argv[i] in opts:
+            opts[argv[i]] = argv[i + 1]
+            i += 2
+        else:
+            pos.append(argv[i])
+            i += 1
+    return pos, opts
+
+
+def make(tool, out, size, split):
+    os.makedirs(out, exist_ok=True)
+    open(os.path.join(out, "camera.toml"), "w").write(CAMERAS[size])
+    open(os.path.join(out, "model.toml"), "w").write(MODELS[size])
+    json.dump({"size": size, "relax_s": RELAX[size]}, open(os.path.join(out, "set.json"), "w"))
+    for c in cases():
+        if split != "all" and c["split"] != split:
+            continue
+        d = os.path.join(out, c["name"])
+        if os.path.exists(os.path.join(d, "truth.json")):
+            continue
+        cmd = [tool, "record", "--config", os.path.join(out, "model.toml"), "--camera", os.path.join(out, "camera.toml"),
+               "--out", d, "--set", f"run.seed={c.get('seed', 7)}", "--noise-seed", "77"]
+        for e, v in c["effects"]:
+            cmd += ["--effect", f"{e}={v}"]
+        print("make:", c["name"], file=sys.stderr)
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"{c['name']}: {r.stderr[-1500:]}")
+        json.dump({"engine": "ours", **c}, open(os.path.join(d, "truth.json"), "w"), indent=1)
+
+
+def evaluate(tool, out, split, z_threshold):
+    size = json.load(open(os.path.join(out, "set.json")))
+    rows = []
+    for c in cases():
+        if split != "all" and c["split"] != split:
+            continue
+        d = os.path.join(out, c["name"])
+        if not os.path.exists(os.path.join(d, "truth.json")):
+            continue
+        res = os.path.join(out, "diagnosis_" + c["name"])
+        if not os.path.exists(os.path.join(res, "diagnosis.json")):
+            cmd = [tool, "diagnose", "--recording", d, "--config", os.path.join(out, "model.toml"), "--out", res,
+                   "--relax-s", str(size["relax_s"])]
+            if z_threshold:
+                cmd += ["--z-threshold", z_threshold]
+            print("diagnose:", c["name"], file=sys.stderr)
+            t0 = time.time()
+            r = subprocess.run(cmd, capture_output=True, text=True)
+            if r.returncode != 0:
+                print(f"{c['name']}: diagnose failed: {r.stderr[-800:]}", file=sys.stderr)
+                continue
+        j = json.load(open(os.path.join(res, "diagnosis.json")))
+        named = [x["effect"] for x in j["candidates"]]
+        fit = j.get("fit") or {}
+        truth = c["effects"]
+        row = {"case": c["name"], "split": c["split"], "engine": "ours",
+               "truth": "; ".join(f"{e}={v}" for e, v in truth) or "none (control)", "verdict": j["verdict"],
+               "named_first": named[0] if named else "", "simulations": j["simulations"],
+               "wall_time_s": round(j["wall_time_s"]), "misfit_before": fit.get("misfit_before_unused_frames", ""),
+               "misfit_after": fit.get("misfit_after_unused_frames", "")}
+        ranks, errors = [], []
+        for e, v in truth:
+            ranks.append(str(named.index(e) + 1) if e in named else "-")
+            fitted = dict(zip(fit.get("effects", []), fit.get("values", [])))
+            if e in fitted and v != 0:
+                errors.append(f"{fitted[e]:.4g} ({100 * (fitted[e] - v) / v:+.0f} %)")
+            else:
+                errors.append("-")
+        row["rank_of_truth"] = ", ".join(ranks)
+        row["fitted"] = ", ".join(errors)
+        if truth:
+            ok = all(r == "1" for r in ranks[:1])
+        else:
+            ok = j["verdict"] == "clean"
+        row["ok"] = "yes" if ok else "no"
+        rows.append(row)
+    keys = ["case", "split", "engine", "truth", "verdict", "named_first", "rank_of_truth", "fitted", "misfit_before",
+            "misfit_after", "simulations", "wall_time_s", "ok"]
+    with open(os.path.join(out, f"evaluation_{split}.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        w.writerows(rows)
+    with open(os.path.join(out, f"evaluation_{split}.md"), "w") as f:
+        f.write("| " + " | ".join(keys) + " |\n|" + "---|" * len(keys) + "\n")
+        for r in rows:
+            f.write("| " + " | ".join(str(r[k]) for k in keys) + " |\n")
+    print(open(os.path.join(out, f"evaluation_{split}.md")).read())
+
+
+def main():
+    if len(sys.argv) < 4 or sys.argv[1] not in ("make", "evaluate"):
+        sys.exit(__doc__)
+    pos, opts = args_of(sys.argv[2:])
+    tool, out = pos[0], pos[1]
+    if sys.argv[1] == "make":
+        make(tool, out, opts["--size"], opts["--split"])
+    else:
+        evaluate(tool, out, opts["--split"], opts["--z-threshold"])
+
+
+if __name__ == "__main__":
+    main()
