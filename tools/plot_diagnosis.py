@@ -22,6 +22,21 @@ def band_range(label):
     return float(m.group(1)), float(m.group(2))
 
 
+def speed_axes(ax, v, dens):
+    """The speed panel's axes, to 1.2 times the speed below which 99.5 % of the recording's lie."""
+    total, run, vmax = sum(dens), 0.0, v[-1] if v else 1.0
+    for vi, di in zip(v, dens):
+        run += di
+        if total > 0 and run >= 0.995 * total:
+            vmax = vi
+            break
+    ax.set_xlim(0, 1.2 * vmax)
+    ax.set_xlabel("speed seen [m/s]")
+    ax.set_ylabel("density [s/m]")
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+
+
 def main(d):
     rows = list(csv.DictReader(open(os.path.join(d, "located.csv"))))
     banded = ["seen_per_frame", "mean_u_theta", "sd_u_theta", "mean_u_z", "sd_u_z"]
@@ -48,18 +63,7 @@ def main(d):
     ax.plot(v, [float(r["recording"]) for r in sd], "k-", label="recording")
     for k in [c for c in sd[0].keys() if c.startswith("model_")]:
         ax.plot(v, [float(r[k]) for r in sd], "--", color="tab:red", lw=0.8, label=k if k == "model_1" else None)
-    dens = [float(r["recording"]) for r in sd]
-    total, run, vmax = sum(dens), 0.0, v[-1] if v else 1.0
-    for vi, di in zip(v, dens):  # the axis to where 99.5 % of the recording's speeds lie
-        run += di
-        if total > 0 and run >= 0.995 * total:
-            vmax = vi
-            break
-    ax.set_xlim(0, 1.2 * vmax)
-    ax.set_xlabel("speed seen [m/s]")
-    ax.set_ylabel("density [s/m]")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
+    speed_axes(ax, v, [float(r["recording"]) for r in sd])
     fig.suptitle("recording vs model per height band (shaded: differs beyond the threshold)")
     fig.tight_layout()
     fig.savefig(os.path.join(d, "fig_located.png"), dpi=110)
@@ -96,17 +100,7 @@ def before_after(d):
     ax.plot(v, [float(r["model_1"]) for r in sd], "--", color="tab:red", label="baseline (packing 1)")
     if "fitted" in sd[0]:
         ax.plot(v, [float(r["fitted"]) for r in sd], "-", color="tab:blue", label="fitted")
-    total, run, vmax = sum(dens), 0.0, v[-1] if v else 1.0
-    for vi, di in zip(v, dens):
-        run += di
-        if total > 0 and run >= 0.995 * total:
-            vmax = vi
-            break
-    ax.set_xlim(0, 1.2 * vmax)
-    ax.set_xlabel("speed seen [m/s]")
-    ax.set_ylabel("density [s/m]")
-    ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
+    speed_axes(ax, v, dens)
     j = json.load(open(os.path.join(d, "diagnosis.json")))
     fit = j.get("fit") or {}
     title = ", ".join(f"{e} = {v:.4g}" for e, v in zip(fit.get("effects", []), fit.get("values", [])))
