@@ -318,6 +318,22 @@ dem::Status check_against_vessel(const CameraSpec& c, double vessel_radius, doub
 
 namespace {
 
+/// The camera's frames, empty, each at its time (a recording's frame may stay empty).
+std::vector<Frame> camera_frames(const CameraSpec& c) {
+  std::vector<Frame> f(c.frames);
+  for (std::uint32_t k = 0; k < c.frames; ++k) f[k].t = c.frame_time(k);
+  return f;
+}
+
+/// A data row's cells; a row with another column count than the header's is refused at `where`.
+dem::Status row_cells(const std::string& where, const std::string& line, char sep, std::size_t columns,
+                      std::vector<std::string>& cells) {
+  cells = split(line, sep);
+  if (cells.size() != columns)
+    return refuse(where, std::to_string(cells.size()) + " columns, the header has " + std::to_string(columns));
+  return dem::Status::success();
+}
+
 dem::Status read_tracks(Recording& r, const std::string& path) {
   std::vector<std::string> lines;
   if (auto s = read_lines(path, lines); !s.ok()) return s;
@@ -336,16 +352,14 @@ dem::Status read_tracks(Recording& r, const std::string& path) {
   r.has_radius = col.count("radius");
   r.has_track = col.count("track");
   const CameraSpec& c = r.camera;
-  r.frames.assign(c.frames, Frame{});
-  for (std::uint32_t k = 0; k < c.frames; ++k) r.frames[k].t = c.frame_time(k);
+  r.frames = camera_frames(c);
   double last_t = -INFINITY;
   const double arc = c.arc_length();
   for (std::size_t i = 1; i < lines.size(); ++i) {
     const std::string where = path + ":" + std::to_string(i + 1);
     if (trim(lines[i]).empty()) continue;
-    const std::vector<std::string> cells = split(lines[i], sep);
-    if (cells.size() != head.size())
-      return refuse(where, std::to_string(cells.size()) + " columns, the header has " + std::to_string(head.size()));
+    std::vector<std::string> cells;
+    if (auto st = row_cells(where, lines[i], sep, head.size(), cells); !st.ok()) return st;
     auto get = [&](const char* name, double& out) -> dem::Status {
       const Column& k = col.at(name);
       const std::optional<double> v = number(cells[static_cast<std::size_t>(k.index)], false);
@@ -415,8 +429,7 @@ dem::Status read_piv(Recording& r, const std::string& folder) {
       return refuse(path, "frame number " + std::to_string(number) + " lies outside the camera's frames " +
                               std::to_string(first) + " to " + std::to_string(first + static_cast<long>(c.frames) - 1) +
                               " (piv.first_frame_number, camera.frames)");
-  r.frames.assign(c.frames, Frame{});
-  for (std::uint32_t k = 0; k < c.frames; ++k) r.frames[k].t = c.frame_time(k);
+  r.frames = camera_frames(c);
   std::size_t columns = 0;
   std::string first_header;
   for (const auto& [number_in_name, path] : files) {
@@ -440,9 +453,8 @@ dem::Status read_piv(Recording& r, const std::string& folder) {
     for (std::size_t i = 1; i < lines.size(); ++i) {
       const std::string where = path + ":" + std::to_string(i + 1);
       if (trim(lines[i]).empty()) continue;
-      const std::vector<std::string> cells = split(lines[i], sep);
-      if (cells.size() != head.size())
-        return refuse(where, std::to_string(cells.size()) + " columns, the header has " + std::to_string(head.size()));
+      std::vector<std::string> cells;
+      if (auto st = row_cells(where, lines[i], sep, head.size(), cells); !st.ok()) return st;
       double v[4];
       const char* names[4] = {"s", "z", "u", "v"};
       for (int k = 0; k < 4; ++k) {
