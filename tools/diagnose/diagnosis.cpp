@@ -1,6 +1,7 @@
 #include "diagnosis.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "atomic_file.hpp"
 #include "candidates.hpp"
 #include "explain.hpp"
+#include "line_search.hpp"
 #include "locate.hpp"
 #include "model_recording.hpp"
 #include "observables.hpp"
@@ -80,7 +82,8 @@ struct Fitted {
   double misfit_fit = kNaN;                          ///< on the fit frames
   double misfit_before = kNaN, misfit_after = kNaN;  ///< on the check frames (unused by the fit)
   ObservableSet model_after;                         ///< the fitted model's run
-  std::vector<std::pair<double, double>> trials;     ///< (value of the last coordinate, misfit_fit)
+  std::vector<std::array<double, 3>> trials;         ///< (coordinate, its value, misfit_fit): every search point
+  bool at_bound = false;                             ///< a fitted value is on its prior range's bound
 };
 
 }  // namespace
@@ -131,7 +134,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   int simulations = 0;
   double sim_seconds = 0;
   const std::vector<Candidate> library = candidate_library(model);
-  int planned = o.replicas + (o.explain ? 1 + static_cast<int>(library.size()) + 6 : 0);
+  int planned = o.replicas + (o.explain ? 1 + static_cast<int>(library.size()) + 8 : 0);
   std::string budget_note;  // a stage left out for the budget
   auto fits_budget = [&](int more, const char* stage) {
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -209,7 +212,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   Explanation explanation;
   std::optional<Fitted> fitted;
   std::optional<ObservableSet> baseline_branch;
-  if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()) + 6, "the explanation")) {
+  if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()) + 8, "the explanation")) {
     auto b0 = simulate(model, true, "the baseline continued from the branch point");
     if (!b0) return b0.status();
     baseline_branch = compute_observables(b0->recording.frames, interval, opt);
@@ -245,7 +248,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       lead = {explanation.ranked[0].candidate};
       start = {explanation.ranked[0].estimate};
     }
-    if (!lead.empty() && fits_budget(4 * static_cast<int>(lead.size()) + 1, "the fit")) {
+    if (!lead.empty() && fits_budget((lead.size() == 1 ? 6 : 8) + 2, "the fit")) {
       Fitted f;
       f.candidates = lead;
       f.values = start;
@@ -270,47 +273,45 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       if (!best) return best.status();
       double best_misfit = best->first;
       ObservableSet best_obs = best->second;
-      for (std::size_t j = 0; j < lead.size(); ++j) {  // one parabola pass per coordinate
+      // one bounded line search per coordinate; a single leader reuses the runs the explanation
+      // already made (the baseline's branch and the signature's), so its search starts bracketed
+      const int per_coordinate = lead.size() == 1 ? 6 : 4;
+      for (std::size_t j = 0; j < lead.size(); ++j) {
         const Candidate& k = lead[j];
-        const double h = std::max(0.05 * (k.high - k.low), 0.3 * std::abs(f.values[j] - k.baseline));
-        std::vector<std::pair<double, double>> pts{{f.values[j], best_misfit}};
-        for (double x : {f.values[j] - h, f.values[j] + h}) {
-          const double xc = std::clamp(x, k.low, k.high);
-          if (std::abs(xc - f.values[j]) < 1e-12 * (k.high - k.low)) continue;
+        std::vector<std::pair<double, const ObservableSet*>> runs{{f.values[j], &best_obs}};
+        std::vector<LinePoint> known{{f.values[j], best_misfit}};
+        if (lead.size() == 1)
+          if (const Signature* sg = find(k.effect))
+            for (const auto& [x, obs] : {std::pair{sg->p0, &sg->at_p0}, std::pair{sg->p1, &sg->at_p1}}) {
+              known.push_back({x, misfit(rec_fit, *obs, one_replica_sd)});
+              runs.push_back({x, obs});
+            }
+        std::vector<ObservableSet> made;  // the search's runs, kept for the best one's observables
+        made.reserve(static_cast<std::size_t>(per_coordinate));
+        auto line = line_minimum(known, {k.low, k.high, per_coordinate, 0.0}, [&](double x) -> dem::Result<double> {
           std::vector<double> v = f.values;
-          v[j] = xc;
+          v[j] = x;
           auto e = evaluate(v);
           if (!e) return e.status();
-          pts.push_back({xc, e->first});
-          if (e->first < best_misfit) best_misfit = e->first, best_obs = e->second, f.values[j] = xc;
+          made.push_back(std::move(e->second));
+          runs.push_back({x, &made.back()});
+          return e->first;
+        });
+        if (!line) return line.status();
+        for (const auto& [x, obs] : runs)
+          if (x == line->x) best_obs = *obs;
+        f.values[j] = line->x;
+        best_misfit = line->y;
+        if (std::isfinite(line->curvature)) {  // the curvature's sd (the observables taken as independent)
+          std::size_t used = 0;
+          (void)misfit(rec_fit, best_obs, one_replica_sd, &used);
+          const double nobs = static_cast<double>(std::max<std::size_t>(used, 1));
+          // chi^2 = n misfit, sigma^2 = 2 / chi'' scaled by the reduced chi^2 (the best misfit, at
+          // least 1): a lower bound where the observables correlate
+          f.sd[j] = std::sqrt(2.0 * std::max(1.0, line->y) / (line->curvature * nobs));
         }
-        std::sort(pts.begin(), pts.end());
-        if (pts.size() == 3) {  // the parabola's vertex, and the curvature's sd (independent observables)
-          const double x1 = pts[0].first, x2 = pts[1].first, x3 = pts[2].first;
-          const double y1 = pts[0].second, y2 = pts[1].second, y3 = pts[2].second;
-          const double den = (x1 - x2) * (x1 - x3) * (x2 - x3);
-          const double A = (x3 * (y2 - y1) + x2 * (y1 - y3) + x1 * (y3 - y2)) / den;
-          const double B = (x3 * x3 * (y1 - y2) + x2 * x2 * (y3 - y1) + x1 * x1 * (y2 - y3)) / den;
-          if (A > 0) {
-            const double xv = std::clamp(-B / (2 * A), k.low, k.high);
-            std::size_t used = 0;
-            (void)misfit(rec_fit, best_obs, one_replica_sd, &used);
-            const double nobs = static_cast<double>(std::max<std::size_t>(used, 1));
-            // chi^2 = n misfit, sigma^2 = 2 / chi'' scaled by the reduced chi^2 (the misfit at the
-            // vertex): the observables taken as independent, so a lower bound where they correlate
-            const double at_vertex = std::max(1.0, A * xv * xv + B * xv + (y1 - A * x1 * x1 - B * x1));
-            f.sd[j] = std::sqrt(at_vertex / (A * nobs));
-            if (std::abs(xv - f.values[j]) > 0.02 * h) {
-              std::vector<double> v = f.values;
-              v[j] = xv;
-              auto e = evaluate(v);
-              if (!e) return e.status();
-              pts.push_back({xv, e->first});
-              if (e->first < best_misfit) best_misfit = e->first, best_obs = e->second, f.values[j] = xv;
-            }
-          }
-        }
-        for (const auto& p : pts) f.trials.push_back(p);
+        f.at_bound = f.at_bound || line->at_bound;
+        for (const LinePoint& q : line->points) f.trials.push_back({static_cast<double>(j), q.x, q.y});
       }
       f.misfit_fit = best_misfit;
       // the improved model run as a user runs it (filled, settled, spun up: packing 1's seed),
@@ -438,6 +439,11 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         << ", \"misfit_drop\": " << num(1.0 - fitted->misfit_after / fitted->misfit_before)
         << ", \"before\": \"packing 1 of the baseline\", \"after\": \"the improved model filled anew (packing 1's "
            "seed)\""
+        << ", \"at_bound\": " << (fitted->at_bound ? "true" : "false") << ", \"search\": [";
+      for (std::size_t i = 0; i < fitted->trials.size(); ++i)
+        f << (i ? ", " : "") << "[" << num(fitted->trials[i][0]) << ", " << num(fitted->trials[i][1]) << ", "
+          << num(fitted->trials[i][2]) << "]";
+      f << "], \"search_columns\": [\"coordinate\", \"value\", \"misfit_fit_frames\"]"
         << ", \"improved_model\": \"improved_model.toml\"}";
     } else {
       f << "null";
@@ -491,7 +497,16 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         f << "- Misfit (mean square z) on the second half, which the fit did not use: " << num(fitted->misfit_before)
           << " before, " << num(fitted->misfit_after) << " after ("
           << num(std::round(1000 * (1 - fitted->misfit_after / fitted->misfit_before)) / 10)
-          << " % lower; both full runs with packing 1's seed, the improved one filled anew).\n- The improved model: "
+          << " % lower; both full runs with packing 1's seed, the improved one filled anew)"
+          << (fitted->misfit_after < fitted->misfit_before
+                  ? std::string(".\n")
+                  : std::string(": **not confirmed**, the fitted model does no better on the frames the fit did not "
+                                "use.\n"))
+          << (fitted->at_bound ? "- A fitted value lies on its prior range's bound: the effect may reach beyond the "
+                                 "library's range, or another effect is at work.\n"
+                               : "")
+          << "- The search: " << fitted->trials.size()
+          << " points (diagnosis.json, fit.search).\n- The improved model: "
              "improved_model.toml (`spheronizer run --config "
              "improved_model.toml`).\n";
       }
