@@ -194,7 +194,7 @@ add_test(NAME LawFixtures.AreTheOraclesOutput
 set_tests_properties(LawFixtures.AreTheOraclesOutput PROPERTIES LABELS unit)
 
 # The diagnosis of a simulation-recording mismatch: recordings, the model's camera, observables.
-add_executable(dem_diagnose_tests diagnose/recording_test.cpp diagnose/camera_observables_test.cpp diagnose/candidates_test.cpp diagnose/explain_test.cpp diagnose/line_search_test.cpp)
+add_executable(dem_diagnose_tests diagnose/recording_test.cpp diagnose/camera_observables_test.cpp diagnose/candidates_test.cpp diagnose/explain_test.cpp diagnose/line_search_test.cpp diagnose/dump_recording_test.cpp)
 target_link_libraries(dem_diagnose_tests PRIVATE dem_diagnose GTest::gtest_main)
 gtest_discover_tests(dem_diagnose_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
 add_test(NAME Diagnose.ConcealedPlateFrictionLocatedNamedAndFitted

@@ -2,6 +2,7 @@
 """Recordings with concealed effects, to prove the diagnosis on data whose answer is known (issue 18).
 
   concealed_set.py make SPHERONIZER OUT [--size reduced|full] [--split dev|eval|all]
+  concealed_set.py make-liggghts SPHERONIZER OUT
   concealed_set.py evaluate SPHERONIZER OUT [--split dev|eval|all] [--z-threshold Z]
 
 `make` writes OUT/<case>/ for every case: a recording made by `spheronizer record` from the
@@ -11,6 +12,14 @@ the engine). The cases: every effect of the library at a weak and a strong value
 (the baseline itself, other packings), two cases with two effects at once. The development split
 (used to set the thresholds) holds, per effect, one of its two strengths (alternating), the first
 control and the first pair; the evaluation split the rest, never used to set anything.
+
+`make-liggghts` writes OUT/<case>/ the same way from flows LIGGGHTS 3.8 made (Debian's `liggghts`,
+2 MPI ranks): the peer deck's case (shared/peers/liggghts: its law, pellets, time step and
+cross-hatched mesh) at the reduced process, filled and settled by LIGGGHTS, with a concealed
+effect in LIGGGHTS' own terms (tools/diagnose/liggghts/in.concealed), its dump frames seen through
+our camera with the same noise (`spheronizer record --from-liggghts`), and OUT/model.toml our
+engine's model of that deck (hooke, e 0.25, mu 1, the deck's mesh with LIGGGHTS' mesh contact).
+Every LIGGGHTS case is in the evaluation split: the thresholds never saw them.
 
 `evaluate` runs `spheronizer diagnose` on every case of a split and writes OUT/evaluation_<split>.csv
 and .md: the concealed effect and truth, what the tool named first, the rank of the truth, the
@@ -79,7 +88,109 @@ MODELS = {
 RELAX = {"reduced": 0.45, "full": 0.4}
 
 
-def cases():
+# LIGGGHTS' cases: (name, effects in the candidate library's names, LIGGGHTS variables)
+LIGGGHTS_CASES = [
+    ("liggghts_control", [], {}),
+    ("liggghts_plate_friction", [["plate_friction", 0.6]], {"mu_plate": 0.6}),
+    ("liggghts_particle_friction", [["particle_friction", 0.5]], {"mu_pp": 0.5}),
+    ("liggghts_rolling_resistance", [["rolling_resistance", 0.06]], {"rolling": "cdt", "mu_r": 0.06}),
+    ("liggghts_wall_friction", [["wall_friction", 0.4]], {"mu_wall": 0.4}),
+]
+LIGGGHTS_DT = 1.8561093e-05  # the deck's in.params
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def liggghts_model(deck):
+    return f"""# our engine's model of the LIGGGHTS deck's case (bench/peer_engine.cpp's, at the reduced process)
+[material]
+model = "hooke"
+[process]
+CoR = 0.25
+CoF = 1.0
+[geometry]
+plate = "stl"
+plate_stl = "{deck}/meshes/plate_hatched.stl"
+mesh_contact = "liggghts"
+lid_height = 238.5
+[time]
+dt = {LIGGGHTS_DT!r}
+skin = 3.0
+settle_s = 0.1
+[run]
+threads = 2
+"""
+
+
+def make_liggghts(tool, out):
+    import shutil
+    for exe in ("liggghts", "mpirun"):
+        if shutil.which(exe) is None:
+            sys.exit(f"{exe} not found: sudo apt-get install -y liggghts openmpi-bin")
+    os.makedirs(out, exist_ok=True)
+    deck = os.path.join(os.path.abspath(out), "deck")
+    src = os.environ.get("DEM_PEER_DECK", os.path.join(ROOT, "..", "shared", "peers", "liggghts"))
+    if not os.path.exists(os.path.join(deck, "in.params")):
+        shutil.copytree(src, deck, dirs_exist_ok=True)
+        for root, dirs, files in os.walk(deck):
+            for n in dirs + files:
+                os.chmod(os.path.join(root, n), 0o755 if n in dirs else 0o644)
+    shutil.copy(os.path.join(HERE, "liggghts", "in.concealed"), deck)
+    if not os.path.exists(os.path.join(deck, "meshes", "plate_hatched.stl")):
+        subprocess.run(["python3", "tools/make_plate.py", "meshes"], cwd=deck, check=True, capture_output=True)
+    cam = CAMERAS["reduced"]
+    def key(name):
+        for line in cam.splitlines():
+            if line.startswith(name + " ="):
+                return float(line.split("=")[1])
+    interval, first, frames = key("frame_interval_s"), key("first_frame_s"), int(key("frames"))
+    load = key("LOAD_g")
+    rpm = key("ROT_rpm")
+    nframe = round(interval / LIGGGHTS_DT)
+    nspin = nframe * round(first / (nframe * LIGGGHTS_DT))
+    # the camera at the times LIGGGHTS can give: whole steps
+    cam = cam.replace(f"frame_interval_s = {interval:g}", f"frame_interval_s = {nframe * LIGGGHTS_DT!r}")
+    cam = cam.replace(f"first_frame_s = {first:g}", f"first_frame_s = {nspin * LIGGGHTS_DT!r}")
+    open(os.path.join(out, "camera.toml"), "w").write(cam)
+    open(os.path.join(out, "model.toml"), "w").write(liggghts_model(deck))
+    names = [c[0] for c in LIGGGHTS_CASES]
+    json.dump({"size": "reduced", "relax_s": RELAX["reduced"], "engine": "liggghts", "cases": names},
+              open(os.path.join(out, "set.json"), "w"))
+    npart = round(load / 1000 / (1500 * 4 / 3 * 3.141592653589793 * 0.002**3))
+    for name, effects, var in LIGGGHTS_CASES:
+        d = os.path.join(out, name)
+        if os.path.exists(os.path.join(d, "truth.json")):
+            continue
+        print("make (LIGGGHTS):", name, file=sys.stderr)
+        frames_dump = os.path.join(deck, f"frames_{name}.dump")
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", "2", "liggghts", "-in", "in.concealed",
+               "-var", "npart", str(npart), "-var", "rpm", repr(rpm), "-var", "nspin", str(nspin), "-var", "nframe",
+               str(nframe), "-var", "nframes", str(frames), "-var", "out", frames_dump, "-log", f"log_{name}.lammps",
+               "-echo", "none"]
+        for k, v in var.items():
+            cmd += ["-var", k, str(v)]
+        t0 = time.time()
+        r = subprocess.run(cmd, cwd=deck, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"{name}: LIGGGHTS failed: {(r.stdout + r.stderr)[-1500:]}")
+        lig_s = time.time() - t0
+        r = subprocess.run([tool, "record", "--from-liggghts", frames_dump, "--dt", repr(LIGGGHTS_DT), "--camera",
+                            os.path.join(out, "camera.toml"), "--out", d, "--noise-seed", "77"],
+                           capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"{name}: {r.stderr[-1500:]}")
+        os.remove(frames_dump)
+        json.dump({"engine": "liggghts", "name": name, "effects": effects, "split": "eval",
+                   "liggghts_variables": var, "liggghts_wall_time_s": round(lig_s)},
+                  open(os.path.join(d, "truth.json"), "w"), indent=1)
+
+
+def cases(out=None):
+    if out and os.path.exists(os.path.join(out, "set.json")):
+        names = json.load(open(os.path.join(out, "set.json"))).get("cases")
+        if names:
+            return [json.load(open(os.path.join(out, n, "truth.json"))) for n in names
+                    if os.path.exists(os.path.join(out, n, "truth.json"))]
     out = []
     for i, (effect, (weak, strong)) in enumerate(EFFECTS.items()):
         for j, value in enumerate((weak, strong)):
@@ -131,7 +242,7 @@ def make(tool, out, size, split):
 def evaluate(tool, out, split, z_threshold):
     size = json.load(open(os.path.join(out, "set.json")))
     rows = []
-    for c in cases():
+    for c in cases(out):
         if split != "all" and c["split"] != split:
             continue
         d = os.path.join(out, c["name"])
@@ -153,7 +264,7 @@ def evaluate(tool, out, split, z_threshold):
         named = [x["effect"] for x in j["candidates"]]
         fit = j.get("fit") or {}
         truth = c["effects"]
-        row = {"case": c["name"], "split": c["split"], "engine": "ours",
+        row = {"case": c["name"], "split": c["split"], "engine": c.get("engine", "ours"),
                "truth": "; ".join(f"{e}={v}" for e, v in truth) or "none (control)", "verdict": j["verdict"],
                "named_first": named[0] if named else "", "simulations": j["simulations"],
                "wall_time_s": round(j["wall_time_s"]), "misfit_before": fit.get("misfit_before_unused_frames", ""),
@@ -188,12 +299,14 @@ def evaluate(tool, out, split, z_threshold):
 
 
 def main():
-    if len(sys.argv) < 4 or sys.argv[1] not in ("make", "evaluate"):
+    if len(sys.argv) < 4 or sys.argv[1] not in ("make", "make-liggghts", "evaluate"):
         sys.exit(__doc__)
     pos, opts = args_of(sys.argv[2:])
     tool, out = pos[0], pos[1]
     if sys.argv[1] == "make":
         make(tool, out, opts["--size"], opts["--split"])
+    elif sys.argv[1] == "make-liggghts":
+        make_liggghts(tool, out)
     else:
         evaluate(tool, out, opts["--split"], opts["--z-threshold"])
 

@@ -11,6 +11,7 @@
 #include "atomic_file.hpp"
 #include "candidates.hpp"
 #include "diagnosis.hpp"
+#include "dump_recording.hpp"
 #include "config.hpp"
 #include "locate.hpp"
 #include "model_recording.hpp"
@@ -22,6 +23,8 @@ namespace diagnose {
 const char* kDiagnoseUsage =
     R"(usage: spheronizer record --config MODEL.toml --camera camera.toml [--set KEY=VALUE]... [--effect EFFECT=VALUE]...
                           [--out DIR] [--noise-seed N] [--piv]
+       spheronizer record --from-liggghts FRAMES.dump --dt S --camera camera.toml [--plate-start-s T] [--z-offset-mm Z]
+                          [--out DIR] [--noise-seed N]
        spheronizer diagnose --recording DIR --config MODEL.toml [--set KEY=VALUE]... [--out DIR] [--replicas N]
                             [--z-threshold Z] [--band-mm W] [--budget-min N] [--relax-s S] [--locate-only]
 
@@ -32,6 +35,11 @@ out/record): camera.toml and tracks.csv (t, s, z, u_theta, u_z, depth, u_r, radi
 --effect switches on one of the diagnosis's candidate effects at a value (its parameter's unit):
 rolling_resistance, cohesion, size_distribution, wall_friction, plate_friction, particle_friction,
 restitution, restitution_speed_dependence, stiffness, drag (a recording with a concealed effect).
+--from-liggghts: the same camera and noise on another engine's frames instead of a model run (a
+LIGGGHTS dump: id x y z vx vy vz ... radius, units si, every frame the camera takes): frame k is
+the dump frame at timestep * S - T = camera.first_frame_s + k frame_interval_s (within half a
+step); the dump's z plus Z mm is the recording's z (default 0: the dump's z = 0 is camera.toml's
+z_zero).
 
 `diagnose` reads a recording folder (camera.toml and tracks.csv or piv/frame_NNNN.txt, units from
 the headers), runs --replicas packings of MODEL.toml (default 3, seeds run.seed, +1, ...) with
@@ -64,6 +72,8 @@ struct Args {
   std::vector<std::string> effects;  ///< record --effect EFFECT=VALUE (the candidate library's effects)
   std::uint64_t noise_seed = 1;
   bool piv = false;
+  std::string from_liggghts;  ///< record: a LIGGGHTS dump's frames instead of a model run
+  double dump_dt = 0, plate_start_s = 0, z_offset_mm = 0;
   int replicas = 3;
   double z_threshold = 4.0, band_mm = 5.0, budget_min = 30.0, relax_s = 0.4;
   bool locate_only = false;
@@ -100,6 +110,16 @@ dem::Result<Args> parse(const std::vector<std::string>& a) {
       if (f == "--recording") r.recording = *v;
       if (f == "--out") r.out = *v;
       if (f == "--set") r.sets.push_back(*v);
+    } else if (f == "--from-liggghts" && r.command == "record") {
+      const std::string* v = value();
+      if (!v) return bad("--from-liggghts needs a dump file");
+      r.from_liggghts = *v;
+    } else if (f == "--dt" && r.command == "record") {
+      s = number(1e-9, 1.0, r.dump_dt);
+    } else if (f == "--plate-start-s" && r.command == "record") {
+      s = number(0, 1e6, r.plate_start_s);
+    } else if (f == "--z-offset-mm" && r.command == "record") {
+      s = number(-1000, 1000, r.z_offset_mm);
     } else if (f == "--piv" && r.command == "record") {
       r.piv = true;
     } else if (f == "--noise-seed" && r.command == "record") {
@@ -125,6 +145,13 @@ dem::Result<Args> parse(const std::vector<std::string>& a) {
     }
     if (!s.ok()) return s;
   }
+  if (!r.from_liggghts.empty()) {
+    if (r.dump_dt <= 0) return bad("record --from-liggghts needs --dt S (the dump's time step, s)");
+    if (!r.config.empty() || !r.effects.empty() || !r.sets.empty() || r.piv)
+      return bad("record --from-liggghts takes no --config, --set, --effect or --piv (the frames are the dump's)");
+    if (r.camera.empty()) return bad("record needs --camera camera.toml");
+    return r;
+  }
   if (r.config.empty()) return bad(r.command + " needs --config MODEL.toml");
   if (r.command == "record" && r.camera.empty()) return bad("record needs --camera camera.toml");
   if (r.command == "diagnose" && r.recording.empty()) return bad("diagnose needs --recording DIR");
@@ -141,7 +168,30 @@ dem::Result<spheronizer::Config> model_config(const Args& a) {
   return c;
 }
 
+int record_from_dump(const Args& a, const std::function<void(const std::string&)>& progress) {
+  auto fail = [&](const std::string& m) {
+    progress("spheronizer: " + m);
+    return 1;
+  };
+  auto cam = read_camera(a.camera);
+  if (!cam) return fail(cam.status().message);
+  DumpRecordingOptions o;
+  o.dt = a.dump_dt;
+  o.t_plate_start = a.plate_start_s;
+  o.z_offset = 1e-3 * a.z_offset_mm;
+  o.noise_seed = a.noise_seed;
+  auto r = record_from_liggghts_dump(a.from_liggghts, *cam, o);
+  if (!r) return fail(r.status().message);
+  if (auto s = write_recording(*r, a.out); !s.ok()) return fail(s.message);
+  std::size_t seen = 0;
+  for (const Frame& f : r->frames) seen += f.seen.size();
+  progress("record: " + std::to_string(cam->frames) + " frames of " + a.from_liggghts + " (" + std::to_string(seen) +
+           " sightings) through the camera; the recording in " + a.out);
+  return 0;
+}
+
 int record(const Args& a, const std::function<void(const std::string&)>& progress) {
+  if (!a.from_liggghts.empty()) return record_from_dump(a, progress);
   auto c = model_config(a);
   if (!c) {
     progress("spheronizer: " + c.status().message);
