@@ -200,3 +200,7 @@ gtest_discover_tests(dem_diagnose_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABEL
 add_test(NAME Diagnose.ConcealedPlateFrictionLocatedNamedAndFitted
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diagnose/check_diagnose.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/diagnose-e2e)
 set_tests_properties(Diagnose.ConcealedPlateFrictionLocatedNamedAndFitted PROPERTIES LABELS "unit;slow" TIMEOUT 900)
+# mpirun -np 2: the diagnosis's and the sweep's simulations over two ranks, the result of one process
+add_test(NAME Diagnose.TwoRanksGiveTheResultOfOneProcess
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diagnose/check_ranks.py $<TARGET_FILE:spheronizer> ${CMAKE_CURRENT_BINARY_DIR}/diagnose-ranks)
+set_tests_properties(Diagnose.TwoRanksGiveTheResultOfOneProcess PROPERTIES LABELS "unit;slow" TIMEOUT 600)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the engine needs, only those that are missing.
 set -euo pipefail
-packages=(cmake g++ make libeigen3-dev libxsimd-dev libtbb-dev libbenchmark-dev libgtest-dev libtomlplusplus-dev qemu-user python3 python3-matplotlib python3-numpy paraview python3-paraview clang-14 libclang-rt-14-dev)
+packages=(cmake g++ make libeigen3-dev libxsimd-dev libtbb-dev libbenchmark-dev libgtest-dev libtomlplusplus-dev qemu-user python3 python3-matplotlib python3-numpy paraview python3-paraview clang-14 libclang-rt-14-dev libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

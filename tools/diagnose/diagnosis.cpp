@@ -7,10 +7,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <optional>
 
+#include <unistd.h>
+
 #include "atomic_file.hpp"
+#include "ranks.hpp"
 #include "candidates.hpp"
 #include "explain.hpp"
 #include "line_search.hpp"
@@ -92,7 +97,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
                           const DiagnosisOptions& o) {
   const auto t0 = Clock::now();
   auto say = [&](const std::string& m) {
-    if (o.progress) o.progress(m);
+    if (o.progress) o.progress(dem_tools::rank_prefix() + m);
   };
   auto bad = [](const std::string& m) { return dem::Status::error(dem::StatusCode::invalid_parameter, m); };
   std::error_code ec;
@@ -136,73 +141,137 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   const std::vector<Candidate> library = candidate_library(model);
   int planned = o.replicas + (o.explain ? 1 + static_cast<int>(library.size()) + 8 : 0);
   std::string budget_note;  // a stage left out for the budget
+  // the ranks (mpirun): every rank walks the same steps; a batch's simulations are shared out (the
+  // i-th to rank i mod N), their results passed to every rank, and every decision that reads the
+  // clock is the root's: the result is that of one process
+  dem_tools::Ranks& ranks = dem_tools::Ranks::world();
+  auto root_decides = [&](bool mine) {
+    std::string b(1, mine ? '1' : '0');
+    ranks.broadcast(b, 0);
+    return b == "1";
+  };
   auto fits_budget = [&](int more, const char* stage) {
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
     const double each = simulations ? sim_seconds / simulations : 0.0;
-    if (spent + each * more <= 60.0 * o.budget_min) return true;
+    // the simulations of a batch share the ranks
+    const double rounds = std::ceil(static_cast<double>(more) / static_cast<double>(ranks.size()));
+    if (root_decides(spent + each * rounds <= 60.0 * o.budget_min)) return true;
     budget_note = std::string(stage) + " left out: " + std::to_string(more) + " more simulations of about " +
                   num(std::round(each)) + " s would pass the budget of " + num(o.budget_min) + " min (--budget-min)";
     say("diagnose: " + budget_note);
     return false;
   };
   std::uint64_t lost = 0;
-  const std::string state = o.out + "/packing1_state.dump";
-  auto simulate = [&](const spheronizer::Config& c, bool branch, const std::string& what,
-                      const std::string& save_state = "") -> dem::Result<ModelRecording> {
+  std::string state = o.out + "/packing1_state.dump";  // the branch point (a rank's own copy off the root)
+  struct Task {
+    spheronizer::Config config;
+    bool branch = false;
+    std::string what, save_state;
+  };
+  auto simulate_all = [&](const std::vector<Task>& tasks) -> dem::Result<std::vector<ModelRecording>> {
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
     // a hard stop at 1.5 budgets (the stages are started only if their predicted cost fits in one)
-    if (spent > 90.0 * o.budget_min)
+    if (!root_decides(spent <= 90.0 * o.budget_min))
       return bad("the budget of " + num(o.budget_min) + " min is overrun by half (" + std::to_string(simulations) +
-                 " simulations) before " + what + "; rerun with a larger --budget-min");
-    const double each = simulations ? sim_seconds / simulations : 0.0;
-    say("diagnose: simulation " + std::to_string(simulations + 1) + " of about " + std::to_string(planned) + ": " +
-        what +
-        (simulations ? ", about " + num(std::round(each)) + " s each, ETA " +
-                           num(std::round(each * std::max(0, planned - simulations))) + " s"
-                     : std::string()));
-    spheronizer::Config ck = c;
-    ModelRecordingOptions mo;
-    mo.noise_seed = 1000;  // one camera noise for every model run: it cancels in a signature's difference
-    mo.progress = [&](const std::string& line) { say("  " + what + ":" + line); };
-    mo.piv_like = rec.kind == RecordingKind::piv;
-    mo.save_state = save_state;
-    if (branch) {
-      ck.initial_state = state;
-      ck.initial_state_check = "warn";
-      ck.initial_state_max_overlap = 1.0;
-      ck.settle_s = 0.0;
-      ck.ramp_s = 0.0;
-      mo.frames_from_s = o.relax_s;
+                 " simulations) before " + tasks.front().what + "; rerun with a larger --budget-min");
+    std::vector<std::string> bytes(tasks.size());
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      if (static_cast<int>(i % static_cast<std::size_t>(ranks.size())) != ranks.rank()) continue;
+      const Task& t = tasks[i];
+      const double each = simulations ? sim_seconds / simulations : 0.0;
+      const int number = simulations + static_cast<int>(i) + 1;
+      say("diagnose: simulation " + std::to_string(number) + " of about " + std::to_string(planned) + ": " + t.what +
+          (simulations ? ", about " + num(std::round(each)) + " s each, ETA " +
+                             num(std::round(each * std::max(0, planned - number + 1) / ranks.size())) + " s"
+                       : std::string()));
+      spheronizer::Config ck = t.config;
+      ModelRecordingOptions mo;
+      mo.noise_seed = 1000;  // one camera noise for every model run: it cancels in a signature's difference
+      mo.progress = [&](const std::string& line) { say("  " + t.what + ":" + line); };
+      mo.piv_like = rec.kind == RecordingKind::piv;
+      mo.save_state = t.save_state;
+      if (t.branch) {
+        ck.initial_state = state;
+        ck.initial_state_check = "warn";
+        ck.initial_state_max_overlap = 1.0;
+        ck.settle_s = 0.0;
+        ck.ramp_s = 0.0;
+        mo.frames_from_s = o.relax_s;
+      }
+      auto m = record_model(ck, cam, mo);
+      bytes[i] = m ? "R" + model_recording_bytes(*m) : "E" + m.status().message;
     }
-    auto m = record_model(ck, cam, mo);
-    if (m) {
+    std::vector<ModelRecording> out;
+    std::string error;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      ranks.broadcast(bytes[i], static_cast<int>(i % static_cast<std::size_t>(ranks.size())));
+      if (bytes[i].empty() || bytes[i][0] != 'R') {
+        if (error.empty())
+          error = tasks[i].what + ": " + (bytes[i].empty() ? std::string("no result") : bytes[i].substr(1));
+        continue;
+      }
+      auto m = model_recording_from_bytes(bytes[i].substr(1), cam);
+      if (!m) return m.status();
       ++simulations;
       lost += m->lost_particles;
       sim_seconds += m->wall_time_s;
+      out.push_back(std::move(*m));
     }
-    return m;
+    if (!error.empty()) return bad(error);
+    return out;
+  };
+  auto simulate = [&](const spheronizer::Config& c, bool branch,
+                      const std::string& what) -> dem::Result<ModelRecording> {
+    auto r = simulate_all({Task{c, branch, what, ""}});
+    if (!r) return r.status();
+    return std::move(r->front());
   };
 
   // 1. locate: the packings
   std::vector<ObservableSet> model_obs;
   std::vector<std::vector<double>> model_sd;
   std::optional<ObservableSet> packing1;
-  for (int k = 0; k < o.replicas; ++k) {
-    spheronizer::Config ck = model;
-    ck.seed = model.seed + static_cast<unsigned>(k);
-    // packing 1's state at its first frame is the branch point of the signatures and the fit
-    auto m = simulate(ck, false, "packing " + std::to_string(k + 1) + " of " + std::to_string(o.replicas),
-                      k == 0 ? state : std::string());
-    if (!m) return m.status();
-    const Side s = side(m->recording.frames, 10 + static_cast<std::uint64_t>(k));
-    model_obs.push_back(s.obs);
-    model_sd.push_back(s.sd);
-    if (k == 0) packing1 = s.obs;
-    if (auto st = write_recording(m->recording, o.out + "/replica_" + std::to_string(k + 1)); !st.ok()) return st;
+  {
+    std::vector<Task> tasks;
+    for (int k = 0; k < o.replicas; ++k) {
+      spheronizer::Config ck = model;
+      ck.seed = model.seed + static_cast<unsigned>(k);
+      // packing 1's state at its first frame is the branch point of the signatures and the fit
+      tasks.push_back(Task{ck, false, "packing " + std::to_string(k + 1) + " of " + std::to_string(o.replicas),
+                           k == 0 ? state : std::string()});
+    }
+    auto runs = simulate_all(tasks);
+    if (!runs) return runs.status();
+    for (int k = 0; k < o.replicas; ++k) {
+      const ModelRecording& m = (*runs)[static_cast<std::size_t>(k)];
+      const Side s = side(m.recording.frames, 10 + static_cast<std::uint64_t>(k));
+      model_obs.push_back(s.obs);
+      model_sd.push_back(s.sd);
+      if (k == 0) packing1 = s.obs;
+      if (ranks.root())
+        if (auto st = write_recording(m.recording, o.out + "/replica_" + std::to_string(k + 1)); !st.ok()) return st;
+    }
+    if (ranks.size() > 1) {  // the branch point to every rank (no shared file system needed)
+      std::string bytes;
+      if (ranks.root()) {
+        std::ifstream f(state, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+      }
+      ranks.broadcast(bytes, 0);
+      if (!ranks.root()) {
+        state = (std::filesystem::temp_directory_path() /
+                 ("dem_diagnose_rank" + std::to_string(ranks.rank()) + "_" + std::to_string(::getpid()) + ".dump"))
+                    .string();
+        std::ofstream f(state, std::ios::binary);
+        f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        if (!f) return bad("rank " + std::to_string(ranks.rank()) + ": cannot write the branch point to " + state);
+      }
+    }
   }
   auto located = locate(rec_all.obs, rec_all.sd, model_obs, model_sd, o.z_threshold);
   if (!located) return located.status();
-  if (auto s = write_located_csv(*located, o.out + "/located.csv"); !s.ok()) return s;
+  if (ranks.root())
+    if (auto s = write_located_csv(*located, o.out + "/located.csv"); !s.ok()) return s;
   std::vector<double> one_replica_sd;
   for (const Comparison& c : located->rows) one_replica_sd.push_back(c.model_sd);
   const bool clean = located->clean();
@@ -213,21 +282,28 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   std::optional<Fitted> fitted;
   std::optional<ObservableSet> baseline_branch;
   if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()) + 8, "the explanation")) {
-    auto b0 = simulate(model, true, "the baseline continued from the branch point");
-    if (!b0) return b0.status();
-    baseline_branch = compute_observables(b0->recording.frames, interval, opt);
+    // the baseline's branch and every signature: one batch
+    std::vector<Task> tasks{Task{model, true, "the baseline continued from the branch point", ""}};
+    std::vector<double> p1s;
     for (const Candidate& k : library) {
       const double p1 = signature_value(k);
       auto ck = with_candidate(model, k, p1);
       if (!ck) return ck.status();
-      auto m = simulate(*ck, !k.needs_refill, "signature of " + k.effect + " (" + k.parameter + " = " + num(p1) + ")");
-      if (!m) return m.status();
+      p1s.push_back(p1);
+      tasks.push_back(
+          Task{*ck, !k.needs_refill, "signature of " + k.effect + " (" + k.parameter + " = " + num(p1) + ")", ""});
+    }
+    auto runs = simulate_all(tasks);
+    if (!runs) return runs.status();
+    baseline_branch = compute_observables((*runs)[0].recording.frames, interval, opt);
+    for (std::size_t i = 0; i < library.size(); ++i) {
+      const Candidate& k = library[i];
       Signature s;
       s.candidate = k;
       s.p0 = k.baseline;
-      s.p1 = p1;
+      s.p1 = p1s[i];
       s.at_p0 = k.needs_refill ? *packing1 : *baseline_branch;
-      s.at_p1 = compute_observables(m->recording.frames, interval, opt);
+      s.at_p1 = compute_observables((*runs)[i + 1].recording.frames, interval, opt);
       signatures.push_back(std::move(s));
     }
     explanation = explain(*located, signatures);
@@ -335,11 +411,16 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       for (std::size_t j = 0; j < lead.size(); ++j)
         toml += " " + lead[j].effect + " (" + lead[j].parameter + " = " + num(f.values[j]) + ")";
       toml += "\n" + spheronizer::to_toml(improved, false);
-      if (auto s = dem_tools::write_file_atomically(o.out + "/improved_model.toml", toml); !s.ok()) return s;
+      if (ranks.root())
+        if (auto s = dem_tools::write_file_atomically(o.out + "/improved_model.toml", toml); !s.ok()) return s;
     }
   }
 
-  // 4. outputs
+  // 4. outputs: the root's
+  if (!ranks.root()) {
+    if (ranks.size() > 1) std::filesystem::remove(state, ec);
+    return dem::Status::success();
+  }
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   {  // before/after per observable (check frames): recording, baseline, fitted
     dem_tools::AtomicFile f(o.out + "/before_after.csv");

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "atomic_file.hpp"
 #include "run.hpp"
@@ -125,6 +126,86 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   }
   out.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
+}
+
+}  // namespace diagnose
+
+namespace diagnose {
+namespace {
+
+template <class T>
+void put(std::string& b, const T& v) {
+  b.append(reinterpret_cast<const char*>(&v), sizeof v);
+}
+
+struct Reader {
+  const std::string& b;
+  std::size_t at = 0;
+  bool ok = true;
+  template <class T>
+  T get() {
+    T v{};
+    if (at + sizeof v > b.size()) {
+      ok = false;
+      return v;
+    }
+    std::memcpy(&v, b.data() + at, sizeof v);
+    at += sizeof v;
+    return v;
+  }
+};
+
+}  // namespace
+
+std::string model_recording_bytes(const ModelRecording& m) {
+  std::string b;
+  const Recording& r = m.recording;
+  put(b, m.lost_particles);
+  put(b, m.particles);
+  put(b, m.wall_time_s);
+  put(b, static_cast<std::uint8_t>(r.kind == RecordingKind::piv));
+  for (bool f : {r.has_depth, r.has_u_r, r.has_radius, r.has_track}) put(b, static_cast<std::uint8_t>(f));
+  put(b, static_cast<std::uint64_t>(r.frames.size()));
+  for (const Frame& f : r.frames) {
+    put(b, f.t);
+    put(b, static_cast<std::uint64_t>(f.seen.size()));
+    for (const Seen& s : f.seen) {
+      for (double v : {s.s, s.z, s.u_theta, s.u_z, s.depth, s.u_r, s.radius}) put(b, v);
+      put(b, s.track);
+    }
+  }
+  return b;
+}
+
+dem::Result<ModelRecording> model_recording_from_bytes(const std::string& bytes, const CameraSpec& camera) {
+  Reader in{bytes};
+  ModelRecording m;
+  Recording& r = m.recording;
+  r.camera = camera;
+  m.lost_particles = in.get<std::uint64_t>();
+  m.particles = in.get<std::uint64_t>();
+  m.wall_time_s = in.get<double>();
+  r.kind = in.get<std::uint8_t>() ? RecordingKind::piv : RecordingKind::tracks;
+  for (bool* f : {&r.has_depth, &r.has_u_r, &r.has_radius, &r.has_track}) *f = in.get<std::uint8_t>() != 0;
+  const std::uint64_t frames = in.get<std::uint64_t>();
+  if (!in.ok || frames > bytes.size()) in.ok = false;
+  for (std::uint64_t k = 0; in.ok && k < frames; ++k) {
+    Frame f;
+    f.t = in.get<double>();
+    const std::uint64_t n = in.get<std::uint64_t>();
+    if (!in.ok || n > bytes.size()) break;
+    f.seen.resize(n);
+    for (Seen& s : f.seen) {
+      for (double* v : {&s.s, &s.z, &s.u_theta, &s.u_z, &s.depth, &s.u_r, &s.radius}) *v = in.get<double>();
+      s.track = in.get<std::int64_t>();
+    }
+    r.frames.push_back(std::move(f));
+  }
+  if (!in.ok || in.at != bytes.size() || r.frames.size() != frames)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "a simulation's result passed between ranks is cut short or malformed (" +
+                                  std::to_string(bytes.size()) + " bytes)");
+  return m;
 }
 
 }  // namespace diagnose

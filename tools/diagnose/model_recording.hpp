@@ -47,3 +47,12 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
                                          const ModelRecordingOptions& o);
 
 }  // namespace diagnose
+
+namespace diagnose {
+
+/// A model recording as bytes and back (the ranks of `mpirun` pass their simulations' results so):
+/// every number bit for bit. `camera` is the recording's camera (not in the bytes).
+std::string model_recording_bytes(const ModelRecording& m);
+dem::Result<ModelRecording> model_recording_from_bytes(const std::string& bytes, const CameraSpec& camera);
+
+}  // namespace diagnose

@@ -1,7 +1,7 @@
 find_package(tomlplusplus REQUIRED CONFIG)
 add_library(dem_spheronizer STATIC config.cpp size_distribution.cpp analysis.cpp run.cpp restart_file.cpp vtu.cpp piv.cpp piv_run.cpp sweep.cpp liggghts_dump.cpp)
 target_include_directories(dem_spheronizer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(dem_spheronizer PUBLIC dem::dem dem_tool_io PRIVATE tomlplusplus::tomlplusplus)
+target_link_libraries(dem_spheronizer PUBLIC dem::dem dem_tool_io dem_ranks PRIVATE tomlplusplus::tomlplusplus)
 target_compile_definitions(dem_spheronizer PRIVATE DEM_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
 add_executable(spheronizer main.cpp)
 target_link_libraries(spheronizer PRIVATE dem_spheronizer dem_calibration dem_diagnose)

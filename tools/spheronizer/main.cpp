@@ -13,6 +13,7 @@
 #include "piv_run.hpp"
 #include "run.hpp"
 #include "sweep.hpp"
+#include "ranks.hpp"
 
 namespace {
 const char* kUsage =
@@ -74,8 +75,34 @@ void draw_figures(const std::string& script, const std::string& dir) {
 }
 }  // namespace
 
+namespace {
+int run_main(const std::vector<std::string>& args);
+}
+
+// Under mpirun (diagnose and sweep share their simulations over the ranks): MPI started first, and
+// a rank that fails ends them all rather than leave them waiting.
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (const std::string p = dem_tools::Ranks::launch_problem(); !p.empty()) {
+    std::fprintf(stderr, "spheronizer: %s\n", p.c_str());
+    return 2;
+  }
+  dem_tools::Ranks& ranks = dem_tools::Ranks::world();
+  if (ranks.size() > 1 && (args.empty() || (args[0] != "diagnose" && args[0] != "sweep"))) {
+    if (ranks.root())
+      std::fprintf(stderr,
+                   "spheronizer: %s runs as one process; only diagnose and sweep share their simulations over "
+                   "mpirun's ranks (run it without mpirun)\n",
+                   args.empty() ? "(no command)" : args[0].c_str());
+    return 2;
+  }
+  const int code = run_main(args);
+  if (code != 0 && ranks.size() > 1) ranks.abort_all(code);
+  return code;
+}
+
+namespace {
+int run_main(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);
     return args.empty() ? 2 : 0;
@@ -206,3 +233,4 @@ int main(int argc, char** argv) {
   draw_figures("plot_spheronizer.py", c.out_dir);  // figures like the seed's Figs 4-10
   return 0;
 }
+}  // namespace

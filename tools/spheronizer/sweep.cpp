@@ -1,5 +1,7 @@
 #include "sweep.hpp"
 
+#include "ranks.hpp"
+
 #include "atomic_file.hpp"
 
 #include <algorithm>
@@ -177,7 +179,22 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
     line << "sweep: " << p.c.name << " costs " << p.cost << " x REF";
     progress(line.str());
   }
-  for (Planned& p : plan) {
+  // the ranks (mpirun): each case to the rank with the least cost so far (cheapest first, so the
+  // shares even out); the tables are the root's once every rank is through (a shared file system)
+  dem_tools::Ranks& ranks = dem_tools::Ranks::world();
+  std::vector<double> load(static_cast<std::size_t>(ranks.size()), 0.0);
+  std::vector<int> owner;
+  for (const Planned& p : plan) {
+    const auto least = std::min_element(load.begin(), load.end()) - load.begin();
+    owner.push_back(static_cast<int>(least));
+    load[static_cast<std::size_t>(least)] += p.cost;
+  }
+  dem::Status mine = dem::Status::success();
+  bool finished = true;
+  const std::string who = dem_tools::rank_prefix();
+  for (std::size_t i = 0; i < plan.size() && mine.ok() && finished; ++i) {
+    Planned& p = plan[i];
+    if (owner[i] != ranks.rank()) continue;
     if (fs::exists(p.config.out_dir + "/summary.json")) {
       std::ifstream f(p.config.out_dir + "/summary.json");
       std::stringstream text;
@@ -195,11 +212,19 @@ dem::Status sweep(const Config& base, const std::string& out_dir, const std::vec
       p.config.restart_from = p.config.out_dir + "/restart.bin";
       progress("sweep: " + p.c.name + " continues from its restart");
     }
-    progress("sweep: running " + p.c.name);
-    auto r = run(p.config, progress);
-    if (!r) return r.status();
-    if (!r->finished) return dem::Status::success();  // stopped by stop_after_s: rerun to continue
+    progress(who + "sweep: running " + p.c.name);
+    auto r = run(p.config, [&](const std::string& line) { progress(who + line); });
+    if (!r)
+      mine = r.status();
+    else if (!r->finished)
+      finished = false;  // stopped by stop_after_s: rerun to continue
   }
+  const bool every_ok = ranks.all(mine.ok()), every_finished = ranks.all(finished);
+  if (!mine.ok()) return mine;
+  if (!every_ok)
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "sweep: another rank's case failed (its message is above)");
+  if (!every_finished || !ranks.root()) return dem::Status::success();
   // tables from every case with a summary
   std::map<std::string, std::string> summaries;
   for (const SweepCase& c : table2_cases()) {
