@@ -94,6 +94,8 @@ TEST(Candidates, ParametersLandInTheLawsTheyName) {
     EXPECT_EQ(m->size_distribution, "normal");
     EXPECT_DOUBLE_EQ(m->size_sd, 0.0003);
     EXPECT_TRUE(find(lib, "size_distribution").needs_refill);
+    EXPECT_TRUE(find(lib, "cohesion").needs_refill);  // shapes the bed as it forms
+    EXPECT_FALSE(find(lib, "plate_friction").needs_refill);
   }
   {
     auto m = diagnose::with_candidate(c, find(lib, "drag"), 1.204);

@@ -29,7 +29,10 @@ std::vector<Candidate> candidate_library(const spheronizer::Config& c) {
        has_rolling ? std::vector<std::string>{} : std::vector<std::string>{"material.rolling=cdt"},
        {{"material.rolling_friction_wall", 1.0}},
        false});
-  // cohesion: LIGGGHTS' sjkr, k of pairs and walls alike [J/m^3]
+  // cohesion: LIGGGHTS' sjkr, k of pairs and walls alike [J/m^3]. Its runs fill anew: cohesion
+  // shapes the bed while it forms (pellets held on the wall and the lid from the spin-up on), which
+  // a branch from the cohesionless spun-up state never reaches (the development set's strong
+  // cohesion: branches fitted 18945 J/m^3 for 12000, and the filled-anew check was 3x worse)
   if (c.cohesion_model != "liquid_bridge")
     add({"cohesion",
          has_cohesion ? EffectKind::recalibration : EffectKind::missing_physics,
@@ -40,7 +43,7 @@ std::vector<Candidate> candidate_library(const spheronizer::Config& c) {
          2e4,
          has_cohesion ? std::vector<std::string>{} : std::vector<std::string>{"material.cohesion=sjkr"},
          {{"material.cohesion_energy_density_wall", 1.0}},
-         false});
+         true});
   // a size spread: a normal distribution of the radius by number about PS, sd [mm]
   add({"size_distribution",
        sized ? EffectKind::recalibration : EffectKind::missing_physics,

@@ -27,7 +27,8 @@ struct Candidate {
   std::vector<std::string> switch_on;
   /// keys that follow the parameter: set to value * ratio (e.g. the wall's rolling friction)
   std::vector<std::pair<std::string, double>> tied;
-  /// the pellets themselves change (a size spread): a branch needs a new filling
+  /// the pellets themselves change (a size spread), or the effect shapes the bed as it forms
+  /// (cohesion): its runs fill anew instead of branching from the shared spun-up state
   bool needs_refill = false;
 };
 

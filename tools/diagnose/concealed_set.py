@@ -4,6 +4,7 @@
   concealed_set.py make SPHERONIZER OUT [--size reduced|full] [--split dev|eval|all]
   concealed_set.py make-liggghts SPHERONIZER OUT
   concealed_set.py evaluate SPHERONIZER OUT [--split dev|eval|all] [--z-threshold Z]
+  concealed_set.py thresholds OUT [--split dev]
 
 `make` writes OUT/<case>/ for every case: a recording made by `spheronizer record` from the
 baseline model with the case's effects switched on (`--effect`, the candidate library's names and
@@ -132,9 +133,11 @@ def make_liggghts(tool, out):
     src = os.environ.get("DEM_PEER_DECK", os.path.join(ROOT, "..", "shared", "peers", "liggghts"))
     if not os.path.exists(os.path.join(deck, "in.params")):
         shutil.copytree(src, deck, dirs_exist_ok=True)
+        os.chmod(deck, 0o755)  # the shared deck is read-only: its copy is not
         for root, dirs, files in os.walk(deck):
             for n in dirs + files:
                 os.chmod(os.path.join(root, n), 0o755 if n in dirs else 0o644)
+    os.makedirs(os.path.join(deck, "meshes"), exist_ok=True)
     shutil.copy(os.path.join(HERE, "liggghts", "in.concealed"), deck)
     if not os.path.exists(os.path.join(deck, "meshes", "plate_hatched.stl")):
         subprocess.run(["python3", "tools/make_plate.py", "meshes"], cwd=deck, check=True, capture_output=True)
@@ -298,7 +301,46 @@ def evaluate(tool, out, split, z_threshold):
     print(open(os.path.join(out, f"evaluation_{split}.md")).read())
 
 
+def thresholds(out, split):
+    """The verdicts the located observables give at each z threshold (from located.csv's z, no new
+    runs): the largest |z| of every case, and per threshold the controls clean and the effects
+    seen. The threshold is fixed on the development split: the smallest on the grid at which every
+    control is clean with its largest |z| at most 80 % of it."""
+    grid = [3.0, 3.5, 4.0, 4.5, 5.0, 6.0, 8.0]
+    rows = []
+    for c in cases(out):
+        if split != "all" and c["split"] != split:
+            continue
+        f = os.path.join(out, "diagnosis_" + c["name"], "located.csv")
+        if not os.path.exists(f):
+            continue
+        z = [abs(float(r["z"])) for r in csv.DictReader(open(f)) if r["z"] not in ("", "nan", "null")]
+        z.sort(reverse=True)
+        rows.append((c["name"], bool(c["effects"]), z))
+    lines = ["| case | effect concealed | largest |z| | " + " | ".join(f"differ at {g:g}" for g in grid) + " |",
+             "|---|---|---|" + "---|" * len(grid)]
+    for name, effect, z in rows:
+        lines.append(f"| {name} | {'yes' if effect else 'no (control)'} | {z[0]:.2f} | " +
+                     " | ".join(str(sum(1 for v in z if v > g)) for g in grid) + " |")
+    chosen = None
+    for g in grid:
+        if all(z[0] <= 0.8 * g for _, effect, z in rows if not effect):
+            chosen = g
+            break
+    seen = sum(1 for _, effect, z in rows if effect and chosen and z[0] > chosen)
+    total = sum(1 for _, effect, _ in rows if effect)
+    lines.append("")
+    lines.append(f"chosen z threshold: {chosen} (controls clean with a 20 % margin); effects seen at it: {seen} of {total}")
+    text = "\n".join(lines) + "\n"
+    open(os.path.join(out, f"thresholds_{split}.md"), "w").write(text)
+    print(text)
+
+
 def main():
+    if len(sys.argv) >= 3 and sys.argv[1] == "thresholds":
+        pos, opts = args_of(sys.argv[2:])
+        thresholds(pos[0], opts["--split"] if opts["--split"] != "all" else "dev")
+        return
     if len(sys.argv) < 4 or sys.argv[1] not in ("make", "make-liggghts", "evaluate"):
         sys.exit(__doc__)
     pos, opts = args_of(sys.argv[2:])
