@@ -67,6 +67,28 @@ TEST(LineSearch, KnownPointsAreReusedNotEvaluatedAgain) {
   EXPECT_EQ(m->points.size(), 3u + f.calls.size());
 }
 
+TEST(LineSearch, AnEstimateBesideTheBaselineStillStepsOutward) {
+  // the best known point outermost with a neighbour a tenth of a tolerance away: the outward step
+  // is at least one tolerance, so the search goes on and finds the vertex far off
+  Counted f{[](double x) { return (x - 0.3) * (x - 0.3); }, {}};
+  LineSearchOptions o{0.0, 1.0, 8, 0.0};
+  auto m = diagnose::line_minimum({{0.499, f.g(0.499)}, {0.5, f.g(0.5)}, {0.75, f.g(0.75)}}, o, std::ref(f));
+  ASSERT_TRUE(m.ok());
+  EXPECT_GT(m->evaluations, 0);
+  EXPECT_NEAR(m->x, 0.3, 0.01);
+}
+
+TEST(LineSearch, ANanValueCountsAsTheWorst) {
+  // f has no value left of 0.4 (a run with nothing to compare): those points are never the best
+  Counted f{[](double x) { return x < 0.4 ? std::nan("") : (x - 0.5) * (x - 0.5); }, {}};
+  LineSearchOptions o{0.0, 1.0, 8, 0.0};
+  auto m = diagnose::line_minimum({{0.9, f.g(0.9)}}, o, std::ref(f));
+  ASSERT_TRUE(m.ok());
+  EXPECT_NEAR(m->x, 0.5, 0.02);
+  EXPECT_TRUE(std::isfinite(m->y));
+  for (const auto& p : m->points) EXPECT_FALSE(std::isnan(p.y)) << p.x;
+}
+
 TEST(LineSearch, ANoisyParabolaStaysNearItsVertex) {
   // noise of 2 % of the curve's rise over the range: the best point within 10 % of the range
   int k = 0;

@@ -28,6 +28,7 @@ fitted value and its error, the misfit before and after on the unused frames, th
 the wall time."""
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -315,7 +316,7 @@ def thresholds(out, split):
         if not os.path.exists(f):
             continue
         z = [abs(float(r["z"])) for r in csv.DictReader(open(f)) if r["z"] not in ("", "nan", "null")]
-        z.sort(reverse=True)
+        z = sorted((v for v in z if math.isfinite(v)), reverse=True) or [0.0]
         rows.append((c["name"], bool(c["effects"]), z))
     lines = ["| case | effect concealed | largest |z| | " + " | ".join(f"differ at {g:g}" for g in grid) + " |",
              "|---|---|---|" + "---|" * len(grid)]
@@ -323,6 +324,8 @@ def thresholds(out, split):
         lines.append(f"| {name} | {'yes' if effect else 'no (control)'} | {z[0]:.2f} | " +
                      " | ".join(str(sum(1 for v in z if v > g)) for g in grid) + " |")
     chosen = None
+    if not any(not effect for _, effect, _ in rows):
+        grid = []  # no control diagnosed: nothing to fix the threshold on
     for g in grid:
         if all(z[0] <= 0.8 * g for _, effect, z in rows if not effect):
             chosen = g

@@ -150,11 +150,12 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
     ranks.broadcast(b, 0);
     return b == "1";
   };
-  auto fits_budget = [&](int more, const char* stage) {
+  // `shared` more simulations in batches over the ranks, then `serial` ones one after another
+  auto fits_budget = [&](int shared, int serial, const char* stage) {
+    const int more = shared + serial;
     const double spent = std::chrono::duration<double>(Clock::now() - t0).count();
     const double each = simulations ? sim_seconds / simulations : 0.0;
-    // the simulations of a batch share the ranks
-    const double rounds = std::ceil(static_cast<double>(more) / static_cast<double>(ranks.size()));
+    const double rounds = std::ceil(static_cast<double>(shared) / static_cast<double>(ranks.size())) + serial;
     if (root_decides(spent + each * rounds <= 60.0 * o.budget_min)) return true;
     budget_note = std::string(stage) + " left out: " + std::to_string(more) + " more simulations of about " +
                   num(std::round(each)) + " s would pass the budget of " + num(o.budget_min) + " min (--budget-min)";
@@ -163,6 +164,13 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   };
   std::uint64_t lost = 0;
   std::string state = o.out + "/packing1_state.dump";  // the branch point (a rank's own copy off the root)
+  struct RemovedAtEnd {  // a rank's copy of the branch point, removed however the diagnosis ends
+    std::string path;
+    ~RemovedAtEnd() {
+      std::error_code e;
+      if (!path.empty()) std::filesystem::remove(path, e);
+    }
+  } rank_copy;
   struct Task {
     spheronizer::Config config;
     bool branch = false;
@@ -251,7 +259,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       if (ranks.root())
         if (auto st = write_recording(m.recording, o.out + "/replica_" + std::to_string(k + 1)); !st.ok()) return st;
     }
-    if (ranks.size() > 1) {  // the branch point to every rank (no shared file system needed)
+    if (ranks.size() > 1) {  // the branch point to every rank (no shared file system needed for it)
       std::string bytes;
       if (ranks.root()) {
         std::ifstream f(state, std::ios::binary);
@@ -262,6 +270,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
         state = (std::filesystem::temp_directory_path() /
                  ("dem_diagnose_rank" + std::to_string(ranks.rank()) + "_" + std::to_string(::getpid()) + ".dump"))
                     .string();
+        rank_copy.path = state;
         std::ofstream f(state, std::ios::binary);
         f.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         if (!f) return bad("rank " + std::to_string(ranks.rank()) + ": cannot write the branch point to " + state);
@@ -281,7 +290,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   Explanation explanation;
   std::optional<Fitted> fitted;
   std::optional<ObservableSet> baseline_branch;
-  if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()) + 8, "the explanation")) {
+  if (!clean && o.explain && fits_budget(1 + static_cast<int>(library.size()), 8, "the explanation")) {
     // the baseline's branch and every signature: one batch
     std::vector<Task> tasks{Task{model, true, "the baseline continued from the branch point", ""}};
     std::vector<double> p1s;
@@ -324,7 +333,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       lead = {explanation.ranked[0].candidate};
       start = {explanation.ranked[0].estimate};
     }
-    if (!lead.empty() && fits_budget((lead.size() == 1 ? 6 : 8) + 2, "the fit")) {
+    if (!lead.empty() && fits_budget(0, (lead.size() == 1 ? 6 : 8) + 2, "the fit")) {
       Fitted f;
       f.candidates = lead;
       f.values = start;
@@ -354,13 +363,21 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
       const int per_coordinate = lead.size() == 1 ? 6 : 4;
       for (std::size_t j = 0; j < lead.size(); ++j) {
         const Candidate& k = lead[j];
-        std::vector<std::pair<double, const ObservableSet*>> runs{{f.values[j], &best_obs}};
-        std::vector<LinePoint> known{{f.values[j], best_misfit}};
+        // a misfit with no usable observable counts as the worst
+        auto worst_if_nan = [](double y) { return std::isnan(y) ? std::numeric_limits<double>::infinity() : y; };
+        struct Run {
+          double x, y;
+          const ObservableSet* obs;
+        };
+        const ObservableSet start_obs = best_obs;
+        std::vector<Run> runs{{f.values[j], worst_if_nan(best_misfit), &start_obs}};
+        std::vector<LinePoint> known{{f.values[j], worst_if_nan(best_misfit)}};
         if (lead.size() == 1)
           if (const Signature* sg = find(k.effect))
             for (const auto& [x, obs] : {std::pair{sg->p0, &sg->at_p0}, std::pair{sg->p1, &sg->at_p1}}) {
-              known.push_back({x, misfit(rec_fit, *obs, one_replica_sd)});
-              runs.push_back({x, obs});
+              const double y = worst_if_nan(misfit(rec_fit, *obs, one_replica_sd));
+              known.push_back({x, y});
+              runs.push_back({x, y, obs});
             }
         std::vector<ObservableSet> made;  // the search's runs, kept for the best one's observables
         made.reserve(static_cast<std::size_t>(per_coordinate));
@@ -370,12 +387,15 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
           auto e = evaluate(v);
           if (!e) return e.status();
           made.push_back(std::move(e->second));
-          runs.push_back({x, &made.back()});
+          runs.push_back({x, worst_if_nan(e->first), &made.back()});
           return e->first;
         });
         if (!line) return line.status();
-        for (const auto& [x, obs] : runs)
-          if (x == line->x) best_obs = *obs;
+        for (const Run& r : runs)  // the run the search kept (the lower of two at one x)
+          if (r.x == line->x && r.y == line->y) {
+            best_obs = *r.obs;
+            break;
+          }
         f.values[j] = line->x;
         best_misfit = line->y;
         if (std::isfinite(line->curvature)) {  // the curvature's sd (the observables taken as independent)
@@ -417,10 +437,7 @@ dem::Status run_diagnosis(const Recording& rec, const spheronizer::Config& model
   }
 
   // 4. outputs: the root's
-  if (!ranks.root()) {
-    if (ranks.size() > 1) std::filesystem::remove(state, ec);
-    return dem::Status::success();
-  }
+  if (!ranks.root()) return dem::Status::success();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   {  // before/after per observable (check frames): recording, baseline, fitted
     dem_tools::AtomicFile f(o.out + "/before_after.csv");

@@ -74,7 +74,7 @@ dem::Result<LineMinimum> line_minimum(std::vector<LinePoint> known, const LineSe
       const double gap = left ? p[1].x - xb : xb - p[n - 2].x;
       const double room = left ? xb - o.low : o.high - xb;
       if (room > 0.5 * tol)
-        next = left ? std::max(o.low, xb - 2 * gap) : std::min(o.high, xb + 2 * gap);
+        next = left ? std::max(o.low, xb - std::max(2 * gap, tol)) : std::min(o.high, xb + std::max(2 * gap, tol));
       else if (gap < tol)
         break;  // on the bound, bracketed within the tolerance
       else

@@ -209,7 +209,8 @@ int run_main(const std::vector<std::string>& args) {
     const dem::Status s = spheronizer::sweep(
         c, c.out_dir, only, [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
     if (!s.ok()) std::fprintf(stderr, "spheronizer: %s\n", s.message.c_str());
-    if (s.ok()) draw_figures("plot_sweep_shapes.py", c.out_dir);  // the tori side by side
+    if (s.ok() && dem_tools::Ranks::world().root())
+      draw_figures("plot_sweep_shapes.py", c.out_dir);  // the tori side by side (the root's, under mpirun)
     return s.ok() ? 0 : 1;
   }
   if (command == "piv") {
