@@ -3,7 +3,7 @@
 
   concealed_set.py make SPHERONIZER OUT [--size reduced|full] [--split dev|eval|all]
   concealed_set.py make-liggghts SPHERONIZER OUT
-  concealed_set.py evaluate SPHERONIZER OUT [--split dev|eval|all] [--z-threshold Z]
+  concealed_set.py evaluate SPHERONIZER OUT [--split dev|eval|all] [--z-threshold Z] [--locate-only] [--only CASE,...]
   concealed_set.py thresholds OUT [--split dev]
 
 `make` writes OUT/<case>/ for every case: a recording made by `spheronizer record` from the
@@ -208,16 +208,21 @@ def cases(out=None):
 
 
 def args_of(argv):
-    opts = {"--size": "reduced", "--split": "all", "--z-threshold": None}
+    opts = {"--size": "reduced", "--split": "all", "--z-threshold": None, "--only": None}
+    flags = {"--locate-only": False}
     pos = []
     i = 0
     while i < len(argv):
-        if argv[i] in opts:
+        if argv[i] in flags:
+            flags[argv[i]] = True
+            i += 1
+        elif argv[i] in opts:
             opts[argv[i]] = argv[i + 1]
             i += 2
         else:
             pos.append(argv[i])
             i += 1
+    opts.update(flags)
     return pos, opts
 
 
@@ -243,11 +248,13 @@ def make(tool, out, size, split):
         json.dump({"engine": "ours", **c}, open(os.path.join(d, "truth.json"), "w"), indent=1)
 
 
-def evaluate(tool, out, split, z_threshold):
+def evaluate(tool, out, split, z_threshold, locate_only=False, only=None):
     size = json.load(open(os.path.join(out, "set.json")))
     rows = []
     for c in cases(out):
         if split != "all" and c["split"] != split:
+            continue
+        if only and c["name"] not in only:
             continue
         d = os.path.join(out, c["name"])
         if not os.path.exists(os.path.join(d, "truth.json")):
@@ -258,6 +265,8 @@ def evaluate(tool, out, split, z_threshold):
                    "--relax-s", str(size["relax_s"])]
             if z_threshold:
                 cmd += ["--z-threshold", z_threshold]
+            if locate_only:
+                cmd += ["--locate-only"]
             print("diagnose:", c["name"], file=sys.stderr)
             t0 = time.time()
             r = subprocess.run(cmd, capture_output=True, text=True)
@@ -273,24 +282,43 @@ def evaluate(tool, out, split, z_threshold):
                "named_first": named[0] if named else "", "simulations": j["simulations"],
                "wall_time_s": round(j["wall_time_s"]), "misfit_before": fit.get("misfit_before_unused_frames", ""),
                "misfit_after": fit.get("misfit_after_unused_frames", "")}
-        ranks, errors = [], []
+        ranks, errors, within = [], [], []
+        fitted = dict(zip(fit.get("effects", []), fit.get("values", [])))
         for e, v in truth:
             ranks.append(str(named.index(e) + 1) if e in named else "-")
-            fitted = dict(zip(fit.get("effects", []), fit.get("values", [])))
             if e in fitted and v != 0:
                 errors.append(f"{fitted[e]:.4g} ({100 * (fitted[e] - v) / v:+.0f} %)")
+                within.append(abs(fitted[e] - v) <= 0.25 * abs(v))
             else:
                 errors.append("-")
+                within.append(False)
         row["rank_of_truth"] = ", ".join(ranks)
         row["fitted"] = ", ".join(errors)
+        drop = fit.get("misfit_drop")
+        row["misfit_drop"] = f"{100 * drop:.0f} %" if isinstance(drop, (int, float)) else ""
+        # the bar: the concealed effect ranked first (a pair: both in the first two), its
+        # parameter within 25 %, the misfit on unused frames down by >= 70 %, within 30 minutes;
+        # a control: clean
+        why = []
         if truth:
-            ok = all(r == "1" for r in ranks[:1])
-        else:
-            ok = j["verdict"] == "clean"
-        row["ok"] = "yes" if ok else "no"
+            if j["verdict"] == "clean":
+                why.append("not seen")
+            else:
+                top = set(named[:len(truth)])
+                if not all(e in top for e, _ in truth):
+                    why.append("not ranked first")
+                if not all(within):
+                    why.append("not within 25 %")
+                if not (isinstance(drop, (int, float)) and drop >= 0.7):
+                    why.append("misfit drop < 70 %")
+        elif j["verdict"] != "clean":
+            why.append("control not clean")
+        if j["wall_time_s"] > 1800:
+            why.append("over 30 min")
+        row["meets_bar"] = "yes" if not why else "no: " + ", ".join(why)
         rows.append(row)
     keys = ["case", "split", "engine", "truth", "verdict", "named_first", "rank_of_truth", "fitted", "misfit_before",
-            "misfit_after", "simulations", "wall_time_s", "ok"]
+            "misfit_after", "misfit_drop", "simulations", "wall_time_s", "meets_bar"]
     with open(os.path.join(out, f"evaluation_{split}.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=keys)
         w.writeheader()
@@ -353,7 +381,8 @@ def main():
     elif sys.argv[1] == "make-liggghts":
         make_liggghts(tool, out)
     else:
-        evaluate(tool, out, opts["--split"], opts["--z-threshold"])
+        evaluate(tool, out, opts["--split"], opts["--z-threshold"], opts["--locate-only"],
+                 opts["--only"].split(",") if opts["--only"] else None)
 
 
 if __name__ == "__main__":
