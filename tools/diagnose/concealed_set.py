@@ -300,7 +300,10 @@ def evaluate(tool, out, split, z_threshold, locate_only=False, only=None):
         # parameter within 25 %, the misfit on unused frames down by >= 70 %, within 30 minutes;
         # a control: clean
         why = []
-        if truth:
+        located_only = j["verdict"] == "mismatch" and not j["candidates"] and not fit
+        if truth and located_only:
+            why.append("located only (--locate-only: not explained)")
+        elif truth:
             if j["verdict"] == "clean":
                 why.append("not seen")
             else:
