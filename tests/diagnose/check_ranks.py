@@ -7,10 +7,12 @@ three-case sweep by one process and by 2 ranks (tables and summaries compared). 
 ran simulations (its progress lines), and a command that is one simulation refuses mpirun's ranks."""
 import json
 import os
+import shutil
 import subprocess
 import sys
 
 tool, work = sys.argv[1], sys.argv[2]
+shutil.rmtree(work, ignore_errors=True)  # a sweep keeps finished cases: every run starts from nothing
 os.makedirs(work, exist_ok=True)
 env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1", OMPI_MCA_rmaps_base_oversubscribe="1")
 mpirun = ["mpirun", "-np", "2"]
