@@ -55,7 +55,8 @@ dem::Result<std::vector<DumpFrame>> read_liggghts_dump(const std::string& path) 
       const auto it = col.find(name);
       return it == col.end() ? 0.0 : v[static_cast<std::size_t>(it->second)];
     };
-    f.atoms.reserve(static_cast<std::size_t>(count));
+    // the header's count is not trusted for memory: a 40-byte claim of 1e8 atoms must not allocate 10 GB
+    f.atoms.reserve(static_cast<std::size_t>(std::min<long>(count, 65536)));
     for (long a = 0; a < count; ++a) {
       if (!next()) return error(n, "truncated: " + std::to_string(a) + " of " + std::to_string(count) + " atoms");
       std::istringstream row(line);
