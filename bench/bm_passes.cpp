@@ -268,7 +268,7 @@ void BM_StlPlateGeometry(benchmark::State& state) {
 
 void BM_ContactSum(benchmark::State& state) {
   auto& w = impl();
-  for (auto _ : state) w.sum_contact_forces();
+  for (auto _ : state) w.sum_contact_forces(false);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.store.size()));
 }
 

@@ -6,6 +6,7 @@
 // The spun-up states (0.2 s settling on the static plate, then 0.5 s at 1000 rpm: the torus flows,
 // as the peer deck's timing state) are made once and cached in build/bench-cache/; making one
 // costs about 1.5 min per 600 g on 2 cores.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -114,6 +115,7 @@ void BM_Spheronizer(benchmark::State& state) {
   (void)w.advance_steps(20);  // lists, arena
   const double n = static_cast<double>(w.particles().size());
   std::uint64_t steps = 0;
+  const dem::PhaseTimes p0 = w.phase_times();
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     const dem::StepStatus s = w.advance_steps(50);
@@ -125,6 +127,14 @@ void BM_Spheronizer(benchmark::State& state) {
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double ps = n * static_cast<double>(steps);
+  const dem::PhaseTimes p1 = w.phase_times();
+  const double per_step = 1e6 / std::max<double>(1.0, static_cast<double>(steps));  // s -> us per step
+  state.counters["upkeep_us_per_step"] = (p1.neighbour_upkeep - p0.neighbour_upkeep) * per_step;
+  state.counters["pair_us_per_step"] = (p1.pair_contacts - p0.pair_contacts) * per_step;
+  state.counters["wall_us_per_step"] = (p1.wall_contacts - p0.wall_contacts) * per_step;
+  state.counters["integration_us_per_step"] = (p1.integration - p0.integration) * per_step;
+  state.counters["rebuilds_per_1000_steps"] =
+      1000.0 * static_cast<double>(p1.rebuilds - p0.rebuilds) / std::max<double>(1.0, static_cast<double>(steps));
   std::size_t pairs = 0, walls = 0;
   for (const dem::ContactView& k : w.contacts()) (k.kind == dem::ContactKind::particle_particle ? pairs : walls) += 1;
   state.counters["particles"] = n;

@@ -2,6 +2,7 @@ add_library(dem_core STATIC
   src/world.cpp
   src/world_contacts.cpp
   src/world_step.cpp
+  src/contact_sums.cpp
   src/world_feature_walls.cpp
   src/world_state.cpp
   src/hatched_plate.cpp

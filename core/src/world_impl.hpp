@@ -28,6 +28,11 @@ struct WallRecord {
 };
 
 struct World::Impl {
+  // Fixed data ranges of the parallel passes (never thread shares): no bit depends on them or on
+  // the thread count. Particle blocks are multiples of every SIMD width.
+  static constexpr std::size_t kParticleBlock = 2048;  ///< kick, drift, contact sums
+  static constexpr std::size_t kSlotBlock = 4096;      ///< candidate filters
+  static constexpr std::size_t kChunk = 8192;          ///< rows per chunk of the sums' bucketing
   WorldConfig config;
   double dt = 0.0;    ///< resolved time step [s], 0 until resolved
   double skin = 0.0;  ///< resolved skin [m]
@@ -72,8 +77,8 @@ struct World::Impl {
   };
   std::vector<BlockLists> pair_blocks, wall_blocks;
   std::size_t pair_rows_before = 0, wall_rows_before = 0;  ///< rows older than this step's begins
-  /// Per-step contact sums: contact ends bucketed by particle block, then per block (in
-  /// parallel) a CSR of entries row << 2 | tag sorted by partner id, then wall key.
+  /// Per-step contact sums (contact_sums.cpp): contact ends bucketed by particle block, then per
+  /// block (in parallel) a CSR of entries row << 2 | tag sorted by partner id, then wall key.
   std::vector<std::uint32_t> touch_start;     ///< per particle block: first bucketed contact end
   std::vector<std::uint32_t> touch_particle;  ///< bucketed contact ends: their particle
   std::vector<std::uint32_t> touch_entry;     ///< their entries; then each block's sorted CSR
@@ -143,12 +148,15 @@ struct World::Impl {
   // ---- world_step.cpp ----
   Status prepare();  ///< resolve dt, tables, first forces
   Status step_once();
-  bool kick(double half_dt, bool new_forces);  ///< true if a velocity became non-finite
   kernels::KickArgs kick_args(double half_dt, bool new_forces, std::size_t begin, std::size_t end);
-  double drift_and_max_displacement2();  ///< returns max |x - x_ref|^2 (+inf: a centre left the domain)
-  void evaluate_forces();
-  void sum_contact_forces();
-  void add_air_drag();  ///< WorldConfig::air_drag into the contact sums
+  /// The opening half kick and the drift in one pass; returns max |x - x_ref|^2 (+inf: a centre
+  /// left the domain or is not finite).
+  double kick_drift_and_max_displacement2();
+  bool evaluate_forces(bool then_kick = false);  ///< true if then_kick made a velocity non-finite
+  /// Contact sums per particle in stable-id order (+ air drag); with then_kick, the closing half
+  /// kick of each block in the same pass. Returns true if a velocity became non-finite.
+  bool sum_contact_forces(bool then_kick);
+  void add_air_drag(std::size_t begin, std::size_t end);  ///< WorldConfig::air_drag into the contact sums
   Status check_finite();
   /// Runs f(block, begin, end) over fixed blocks of [0, n): inline with one thread, else in the
   /// world's arena. Blocks are data ranges, never thread shares.

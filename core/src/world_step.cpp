@@ -23,8 +23,6 @@ namespace dem {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-constexpr std::size_t kSlotBlock = 4096;
-constexpr std::size_t kParticleBlock = 2048;
 constexpr std::size_t kRowBlock = 512;  // live contacts are few: small blocks so both cores get some
 
 /// Saves the host's floating-point mode (a -ffast-math host sets flush-to-zero), sets IEEE
@@ -120,19 +118,7 @@ kernels::KickArgs World::Impl::kick_args(double half_dt, bool new_forces, std::s
           end};
 }
 
-bool World::Impl::kick(double half_dt, bool new_forces) {
-  const std::size_t n = store.size();
-  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
-  std::vector<char> bad(nblocks, 0);
-  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    bad[blk] = kernels->kick(kick_args(half_dt, new_forces, begin, end)) ? 1 : 0;
-  });
-  for (char b : bad)
-    if (b) return true;
-  return false;
-}
-
-double World::Impl::drift_and_max_displacement2() {
+double World::Impl::kick_drift_and_max_displacement2() {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
   std::vector<double> block_max(nblocks, 0.0);
@@ -168,6 +154,7 @@ double World::Impl::drift_and_max_displacement2() {
     kernels::DriftArgs d = frame;
     d.begin = begin;
     d.end = end;
+    (void)kernels->kick(kick_args(0.5 * dt, false, begin, end));  // a non-finite velocity shows in the drift
     block_max[blk] = kernels->drift(d);
   });
   double m = 0.0;
@@ -179,16 +166,16 @@ namespace {
 void prepare_blocks(std::vector<World::Impl::BlockLists>& blocks, std::size_t n) {
   if (blocks.size() < n) blocks.resize(n);
   for (auto& b : blocks) {
-    if (b.began.size() < kSlotBlock) {
-      b.began.resize(kSlotBlock);
-      b.ended.resize(kSlotBlock);
+    if (b.began.size() < World::Impl::kSlotBlock) {
+      b.began.resize(World::Impl::kSlotBlock);
+      b.ended.resize(World::Impl::kSlotBlock);
     }
     b.n_began = b.n_ended = 0;
   }
 }
 }  // namespace
 
-void World::Impl::evaluate_forces() {
+bool World::Impl::evaluate_forces(bool then_kick) {
   const detail::ParticleStore& p = store;
   const kernels::ParticleColumns columns = p.columns();
   // 1. filters: which candidates touch; begins and ends (each block owns its slots and lists)
@@ -243,149 +230,28 @@ void World::Impl::evaluate_forces() {
   phase.neighbour_upkeep += duration<double>(t3 - t2).count();
 
   t0 = Clock::now();
-  sum_contact_forces();
-  if (config.air_drag.enabled) add_air_drag();
+  const bool non_finite = sum_contact_forces(then_kick);
   phase.integration += seconds_since(t0);
+  return non_finite;
 }
 
 // Schiller-Naumann drag (WorldConfig::air_drag) on each particle's velocity, added to its contact
 // sum (the kick adds m g): one scalar loop for every kernel path, per particle, so no bit depends on
 // the path or the thread count.
-void World::Impl::add_air_drag() {
+void World::Impl::add_air_drag(std::size_t begin, std::size_t end) {
   detail::ParticleStore& p = store;
   const double rho = config.air_drag.density, mu = config.air_drag.viscosity;
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t, std::size_t begin, std::size_t end) {
-    for (std::size_t i = begin; i < end; ++i) {
-      const double vx = p.vel_x[i], vy = p.vel_y[i], vz = p.vel_z[i];
-      const double speed = std::sqrt(vx * vx + vy * vy + vz * vz), d = 2.0 * p.radius[i];
-      const double re = rho * speed * d / mu;
-      // F = -c v: Stokes with Schiller-Naumann's factor, finite at rest; Newton's C_D = 0.44 above Re 1000
-      const double c = re <= 1000.0 ? 3.0 * M_PI * mu * d * (1.0 + 0.15 * std::pow(re, 0.687))
-                                    : 0.5 * rho * 0.44 * M_PI * p.radius[i] * p.radius[i] * speed;
-      p.contact_x[i] -= c * vx;
-      p.contact_y[i] -= c * vy;
-      p.contact_z[i] -= c * vz;
-    }
-  });
-}
-
-void World::Impl::sum_contact_forces() {
-  detail::ParticleStore& q = store;
-  const std::size_t n = q.size();
-  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
-  // 1. every contact end (particle, entry = row << 2 | tag) bucketed by particle block; tags: 0
-  //    pair as a, 1 pair as b, 2 wall, 3 plate. In parallel over chunks of rows: each chunk counts
-  //    its ends per particle block, the offsets follow in (block, side, chunk) order, and each
-  //    chunk writes its own ranges: the buckets come out exactly as a serial pass over the sides
-  //    and rows would leave them (the order inside a particle's entries is set by keys anyway).
-  struct Side {
-    const detail::LiveContacts* rows;
-    const std::uint32_t* particle;
-    std::uint32_t tag;
-  };
-  const Side sides[4] = {{&pair_rows, pair_rows.a.data(), 0u},
-                         {&pair_rows, pair_rows.b.data(), 1u},
-                         {&wall_rows, wall_rows.a.data(), 2u},
-                         {&feature_rows, feature_rows.a.data(), 3u}};
-  struct Chunk {
-    std::uint32_t side;
-    std::size_t begin, end;
-  };
-  constexpr std::size_t kChunk = 8192;
-  std::vector<Chunk> chunks;
-  for (std::uint32_t s = 0; s < 4; ++s)
-    for (std::size_t r = 0; r < sides[s].rows->size(); r += kChunk)
-      chunks.push_back({s, r, std::min(sides[s].rows->size(), r + kChunk)});
-  std::vector<std::uint32_t> at(chunks.size() * nblocks, 0);  // counts, then write offsets
-  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
-    std::uint32_t* count = at.data() + c * nblocks;
-    const Chunk& k = chunks[c];
-    for (std::size_t r = k.begin; r < k.end; ++r) ++count[sides[k.side].particle[r] / kParticleBlock];
-  });
-  touch_start.assign(nblocks + 1, 0);
-  std::uint32_t running = 0;
-  for (std::size_t b = 0; b < nblocks; ++b) {
-    touch_start[b] = running;
-    for (std::size_t c = 0; c < chunks.size(); ++c) {
-      const std::uint32_t n_in = at[c * nblocks + b];
-      at[c * nblocks + b] = running;
-      running += n_in;
-    }
+  for (std::size_t i = begin; i < end; ++i) {
+    const double vx = p.vel_x[i], vy = p.vel_y[i], vz = p.vel_z[i];
+    const double speed = std::sqrt(vx * vx + vy * vy + vz * vz), d = 2.0 * p.radius[i];
+    const double re = rho * speed * d / mu;
+    // F = -c v: Stokes with Schiller-Naumann's factor, finite at rest; Newton's C_D = 0.44 above Re 1000
+    const double c = re <= 1000.0 ? 3.0 * M_PI * mu * d * (1.0 + 0.15 * std::pow(re, 0.687))
+                                  : 0.5 * rho * 0.44 * M_PI * p.radius[i] * p.radius[i] * speed;
+    p.contact_x[i] -= c * vx;
+    p.contact_y[i] -= c * vy;
+    p.contact_z[i] -= c * vz;
   }
-  touch_start[nblocks] = running;
-  const std::uint32_t total = running;
-  touch_particle.resize(total);
-  touch_entry.resize(2 * static_cast<std::size_t>(total));  // [0, total): bucketed; [total, 2 total): per particle
-  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
-    std::uint32_t* fill = at.data() + c * nblocks;
-    const Chunk& k = chunks[c];
-    for (std::size_t r = k.begin; r < k.end; ++r) {
-      const std::uint32_t i = sides[k.side].particle[r], to = fill[i / kParticleBlock]++;
-      touch_particle[to] = i;
-      touch_entry[to] = static_cast<std::uint32_t>(r << 2) | sides[k.side].tag;
-    }
-  });
-  // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
-  //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
-  const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
-                                  feature_rows.key.data()};
-  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
-    const std::uint32_t r = e >> 2, tag = e & 3u;
-    const std::uint64_t k = keys[tag][r];
-    if (tag >= 2u) return (std::uint64_t{1} << 63) | (k & 0xffffffffu);
-    return tag == 0u ? (k & 0xffffffffu) : (k >> 32);
-  };
-  const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
-                                             feature_rows.columns()};
-  double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
-  double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
-  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
-    const std::uint32_t b0 = touch_start[blk], b1 = touch_start[blk + 1];
-    std::vector<std::uint32_t> start(last - first + 1, 0);  // local CSR of this block
-    for (std::uint32_t k = b0; k < b1; ++k) ++start[touch_particle[k] - first + 1];
-    for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
-    std::uint32_t* entry = touch_entry.data() + total + b0;
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::uint32_t k = b0; k < b1; ++k) entry[fill[touch_particle[k] - first]++] = touch_entry[k];
-    }
-    for (std::size_t i = first; i < last; ++i) {
-      const std::uint32_t s0 = start[i - first], s1 = start[i - first + 1];
-      for (std::uint32_t e = s0 + 1; e < s1; ++e) {  // segments are short: insertion sort
-        const std::uint32_t v = entry[e];
-        const std::uint64_t key = order_key(v);
-        std::uint32_t j = e;
-        for (; j > s0 && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
-        entry[j] = v;
-      }
-      double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // 0 without contacts; the kick adds m g
-      for (std::uint32_t e = s0; e < s1; ++e) {
-        const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
-        const kernels::ContactColumns& c = by_tag[tag];
-        if (tag == 1u) {
-          fx = fx - c.fa_x[r];
-          fy = fy - c.fa_y[r];
-          fz = fz - c.fa_z[r];
-          mx = mx + c.tb_x[r];
-          my = my + c.tb_y[r];
-          mz = mz + c.tb_z[r];
-        } else {
-          fx = fx + c.fa_x[r];
-          fy = fy + c.fa_y[r];
-          fz = fz + c.fa_z[r];
-          mx = mx + c.ta_x[r];
-          my = my + c.ta_y[r];
-          mz = mz + c.ta_z[r];
-        }
-      }
-      cx[i] = fx;
-      cy[i] = fy;
-      cz[i] = fz;
-      tx[i] = mx;
-      ty[i] = my;
-      tz[i] = mz;
-    }
-  });
 }
 
 Status World::Impl::check_finite() {
@@ -420,8 +286,7 @@ Status World::Impl::check_finite() {
 
 Status World::Impl::step_once() {
   auto t0 = Clock::now();
-  kick(0.5 * dt, false);
-  const double max_d2 = drift_and_max_displacement2();
+  const double max_d2 = kick_drift_and_max_displacement2();  // one pass: v += dt/2 F/m, x += dt v
   phase.integration += seconds_since(t0);
   ++step;
   if (max_d2 == INFINITY)  // a centre left the domain, or is NaN: the latter is an error, not a loss
@@ -440,9 +305,8 @@ Status World::Impl::step_once() {
   if (rebuild_needed || skin == 0.0 || max_d2 > half_skin * half_skin || wall_travel > half_skin) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 
-  evaluate_forces();
+  const bool non_finite = evaluate_forces(true);  // the closing half kick runs inside the sums' pass
   t0 = Clock::now();
-  const bool non_finite = kick(0.5 * dt, true);
   Status s = non_finite ? check_finite() : Status::success();
   phase.integration += seconds_since(t0);
   ++phase.steps;

@@ -1,0 +1,145 @@
+// The per-particle contact sums: each particle's force and torque from its live contacts, added in
+// a fixed order set by stable ids (pair partners by id, then walls and plates by (wall, feature)),
+// so no bit depends on the thread count, the kernel path or where rows sit in memory. With
+// then_kick the closing half kick (and the air drag before it) runs on each particle block right
+// after its sums: sums, drag and kick are one parallel pass.
+//
+// Measured against this bucketing (2026-12-24, AMD EPYC, REF 600 g, 1 thread): per-particle lists
+// of candidate slots made at each rebuild, read through each slot's row each step, cost 18 % more
+// per step (66.7 vs 56.7 ms per 50 steps; branch-free 79 ms): a slot list has ~3x the entries of
+// the live contacts, and the gathers, not the sorting, are what costs.
+#include <algorithm>
+#include <cmath>
+
+#include "world_impl.hpp"
+
+namespace dem {
+
+namespace {}  // namespace
+
+bool World::Impl::sum_contact_forces(bool then_kick) {
+  detail::ParticleStore& q = store;
+  const std::size_t n = q.size();
+  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
+  // 1. every contact end (particle, entry = row << 2 | tag) bucketed by particle block; tags: 0
+  //    pair as a, 1 pair as b, 2 wall, 3 plate. In parallel over chunks of rows: each chunk counts
+  //    its ends per particle block, the offsets follow in (block, side, chunk) order, and each
+  //    chunk writes its own ranges: the buckets come out exactly as a serial pass over the sides
+  //    and rows would leave them (the order inside a particle's entries is set by keys anyway).
+  struct Side {
+    const detail::LiveContacts* rows;
+    const std::uint32_t* particle;
+    std::uint32_t tag;
+  };
+  const Side sides[4] = {{&pair_rows, pair_rows.a.data(), 0u},
+                         {&pair_rows, pair_rows.b.data(), 1u},
+                         {&wall_rows, wall_rows.a.data(), 2u},
+                         {&feature_rows, feature_rows.a.data(), 3u}};
+  struct Chunk {
+    std::uint32_t side;
+    std::size_t begin, end;
+  };
+  std::vector<Chunk> chunks;
+  for (std::uint32_t s = 0; s < 4; ++s)
+    for (std::size_t r = 0; r < sides[s].rows->size(); r += kChunk)
+      chunks.push_back({s, r, std::min(sides[s].rows->size(), r + kChunk)});
+  std::vector<std::uint32_t> at(chunks.size() * nblocks, 0);  // counts, then write offsets
+  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
+    std::uint32_t* count = at.data() + c * nblocks;
+    const Chunk& k = chunks[c];
+    for (std::size_t r = k.begin; r < k.end; ++r) ++count[sides[k.side].particle[r] / kParticleBlock];
+  });
+  touch_start.assign(nblocks + 1, 0);
+  std::uint32_t running = 0;
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    touch_start[b] = running;
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      const std::uint32_t n_in = at[c * nblocks + b];
+      at[c * nblocks + b] = running;
+      running += n_in;
+    }
+  }
+  touch_start[nblocks] = running;
+  const std::uint32_t total = running;
+  touch_particle.resize(total);
+  touch_entry.resize(2 * static_cast<std::size_t>(total));  // [0, total): bucketed; [total, 2 total): per particle
+  for_blocks(chunks.size(), 1, [&](std::size_t c, std::size_t, std::size_t) {
+    std::uint32_t* fill = at.data() + c * nblocks;
+    const Chunk& k = chunks[c];
+    for (std::size_t r = k.begin; r < k.end; ++r) {
+      const std::uint32_t i = sides[k.side].particle[r], to = fill[i / kParticleBlock]++;
+      touch_particle[to] = i;
+      touch_entry[to] = static_cast<std::uint32_t>(r << 2) | sides[k.side].tag;
+    }
+  });
+  // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
+  //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
+  const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
+                                  feature_rows.key.data()};
+  auto order_key = [&](std::uint32_t e) -> std::uint64_t {
+    const std::uint32_t r = e >> 2, tag = e & 3u;
+    const std::uint64_t k = keys[tag][r];
+    if (tag >= 2u) return (std::uint64_t{1} << 63) | (k & 0xffffffffu);
+    return tag == 0u ? (k & 0xffffffffu) : (k >> 32);
+  };
+  const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
+                                             feature_rows.columns()};
+  double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
+  double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
+  const bool drag = config.air_drag.enabled;
+  std::vector<char> bad(nblocks, 0);
+  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+    const std::uint32_t b0 = touch_start[blk], b1 = touch_start[blk + 1];
+    std::vector<std::uint32_t> start(last - first + 1, 0);  // local CSR of this block
+    for (std::uint32_t k = b0; k < b1; ++k) ++start[touch_particle[k] - first + 1];
+    for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
+    std::uint32_t* entry = touch_entry.data() + total + b0;
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for (std::uint32_t k = b0; k < b1; ++k) entry[fill[touch_particle[k] - first]++] = touch_entry[k];
+    }
+    for (std::size_t i = first; i < last; ++i) {
+      const std::uint32_t s0 = start[i - first], s1 = start[i - first + 1];
+      for (std::uint32_t e = s0 + 1; e < s1; ++e) {  // segments are short: insertion sort
+        const std::uint32_t v = entry[e];
+        const std::uint64_t key = order_key(v);
+        std::uint32_t j = e;
+        for (; j > s0 && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
+        entry[j] = v;
+      }
+      double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // 0 without contacts; the kick adds m g
+      for (std::uint32_t e = s0; e < s1; ++e) {
+        const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
+        const kernels::ContactColumns& c = by_tag[tag];
+        if (tag == 1u) {
+          fx = fx - c.fa_x[r];
+          fy = fy - c.fa_y[r];
+          fz = fz - c.fa_z[r];
+          mx = mx + c.tb_x[r];
+          my = my + c.tb_y[r];
+          mz = mz + c.tb_z[r];
+        } else {
+          fx = fx + c.fa_x[r];
+          fy = fy + c.fa_y[r];
+          fz = fz + c.fa_z[r];
+          mx = mx + c.ta_x[r];
+          my = my + c.ta_y[r];
+          mz = mz + c.ta_z[r];
+        }
+      }
+      cx[i] = fx;
+      cy[i] = fy;
+      cz[i] = fz;
+      tx[i] = mx;
+      ty[i] = my;
+      tz[i] = mz;
+    }
+    if (drag) add_air_drag(first, last);
+    if (then_kick) bad[blk] = kernels->kick(kick_args(0.5 * dt, true, first, last)) ? 1 : 0;
+  });
+  for (char b : bad)
+    if (b) return true;
+  return false;
+}
+
+}  // namespace dem
