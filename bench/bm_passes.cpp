@@ -6,7 +6,7 @@
 //   BM_WallContacts/<isa>  wall filter + law (items = wall candidates)
 //   BM_Kick/<isa>, BM_Drift/<isa>  the integration passes (items = particles)
 //   BM_ContactSum          per-particle sums in stable-id order (items = particles)
-//   BM_NeighbourRebuild    re-sort + candidates + re-linking of live contacts (items = particles)
+//   BM_NeighbourRebuild    re-sort + candidates + re-linking of live contacts, 1 and 2 threads (items = particles)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -272,8 +272,19 @@ void BM_ContactSum(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.store.size()));
 }
 
+dem::World& bed_two_threads() {
+  static dem::World w = [] {
+    dem::bench::DenseBedSpec spec;
+    spec.settle_steps = 2000;
+    spec.threads = 2;
+    return dem::bench::make_dense_bed(spec);
+  }();
+  return w;
+}
+
+// arg: threads (1 or 2)
 void BM_NeighbourRebuild(benchmark::State& state) {
-  auto& w = impl();
+  auto& w = dem::detail::WorldTestAccess::impl(state.range(0) == 2 ? bed_two_threads() : bed());
   for (auto _ : state) w.rebuild();
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * w.store.size()));
   state.counters["candidates_per_particle"] =
@@ -295,7 +306,7 @@ DEM_PER_ISA(BM_HatchedPlateLaw);
 BENCHMARK(BM_HatchedPlateGeometry);
 BENCHMARK(BM_StlPlateGeometry);
 BENCHMARK(BM_ContactSum);
-BENCHMARK(BM_NeighbourRebuild)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NeighbourRebuild)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 }  // namespace
 

@@ -22,7 +22,9 @@
 
 namespace {
 
-const char* kPlates[] = {"hatched", "stl", "flat"};
+// "peer": the analytic hatched plate under the peer comparison's law and step (LIGGGHTS' hooke,
+// e 0.25, mu 1, dt 1.8561093e-5 s, skin 3 mm, the deck's lid; bench/peer_engine.cpp), spun up by us
+const char* kPlates[] = {"hatched", "stl", "flat", "peer"};
 
 spheronizer::Config config_for(int load_g, const std::string& plate, int threads) {
   spheronizer::Config c;
@@ -39,7 +41,11 @@ spheronizer::Config config_for(int load_g, const std::string& plate, int threads
     }
     s = spheronizer::apply_set(c, "geometry.plate_stl=" + stl);
   }
-  if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + plate);
+  if (plate == "peer")
+    for (const char* kv : {"material.model=hooke", "CoR=0.25", "CoF=1.0", "time.dt=1.8561093e-5", "time.skin=3.0",
+                           "geometry.lid_height=238.5"})
+      if (s.ok()) s = spheronizer::apply_set(c, kv);
+  if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + std::string(plate == "peer" ? "hatched" : plate));
   if (!s.ok()) throw std::runtime_error(s.message);
   return c;
 }
@@ -86,7 +92,8 @@ void ensure_state(int load_g, const std::string& plate) {
                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
 }
 
-// args: load [g], plate (0 hatched, 1 stl, 2 flat), threads, path (0 reference, 1 automatic)
+// args: load [g], plate (0 hatched, 1 stl, 2 flat, 3 peer: hatched, the peer's hooke law and step), threads,
+// path (0 reference, 1 automatic)
 void BM_Spheronizer(benchmark::State& state) {
   const int load = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(2));
   const std::string plate = kPlates[state.range(1)];
@@ -130,6 +137,7 @@ void BM_Spheronizer(benchmark::State& state) {
   const dem::PhaseTimes p1 = w.phase_times();
   const double per_step = 1e6 / std::max<double>(1.0, static_cast<double>(steps));  // s -> us per step
   state.counters["upkeep_us_per_step"] = (p1.neighbour_upkeep - p0.neighbour_upkeep) * per_step;
+  state.counters["rebuild_us_per_step"] = (p1.rebuild - p0.rebuild) * per_step;
   state.counters["pair_us_per_step"] = (p1.pair_contacts - p0.pair_contacts) * per_step;
   state.counters["wall_us_per_step"] = (p1.wall_contacts - p0.wall_contacts) * per_step;
   state.counters["integration_us_per_step"] = (p1.integration - p0.integration) * per_step;
@@ -148,7 +156,7 @@ void BM_Spheronizer(benchmark::State& state) {
 }
 BENCHMARK(BM_Spheronizer)
     ->ArgNames({"load_g", "plate", "threads", "prod"})
-    ->ArgsProduct({{300, 600, 900, 1200}, {0, 1, 2}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{300, 600, 900, 1200}, {0, 1, 2, 3}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1.0);

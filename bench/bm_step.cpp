@@ -1,4 +1,10 @@
 // The whole step on a dense bed of 12,000 pellets with walls: ns per particle-step, by phase.
+// BM_Scale: the same bed of 12,000, 186,000 (PS-'s count) and 1.5 M pellets (smaller pellets in the
+// same vessel: the same packing, the cost per particle-step should not grow), with the memory per
+// particle (resident set growth while the bed is made, at its size after the settling steps).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -49,6 +55,60 @@ BENCHMARK(BM_DenseBedStep)
     ->ArgsProduct({{1, 2}, {0, 1, 2, 3}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+long resident_bytes() {
+  long pages = 0, resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(f);
+  }
+  return resident * 4096;
+}
+
+// args: particles, threads
+void BM_Scale(benchmark::State& state) {
+  dem::bench::DenseBedSpec spec;
+  spec.particles = static_cast<std::size_t>(state.range(0));
+  spec.threads = static_cast<int>(state.range(1));
+  spec.particle_radius = 0.002 * std::cbrt(12000.0 / static_cast<double>(spec.particles));
+  spec.settle_steps = 300;
+  const long before = resident_bytes();
+  dem::World w = dem::bench::make_dense_bed(spec);
+  const long after = resident_bytes();
+  const dem::PhaseTimes p0 = w.phase_times();
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    const dem::StepStatus s = w.advance_steps(10);
+    if (!s.ok()) {
+      state.SkipWithError(s.status.message.c_str());
+      break;
+    }
+    steps += s.steps_done;
+  }
+  const dem::PhaseTimes p1 = w.phase_times();
+  const double ps = static_cast<double>(steps) * static_cast<double>(w.particles().size());
+  auto ns = [&](double t1, double t0) { return 1e9 * (t1 - t0) / ps; };
+  state.counters["ns_per_particle_step"] =
+      benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_neighbour"] = ns(p1.neighbour_upkeep, p0.neighbour_upkeep);
+  state.counters["ns_pairs"] = ns(p1.pair_contacts, p0.pair_contacts);
+  state.counters["ns_walls"] = ns(p1.wall_contacts, p0.wall_contacts);
+  state.counters["ns_integration"] = ns(p1.integration, p0.integration);
+  state.counters["steps_per_rebuild"] =
+      static_cast<double>(p1.steps - p0.steps) / std::max<double>(1.0, static_cast<double>(p1.rebuilds - p0.rebuilds));
+  state.counters["bytes_per_particle"] =
+      static_cast<double>(after - before) / static_cast<double>(w.particles().size());
+  std::size_t pairs = 0;
+  for (const auto& c : w.contacts()) pairs += c.kind == dem::ContactKind::particle_particle;
+  state.counters["contacts_per_particle"] = static_cast<double>(pairs) / static_cast<double>(w.particles().size());
+  state.SetLabel(w.kernel_path_name());
+}
+BENCHMARK(BM_Scale)
+    ->ArgNames({"particles", "threads"})
+    ->ArgsProduct({{12000, 186000, 1500000}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // Neighbour strategy: skin 0 is a per-step sweep of the sorted cells (rebuild every step); a
 // skin keeps candidates for several steps. Argument: skin in units of 0.1 mm.

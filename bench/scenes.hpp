@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <dem/dem.hpp>
@@ -62,6 +63,7 @@ inline PlateMesh make_plate_mesh(double radius, double stud, double groove, doub
 
 struct DenseBedSpec {
   std::size_t particles = 12000;
+  double particle_radius = 0.002;  ///< mean radius [m] (the vessel stays: more, smaller pellets fill it alike)
   int threads = 1;
   KernelPath path = KernelPath::automatic;
   double plate_rpm = 300.0;        ///< the disk turns, so the bed keeps moving
@@ -86,7 +88,7 @@ struct DenseBedSpec {
 };
 
 inline World make_dense_bed(const DenseBedSpec& s) {
-  const double r = 0.002, radius = 0.05, lid = 0.3;
+  const double r = s.particle_radius, radius = 0.05, lid = 0.3;
   WorldConfig cfg;
   cfg.domain_min = {-0.06, -0.06, -0.01};
   cfg.domain_max = {0.06, 0.06, 0.31};
@@ -172,9 +174,10 @@ inline World make_dense_bed(const DenseBedSpec& s) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const double a = 2.02 * r * (1.0 + s.polydispersity);
   std::size_t n = 0;
-  for (int k = 0; n < s.particles; ++k)
-    for (int j = -20; j <= 20 && n < s.particles; ++j)
-      for (int i = -20; i <= 20 && n < s.particles; ++i) {
+  const int half = static_cast<int>(std::ceil(radius / a)) + 1;  // the lattice spans the vessel
+  for (int k = 0; n < s.particles && r * 1.2 + k * a <= lid - a; ++k)
+    for (int j = -half; j <= half && n < s.particles; ++j)
+      for (int i = -half; i <= half && n < s.particles; ++i) {
         const double x = i * a, y = j * a, z = r * 1.2 + k * a;
         if (std::hypot(x, y) > radius - 1.5 * a || z > lid - a) continue;
         SphereDef d;
@@ -185,6 +188,7 @@ inline World make_dense_bed(const DenseBedSpec& s) {
         if (!w.add_sphere(d)) throw std::runtime_error("add_sphere failed");
         ++n;
       }
+  if (n < s.particles) throw std::runtime_error("the dense bed's vessel holds only " + std::to_string(n) + " pellets");
   if (s.settle_steps > 0) {
     const StepStatus st = w.advance_steps(s.settle_steps);
     if (!st.ok()) throw std::runtime_error(st.status.message);

@@ -655,16 +655,31 @@ template <class P, bool Turn>
 double drift_range(const DriftArgs& d) {
   using V = typename P::V;
   std::size_t i = d.begin;
-  V m = P::broadcast(0.0);
-  for (; i + P::width <= d.end; i += P::width) m = vmax(m, drift_lanes<P, Turn>(d, i));
-  alignas(64) double lanes[P::width];
-  P::to_lanes(lanes, m);
-  double out = 0.0;
-  for (std::size_t l = 0; l < P::width; ++l) out = lanes[l] > out ? lanes[l] : out;  // max: order-free
-  for (; i < d.end; ++i) {
-    const double v = drift_lanes<ScalarPolicy, Turn>(d, i);
-    out = v > out ? v : out;
+  // per lane the largest and the second largest value (max and min are exact: any order gives them)
+  V m1 = P::broadcast(0.0), m2 = P::broadcast(0.0);
+  for (; i + P::width <= d.end; i += P::width) {
+    const V v = drift_lanes<P, Turn>(d, i);
+    m2 = vmax(m2, vmin(m1, v));
+    m1 = vmax(m1, v);
   }
+  alignas(64) double first[P::width], second[P::width];
+  P::to_lanes(first, m1);
+  P::to_lanes(second, m2);
+  double out = 0.0, next = 0.0;  // the two largest of the range
+  auto take = [&](double v) {
+    if (v > out) {
+      next = out;
+      out = v;
+    } else if (v > next) {
+      next = v;
+    }
+  };
+  for (std::size_t l = 0; l < P::width; ++l) {
+    take(first[l]);
+    take(second[l]);
+  }
+  for (; i < d.end; ++i) take(drift_lanes<ScalarPolicy, Turn>(d, i));
+  if (d.second_largest) *d.second_largest = next;
   return out;
 }
 

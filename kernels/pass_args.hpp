@@ -145,6 +145,9 @@ struct DriftArgs {
   bool turn_reference = false;
   double reference_turn[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
   double reference_shift[3] = {0, 0, 0};
+  /// out (if set): the second largest |x - x_ref|^2 of the range (of another particle than the
+  /// largest, which drift returns): the rebuild's trigger is the two largest displacements' sum
+  double* second_largest = nullptr;
 };
 
 /// Candidate search of one wall over particles [begin, end): indices of those with

@@ -165,7 +165,7 @@ if(TARGET dem_peer_engine)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/peer-engine)
   set_tests_properties(Bench.PeerEngineFromADumpThroughSpinWindowAndFlow PROPERTIES LABELS bench TIMEOUT 300)
   add_test(NAME Bench.SpheronizerBenchmarksAreRegistered
-           COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 48")
+           COMMAND bash -c "$<TARGET_FILE:dem_bench_spheronizer> --benchmark_list_tests | grep -c BM_Spheronizer | grep -qx 64")
   set_tests_properties(Bench.SpheronizerBenchmarksAreRegistered PROPERTIES LABELS bench)
 endif()
 # Issue 13: the tool's defects as a user met them (hang, lost results, restarts, config folder).

@@ -33,22 +33,29 @@ void LiveContacts::begin(std::uint32_t pa, std::uint32_t pb, std::uint32_t pair_
 #undef DEM_ROW_X
 }
 
-void LiveContacts::sort_by_particles(const std::uint32_t* groups) {
+std::vector<std::uint32_t> LiveContacts::particle_order(const std::uint32_t* groups) const {
+  // Stable counting sorts (ties keep their current order): by the lower particle index of each
+  // row, then, with groups, by the group of the row's law. O(rows + particles).
   const std::size_t n = size();
-  // (lower particle index << 32 | row): unique, so ties keep their current order
-  auto key = [&](std::size_t r) -> std::uint64_t { return std::uint64_t{a[r] < b[r] ? a[r] : b[r]} << 32 | r; };
-  std::vector<std::uint32_t> from(n);
-  if (groups == nullptr) {
-    std::vector<std::uint64_t> order(n);
-    for (std::size_t r = 0; r < n; ++r) order[r] = key(r);
-    std::sort(order.begin(), order.end());
-    for (std::size_t r = 0; r < n; ++r) from[r] = static_cast<std::uint32_t>(order[r] & 0xffffffffu);
-  } else {  // the rows of each law group together, each group by particles
-    std::vector<std::pair<std::uint32_t, std::uint64_t>> order(n);
-    for (std::size_t r = 0; r < n; ++r) order[r] = {groups[law[r]], key(r)};
-    std::sort(order.begin(), order.end());
-    for (std::size_t r = 0; r < n; ++r) from[r] = static_cast<std::uint32_t>(order[r].second & 0xffffffffu);
-  }
+  std::uint32_t lowest_end = 0;  // 1 + the largest lower index
+  for (std::size_t r = 0; r < n; ++r) lowest_end = std::max(lowest_end, std::min(a[r], b[r]) + 1);
+  std::vector<std::uint32_t> start(static_cast<std::size_t>(lowest_end) + 1, 0), from(n);
+  for (std::size_t r = 0; r < n; ++r) ++start[std::min(a[r], b[r]) + 1];
+  for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
+  for (std::size_t r = 0; r < n; ++r) from[start[std::min(a[r], b[r])]++] = static_cast<std::uint32_t>(r);
+  if (groups == nullptr) return from;
+  std::uint32_t group_end = 0;
+  for (std::size_t r = 0; r < n; ++r) group_end = std::max(group_end, groups[law[r]] + 1);
+  std::vector<std::uint32_t> at(static_cast<std::size_t>(group_end) + 1, 0), by_group(n);
+  for (std::size_t r = 0; r < n; ++r) ++at[groups[law[r]] + 1];
+  for (std::size_t g = 0; g + 1 < at.size(); ++g) at[g + 1] += at[g];
+  for (std::uint32_t r : from) by_group[at[groups[law[r]]]++] = r;
+  return by_group;
+}
+
+void LiveContacts::sort_by_particles(const std::uint32_t* groups) {
+  const std::vector<std::uint32_t> from = particle_order(groups);
+  const std::size_t n = from.size();
   for_each_column([&](auto& col) {
     auto copy = col;
     for (std::size_t r = 0; r < n; ++r) col[r] = copy[from[r]];

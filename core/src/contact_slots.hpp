@@ -60,6 +60,8 @@ struct LiveContacts {
   /// first by the group of the row's law (its models: each group is then one run of the law
   /// passes). Row order never changes a result's bits.
   void sort_by_particles(const std::uint32_t* groups);
+  /// sort_by_particles' order (new row -> old row), for a caller that permutes the columns itself
+  std::vector<std::uint32_t> particle_order(const std::uint32_t* groups) const;
 
   /// Every column, in the lists' order (the state file's order).
   template <class F>

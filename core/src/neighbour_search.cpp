@@ -30,51 +30,72 @@ std::uint64_t cell_key_of(const CellGrid& g, double x, double y, double z) {
   return static_cast<std::uint64_t>(ix + g.dims[0] * (iy + g.dims[1] * iz));
 }
 
-std::vector<std::uint32_t> sorted_order(const CellGrid& grid, const ParticleStore& s,
-                                        const std::vector<std::int64_t>& index_of_id) {
+void cell_keys(const CellGrid& grid, const ParticleStore& s, std::vector<std::uint64_t>& key, const BlockRunner& run) {
+  key.resize(s.size());
+  run(s.size(), 4096, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) key[i] = cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]);
+  });
+}
+
+std::vector<std::uint32_t> sorted_order(const std::vector<std::uint64_t>& key,
+                                        const std::vector<std::int64_t>& index_of_id, const BlockRunner& run) {
   // Stable LSD radix sort by cell key of the particles taken in id order: the result is sorted by
-  // (cell key, id) in O(n) (3 passes of 12 bits; cell keys are below 2^36, see configure_grid).
-  const std::size_t n = s.size();
+  // (cell key, id) in O(n) (3 passes of 12 bits; cell keys are below 2^36, see configure_grid). Each pass: every block
+  // of the current order counts its digits, the offsets follow in (digit, block) order, every block scatters its own
+  // elements: what one serial pass would leave.
+  const std::size_t n = key.size();
   std::vector<std::uint32_t> by_id, tmp(n);
   by_id.reserve(n);
   for (std::int64_t i : index_of_id)
     if (i >= 0) by_id.push_back(static_cast<std::uint32_t>(i));
-  std::vector<std::uint64_t> key(n);
-  for (std::size_t i = 0; i < n; ++i) key[i] = cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]);
-  constexpr int kBits = 12;
-  constexpr std::size_t kBuckets = std::size_t{1} << kBits;
-  std::vector<std::uint32_t> count(kBuckets);
-  for (int pass = 0; pass < 3; ++pass) {
-    const int shift = pass * kBits;
+  constexpr int kBits = 12;  // fewer, wider-digit passes for small keys measured slower (2026-12-24)
+  constexpr std::size_t buckets = std::size_t{1} << kBits, mask = buckets - 1;
+  constexpr int passes = 3, digit_bits = kBits;
+  constexpr std::size_t kBlock = 8192;
+  const std::size_t nblocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::uint32_t> count(nblocks * buckets);
+  for (int pass = 0; pass < passes; ++pass) {
+    const int shift = pass * digit_bits;
     std::fill(count.begin(), count.end(), 0u);
-    for (std::uint32_t i : by_id) ++count[(key[i] >> shift) & (kBuckets - 1)];
+    run(n, kBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+      std::uint32_t* c = count.data() + blk * buckets;
+      for (std::size_t k = first; k < last; ++k) ++c[(key[by_id[k]] >> shift) & mask];
+    });
     std::uint32_t sum = 0;
-    for (auto& c : count) {
-      const std::uint32_t v = c;
-      c = sum;
-      sum += v;
-    }
-    for (std::uint32_t i : by_id) tmp[count[(key[i] >> shift) & (kBuckets - 1)]++] = i;
+    for (std::size_t d = 0; d < buckets; ++d)
+      for (std::size_t blk = 0; blk < nblocks; ++blk) {
+        const std::uint32_t v = count[blk * buckets + d];
+        count[blk * buckets + d] = sum;
+        sum += v;
+      }
+    run(n, kBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+      std::uint32_t* c = count.data() + blk * buckets;
+      for (std::size_t k = first; k < last; ++k) {
+        const std::uint32_t i = by_id[k];
+        tmp[c[(key[i] >> shift) & mask]++] = i;
+      }
+    });
     by_id.swap(tmp);
   }
   return by_id;
 }
 
-void index_cells(CellGrid& grid, const ParticleStore& s) {
+void index_cells(CellGrid& grid, const std::vector<std::uint64_t>& sorted_key) {
   grid.cell_key.clear();
   grid.cell_start.clear();
   grid.cell_x.clear();
   grid.cell_y.clear();
   grid.cell_z.clear();
-  const std::size_t n = s.size();
+  const std::size_t n = sorted_key.size();
+  const auto nx = static_cast<std::uint64_t>(grid.dims[0]), ny = static_cast<std::uint64_t>(grid.dims[1]);
   std::uint64_t previous = ~std::uint64_t{0};
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t k = cell_key_of(grid, s.pos_x[i], s.pos_y[i], s.pos_z[i]);
-    if (k != previous) {
+    const std::uint64_t k = sorted_key[i];
+    if (k != previous) {  // key = ix + nx (iy + ny iz), each coordinate clamped into the grid
       grid.cell_key.push_back(k);
-      grid.cell_x.push_back(static_cast<std::int32_t>(cell_coord(grid, 0, s.pos_x[i])));
-      grid.cell_y.push_back(static_cast<std::int32_t>(cell_coord(grid, 1, s.pos_y[i])));
-      grid.cell_z.push_back(static_cast<std::int32_t>(cell_coord(grid, 2, s.pos_z[i])));
+      grid.cell_x.push_back(static_cast<std::int32_t>(k % nx));
+      grid.cell_y.push_back(static_cast<std::int32_t>((k / nx) % ny));
+      grid.cell_z.push_back(static_cast<std::int32_t>(k / (nx * ny)));
       grid.cell_start.push_back(static_cast<std::uint32_t>(i));
       previous = k;
     }

@@ -2,6 +2,7 @@
 // are stored (a sorted key list), so a mostly empty vessel costs nothing per empty cell.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "pass_args.hpp"
@@ -24,13 +25,25 @@ void configure_grid(CellGrid& grid, const double lo[3], const double hi[3], doub
 /// Cell key of a point (clamped into the grid).
 std::uint64_t cell_key_of(const CellGrid& grid, double x, double y, double z);
 
-/// Memory order sorted by (cell key, id): returns the permutation (new position -> old index).
-/// `index_of_id` maps stable ids to current memory indices (-1 for ids not in the store).
-std::vector<std::uint32_t> sorted_order(const CellGrid& grid, const ParticleStore& store,
-                                        const std::vector<std::int64_t>& index_of_id);
+/// Runs f(block, begin, end) over the fixed blocks [k block, (k + 1) block) of [0, n), possibly in
+/// parallel (the world's pool); a result must not depend on which blocks run together.
+using BlockFn = std::function<void(std::size_t, std::size_t, std::size_t)>;
+using BlockRunner = std::function<void(std::size_t n, std::size_t block, const BlockFn& f)>;
 
-/// Fills the occupied-cell list of a store already sorted by sorted_order().
-void index_cells(CellGrid& grid, const ParticleStore& store);
+/// Each particle's cell key, in memory order (key.size() = store.size()).
+void cell_keys(const CellGrid& grid, const ParticleStore& store, std::vector<std::uint64_t>& key,
+               const BlockRunner& run);
+
+/// Memory order sorted by (cell key, id): returns the permutation (new position -> old index).
+/// `index_of_id` maps stable ids to current memory indices (-1 for ids not in the store). A stable
+/// LSD radix sort whose passes count and scatter by fixed blocks: the same permutation for any
+/// thread count, and the same as one serial pass.
+std::vector<std::uint32_t> sorted_order(const std::vector<std::uint64_t>& key,
+                                        const std::vector<std::int64_t>& index_of_id, const BlockRunner& run);
+
+/// Fills the occupied-cell list from the keys of a store already sorted by sorted_order()
+/// (sorted_key[i] = the key of the particle now at i).
+void index_cells(CellGrid& grid, const std::vector<std::uint64_t>& sorted_key);
 
 /// Candidate pairs with centre distance < r_a + r_b + extra whose first particle lies in the
 /// occupied cells [cell_begin, cell_end); a has the lower stable id. Blocks of cells are

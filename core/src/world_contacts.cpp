@@ -1,6 +1,7 @@
 // Neighbour upkeep (re-sort by cell, removal of lost particles, candidate slots), live contact
 // rows (begin, end, re-linking across rebuilds by stable-id keys), contact events and views.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "world_impl.hpp"
@@ -12,21 +13,6 @@ constexpr std::uint64_t pair_key(std::uint32_t lo, std::uint32_t hi) { return (s
 constexpr std::uint64_t wall_key(std::uint32_t id, std::uint32_t wall, std::uint32_t feature) {
   return (std::uint64_t{id} << 32) | (std::uint64_t{wall} << 24) | feature;
 }
-
-/// c = c[order]; `scratch` (same type) is reused, so no column allocates once sizes settle.
-template <class Column>
-void permute(Column& c, const std::vector<std::uint32_t>& order, Column& scratch) {
-  scratch.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = c[order[i]];
-  c.swap(scratch);
-}
-
-struct PermuteScratch {
-  detail::AlignedVector<double> d;
-  detail::AlignedVector<std::uint32_t> u;
-  void operator()(detail::AlignedVector<double>& c, const std::vector<std::uint32_t>& o) { permute(c, o, d); }
-  void operator()(detail::AlignedVector<std::uint32_t>& c, const std::vector<std::uint32_t>& o) { permute(c, o, u); }
-};
 
 bool inside(const WorldConfig& c, double x, double y, double z) {
   return x >= c.domain_min.x && x <= c.domain_max.x && y >= c.domain_min.y && y <= c.domain_max.y &&
@@ -115,36 +101,58 @@ void World::Impl::update_rows() {
 }
 
 void World::Impl::rebuild() {
+  const auto t_start = std::chrono::steady_clock::now();
   detail::ParticleStore& p = store;
-  // 1. particles whose centre left the domain are removed and recorded, never dropped silently
-  std::vector<std::uint32_t> keep;
-  keep.reserve(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (inside(config, p.pos_x[i], p.pos_y[i], p.pos_z[i])) {
-      keep.push_back(static_cast<std::uint32_t>(i));
-    } else {
-      lost.push_back(
-          {ParticleId{p.id[i]}, step, {p.pos_x[i], p.pos_y[i], p.pos_z[i]}, {p.vel_x[i], p.vel_y[i], p.vel_z[i]}});
-      index_of_id[p.id[i]] = -1;
+  const detail::BlockRunner run = block_runner();
+  // 1. particles whose centre left the domain are removed and recorded, never dropped silently;
+  //    each block finds whether it has one and its largest radius (max: any order gives the same)
+  const std::size_t nb = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  std::vector<char> block_lost(nb, 0);
+  std::vector<double> block_r_max(nb, 0.0);
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+    char out = 0;
+    double r = 0.0;
+    for (std::size_t i = first; i < last; ++i) {
+      out |= inside(config, p.pos_x[i], p.pos_y[i], p.pos_z[i]) ? 0 : 1;
+      r = std::max(r, p.radius[i]);
     }
-  }
-  PermuteScratch scratch;
-  if (keep.size() != p.size()) {
-    p.for_each_column([&](auto& c) { scratch(c, keep); });
+    block_lost[blk] = out;
+    block_r_max[blk] = r;
+  });
+  double r_max = 0.0;
+  for (double r : block_r_max) r_max = std::max(r_max, r);
+  if (std::find(block_lost.begin(), block_lost.end(), 1) != block_lost.end()) {
+    std::vector<std::uint32_t> keep;
+    keep.reserve(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (inside(config, p.pos_x[i], p.pos_y[i], p.pos_z[i])) {
+        keep.push_back(static_cast<std::uint32_t>(i));
+      } else {
+        lost.push_back(
+            {ParticleId{p.id[i]}, step, {p.pos_x[i], p.pos_y[i], p.pos_z[i]}, {p.vel_x[i], p.vel_y[i], p.vel_z[i]}});
+        index_of_id[p.id[i]] = -1;
+      }
+    }
+    permute_columns([&](auto f) { p.for_each_column(f); }, keep);
     for (std::size_t i = 0; i < p.size(); ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);
+    r_max = 0.0;
+    for (double r : p.radius) r_max = std::max(r_max, r);
   }
 
-  // 2. re-sort by (cell, id) for locality
-  double r_max = 0.0;
-  for (double r : p.radius) r_max = std::max(r_max, r);
+  // 2. re-sort by (cell, id) for locality: keys and the radix passes by blocks, every column
+  //    gathered in parallel, the occupied cells from the sorted keys
   const double lo[3] = {config.domain_min.x, config.domain_min.y, config.domain_min.z};
   const double hi[3] = {config.domain_max.x, config.domain_max.y, config.domain_max.z};
   const double extra = std::max(config.interaction_range, bridge_range) + skin;
   detail::configure_grid(grid, lo, hi, std::max(2.0 * r_max + extra, 1e-9));
-  const std::vector<std::uint32_t> order = detail::sorted_order(grid, p, index_of_id);
-  p.for_each_column([&](auto& c) { scratch(c, order); });
-  for (std::size_t i = 0; i < p.size(); ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);
-  detail::index_cells(grid, p);
+  detail::cell_keys(grid, p, scratch_keys, run);
+  const std::vector<std::uint32_t> order = detail::sorted_order(scratch_keys, index_of_id, run);
+  permute_columns([&](auto f) { p.for_each_column(f); }, order);
+  permute_columns([&](auto f) { f(scratch_keys); }, order);
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);  // ids differ
+  });
+  detail::index_cells(grid, scratch_keys);
 
   // 3. candidate slots: pairs from the cell sweep, walls particle-major
   // blocks of cells in parallel, concatenated in block order (the same list for any thread count)
@@ -199,13 +207,17 @@ void World::Impl::rebuild() {
   }
   wa.resize(nws);
   wall_slots.resize(nws);
-  for (std::size_t wi = 0; wi < walls_now.size(); ++wi)
-    for (std::size_t s = wall_slot_start[wi]; s < wall_slot_start[wi + 1]; ++s) {
-      wall_slots.a[s] = wa[s];
-      wall_slots.b[s] = static_cast<std::uint32_t>(wi);
-      wall_slots.law[s] = p.material[wa[s]] * nmat + walls[wi].material.value;
-      wall_slots.key[s] = wall_key(p.id[wa[s]], static_cast<std::uint32_t>(wi), 0);
-    }
+  for (std::size_t wi = 0; wi < walls_now.size(); ++wi) {
+    const std::size_t first_slot = wall_slot_start[wi];
+    for_blocks(wall_slot_start[wi + 1] - first_slot, kWallBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+      for (std::size_t s = first_slot + first; s < first_slot + last; ++s) {
+        wall_slots.a[s] = wa[s];
+        wall_slots.b[s] = static_cast<std::uint32_t>(wi);
+        wall_slots.law[s] = p.material[wa[s]] * nmat + walls[wi].material.value;
+        wall_slots.key[s] = wall_key(p.id[wa[s]], static_cast<std::uint32_t>(wi), 0);
+      }
+    });
+  }
 
   // 4. each particle's pair slots in which it is `a` (the lower id: a contact key's first half),
   //    to find a contact's new slot from its key
@@ -241,7 +253,7 @@ void World::Impl::rebuild() {
     }
   });
   end_rows(pair_rows, pair_slots, false);
-  pair_rows.sort_by_particles(row_groups());
+  sort_rows_by_particles(pair_rows);
   for (std::size_t r = 0; r < pair_rows.size(); ++r) pair_slots.row[pair_rows.slot[r]] = static_cast<std::int32_t>(r);
   scratch_flags.assign(wall_rows.size(), 0);
   for (std::size_t r = 0; r < wall_rows.size(); ++r) {
@@ -266,7 +278,7 @@ void World::Impl::rebuild() {
     if (!found) wall_rows.slot[r] = ~std::uint32_t{0};
   }
   end_rows(wall_rows, wall_slots, true);
-  wall_rows.sort_by_particles(row_groups());
+  sort_rows_by_particles(wall_rows);
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
   rebuild_feature_candidates(extra);
@@ -278,6 +290,7 @@ void World::Impl::rebuild() {
   rebuild_step = step;
   rebuild_needed = false;
   ++phase.rebuilds;
+  phase.rebuild += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 }
 
 void World::Impl::choose_skin_frame_omega() {

@@ -7,6 +7,9 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <functional>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -83,6 +86,7 @@ struct World::Impl {
   std::vector<std::uint32_t> touch_particle;  ///< bucketed contact ends: their particle
   std::vector<std::uint32_t> touch_entry;     ///< their entries; then each block's sorted CSR
   std::vector<std::uint8_t> scratch_flags;
+  std::vector<std::uint64_t> scratch_keys;  ///< the rebuild's cell keys
   std::vector<std::uint32_t> scratch_rows;
   // ---- feature walls (world_feature_walls.cpp): hatched plates, meshes; one candidate per
   //      particle near such a wall, every touching feature its own contact ----
@@ -149,9 +153,9 @@ struct World::Impl {
   Status prepare();  ///< resolve dt, tables, first forces
   Status step_once();
   kernels::KickArgs kick_args(double half_dt, bool new_forces, std::size_t begin, std::size_t end);
-  /// The opening half kick and the drift in one pass; returns max |x - x_ref|^2 (+inf: a centre
-  /// left the domain or is not finite).
-  double kick_drift_and_max_displacement2();
+  /// The opening half kick and the drift in one pass; returns the largest and the second largest
+  /// |x - x_ref|^2 (+inf: a centre left the domain or is not finite).
+  std::pair<double, double> kick_drift_and_largest_displacements2();
   bool evaluate_forces(bool then_kick = false);  ///< true if then_kick made a velocity non-finite
   /// Contact sums per particle in stable-id order (+ air drag); with then_kick, the closing half
   /// kick of each block in the same pass. Returns true if a velocity became non-finite.
@@ -175,8 +179,33 @@ struct World::Impl {
     });
   }
 
+  /// c = c[order] for every column that for_each(f) visits, the columns in parallel (each a pure
+  /// gather: the same bits for any thread count). Each thread keeps one scratch column per type.
+  template <class ForEachColumn>
+  void permute_columns(ForEachColumn&& for_each, const std::vector<std::uint32_t>& order) {
+    std::vector<std::function<void()>> gathers;
+    for_each([&](auto& column) {
+      gathers.emplace_back([&column, &order] {
+        using Column = std::remove_reference_t<decltype(column)>;
+        static thread_local Column scratch;
+        scratch.resize(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = column[order[i]];
+        column.swap(scratch);
+      });
+    });
+    for_blocks(gathers.size(), 1, [&](std::size_t k, std::size_t, std::size_t) { gathers[k](); });
+  }
+  /// for_blocks as a detail::BlockRunner, for the neighbour search's passes
+  detail::BlockRunner block_runner() {
+    return [this](std::size_t n, std::size_t block, const detail::BlockFn& f) { for_blocks(n, block, f); };
+  }
+
   // ---- world_contacts.cpp ----
   void rebuild();  ///< re-sort, remove lost, candidates, re-link live contacts
+  /// LiveContacts::sort_by_particles' order, its columns gathered in parallel
+  void sort_rows_by_particles(detail::LiveContacts& rows) {
+    permute_columns([&](auto f) { rows.for_each_column(f); }, rows.particle_order(row_groups()));
+  }
   void update_walls_now();
   void update_rows();  ///< ends and begins from the filters' lists
   /// Removes the rows flagged in scratch_flags, with their end events; moved rows are re-linked.

@@ -1,6 +1,7 @@
 // One time step (velocity Verlet, kick-drift-kick) and advance(). Data flow of a step:
 //   kick v += dt/2 F/m, w += dt/2 T/I ; drift x += dt v        (per particle)
-//   rebuild if any particle moved > skin/2 or a wall moved > skin/2 or one left the domain
+//   rebuild if the two largest displacements (or the largest and a wall's travel) add up to > skin,
+//   or a particle left the domain
 //   pair pass, wall pass                                        (per slot, writes per-slot forces)
 //   sum forces per particle in stable-id order + gravity ; kick (per particle)
 //   health check ; contact ids and events ; observers
@@ -118,10 +119,10 @@ kernels::KickArgs World::Impl::kick_args(double half_dt, bool new_forces, std::s
           end};
 }
 
-double World::Impl::kick_drift_and_max_displacement2() {
+std::pair<double, double> World::Impl::kick_drift_and_largest_displacements2() {
   detail::ParticleStore& p = store;
   const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
-  std::vector<double> block_max(nblocks, 0.0);
+  std::vector<double> block_max(nblocks, 0.0), block_second(nblocks, 0.0);
   kernels::DriftArgs frame{p.pos_x.data(),
                            p.pos_y.data(),
                            p.pos_z.data(),
@@ -155,11 +156,16 @@ double World::Impl::kick_drift_and_max_displacement2() {
     d.begin = begin;
     d.end = end;
     (void)kernels->kick(kick_args(0.5 * dt, false, begin, end));  // a non-finite velocity shows in the drift
+    d.second_largest = &block_second[blk];
     block_max[blk] = kernels->drift(d);
   });
-  double m = 0.0;
-  for (double b : block_max) m = b > m ? b : m;  // max is order-independent
-  return m;
+  double first = 0.0, second = 0.0;  // the two largest over all blocks (max and min: any order)
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    second = std::max(second, std::min(first, block_max[b]));
+    first = std::max(first, block_max[b]);
+    second = std::max(second, block_second[b]);
+  }
+  return {first, second};
 }
 
 namespace {
@@ -286,7 +292,7 @@ Status World::Impl::check_finite() {
 
 Status World::Impl::step_once() {
   auto t0 = Clock::now();
-  const double max_d2 = kick_drift_and_max_displacement2();  // one pass: v += dt/2 F/m, x += dt v
+  const auto [max_d2, second_d2] = kick_drift_and_largest_displacements2();  // v += dt/2 F/m, x += dt v
   phase.integration += seconds_since(t0);
   ++step;
   if (max_d2 == INFINITY)  // a centre left the domain, or is NaN: the latter is an error, not a loss
@@ -300,9 +306,13 @@ Status World::Impl::step_once() {
     wall_speed = std::max(wall_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
   }
   const double wall_travel = wall_speed * static_cast<double>(step - rebuild_step) * dt;
-  // with a skin frame, a hair below half the skin: its turn is exact to rounding, not bit-exact
-  const double half_skin = 0.5 * skin * (skin_frame_omega != 0.0 ? 1.0 - 1e-9 : 1.0);
-  if (rebuild_needed || skin == 0.0 || max_d2 > half_skin * half_skin || wall_travel > half_skin) rebuild();
+  // A candidate pair was within r_a + r_b + skin at the rebuild, so it cannot touch before its two
+  // particles' displacements add up to the skin: the trigger is the two largest displacements'
+  // sum (and, for a moving wall, the largest displacement plus the wall's travel). With a skin
+  // frame, a hair below the skin: its turn is exact to rounding, not bit-exact.
+  const double reach = skin * (skin_frame_omega != 0.0 ? 1.0 - 1e-9 : 1.0);
+  const double d1 = std::sqrt(max_d2), d2 = std::sqrt(second_d2);
+  if (rebuild_needed || skin == 0.0 || !(d1 + d2 <= reach) || !(d1 + wall_travel <= reach)) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 
   const bool non_finite = evaluate_forces(true);  // the closing half kick runs inside the sums' pass

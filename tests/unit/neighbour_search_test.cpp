@@ -1,7 +1,7 @@
 // The neighbour search's claims (README "neighbour search", WorldConfig::skin and
 // interaction_range, ARCHITECTURE "One time step" 2.): candidates within r_a + r_b +
-// interaction_range + skin, rebuilt when a particle or a wall has moved more than skin/2; skin 0
-// rebuilds every step; the automatic skin is half the smallest radius; no result depends on when
+// interaction_range + skin, rebuilt when two particles' (or a particle's and a wall's) displacements add up to more
+// than the skin; skin 0 rebuilds every step; the automatic skin is half the smallest radius; no result depends on when
 // a rebuild happens. Each is checked against a second code path written here: an O(n^2)
 // all-pairs list of touching pairs and wall contacts from the positions, at every step, and this
 // test's own bookkeeping of each particle's displacement since the last rebuild.
@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/scenes.hpp"
+#include "neighbour_search.hpp"
 #include "world_test_access.hpp"
 
 namespace dem::test {
@@ -122,27 +123,32 @@ GasRun gas(double skin, double range, double expected_skin, std::uint64_t steps 
     };
     if (engine_pairs != pairs_touching) ++out.pair_mismatches, note("pair contacts differ from all-pairs");
     if (engine_walls != walls_touching) ++out.wall_mismatches, note("wall contacts differ from the planes");
-    // 2. a rebuild happened in this step iff some particle moved more than skin/2 since the last
-    //    one (skin 0: every step); the walls are at rest and nothing leaves the domain
+    // 2. a rebuild happened in this step iff the two largest displacements since the last one add
+    //    up to more than the skin (skin 0: every step); the walls are at rest, nothing leaves
     const std::uint64_t rebuilds = world.phase_times().rebuilds;
     const bool rebuilt = rebuilds > rebuilds_seen;
     EXPECT_LE(rebuilds, rebuilds_seen + 1);
     rebuilds_seen = rebuilds;
     if (world.step() > 0) {
-      double max_d2 = 0.0;
+      double d1 = 0.0, d2 = 0.0;  // the largest and the second largest displacement
       for (const auto& [id, x] : at) {
         const auto& r0 = ref.at(id);
         const double dx = x[0] - r0[0], dy = x[1] - r0[1], dz = x[2] - r0[2];
-        max_d2 = std::max(max_d2, dx * dx + dy * dy + dz * dz);
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        if (d > d1) {
+          d2 = d1;
+          d1 = d;
+        } else if (d > d2) {
+          d2 = d;
+        }
       }
-      const double half = 0.5 * expected_skin;
-      const bool predicted = expected_skin == 0.0 || max_d2 > half * half;
+      const bool predicted = expected_skin == 0.0 || d1 + d2 > expected_skin;
       out.predicted_rebuilds += predicted ? 1 : 0;
       // a step within 1e-9 of the threshold may round either way in the engine's arithmetic
-      const bool clear = expected_skin == 0.0 || std::abs(std::sqrt(max_d2) - half) > 1e-9 * half;
+      const bool clear = expected_skin == 0.0 || std::abs(d1 + d2 - expected_skin) > 1e-9 * expected_skin;
       if (clear && predicted != rebuilt)
         ++out.rebuild_mismatches, note(std::string(rebuilt ? "unpredicted rebuild" : "missed rebuild") +
-                                       ", max displacement / (skin/2) = " + std::to_string(std::sqrt(max_d2) / half));
+                                       ", (d1 + d2) / skin = " + std::to_string((d1 + d2) / expected_skin));
     }
     if (rebuilt || world.step() == 0) {
       for (const auto& [id, x] : at) ref[id] = {x[0], x[1], x[2]};
@@ -193,10 +199,11 @@ TEST(NeighbourSearch, SkinZeroRebuildsEveryStepAndMissesNoContact) {
   EXPECT_EQ(g.rebuilds, g.steps + 1);  // the set-up's rebuild, then one per step
 }
 
-TEST(NeighbourSearch, AutomaticSkinIsHalfTheSmallestRadiusAndRebuildsAtHalfOfIt) {
-  // skin < 0: 0.5 * r_min = 0.5 mm. The rebuild steps predicted from a 0.5 mm skin match the
-  // engine's; a skin of 0.4 or 0.6 r_min would move the first rebuild by several steps (a
-  // particle at up to 5.2 m/s covers 0.05 mm of threshold in ~4 steps of 2.5 us).
+TEST(NeighbourSearch, AutomaticSkinIsHalfTheSmallestRadiusAndRebuildsWhenTwoDisplacementsFillIt) {
+  // skin < 0: 0.5 * r_min = 0.5 mm. The rebuild steps predicted from a 0.5 mm skin (the two
+  // largest displacements' sum above it) match the engine's; a skin of 0.4 or 0.6 r_min would move
+  // the first rebuild by several steps (two particles at up to 5.2 m/s close 0.1 mm of threshold
+  // in ~4 steps of 2.5 us).
   const GasRun g = gas(-1.0, 0.0, 0.5 * kRMin);
   expect_consistent(g, "automatic skin");
   EXPECT_GT(g.rebuilds, 5u);           // the criterion is exercised, not just the set-up's rebuild
@@ -207,8 +214,9 @@ TEST(NeighbourSearch, AutomaticSkinIsHalfTheSmallestRadiusAndRebuildsAtHalfOfIt)
 }
 
 TEST(NeighbourSearch, InteractionRangeWidensTheCandidatesButNotTheContactsOrTheRebuilds) {
-  // range 1 mm, skin 0.3 mm: candidates within r_a + r_b + 1.3 mm; rebuilds still at skin/2 =
-  // 0.15 mm of displacement; the Walton-Braun law acts only at touch, so the same bits as range 0
+  // range 1 mm, skin 0.3 mm: candidates within r_a + r_b + 1.3 mm; rebuilds still when the two
+  // largest displacements add up to 0.3 mm; the Walton-Braun law acts only at touch, so the same
+  // bits as range 0
   const GasRun wide = gas(0.0003, 0.001, 0.0003);
   expect_consistent(wide, "interaction range 1 mm, skin 0.3 mm");
   const GasRun narrow = gas(0.0003, 0.0, 0.0003);
@@ -219,8 +227,9 @@ TEST(NeighbourSearch, InteractionRangeWidensTheCandidatesButNotTheContactsOrTheR
 
 TEST(NeighbourSearch, AWallMovingTowardsAParticleAtRestTriggersTheRebuildThatFindsTheContact) {
   // A particle at rest (no gravity) and a floor rising at 0.7 m/s from 1 mm below it, skin 0.1 mm,
-  // dt 10 us: the particle never moves, so only the wall's travel (> skin/2 = 50 us of 7 um steps:
-  // every 8th step, 56 um > 50 um > 49 um) can rebuild the lists and bring in the wall's candidate.
+  // dt 10 us: the particle never moves, so only the wall's travel (> skin = 100 um in 7 um steps:
+  // every 15th step, 105 um > 100 um > 98 um) can rebuild the lists and bring in the wall's
+  // candidate (within the skin of the wall at the rebuild of step 135: a gap of 55 um).
   // First overlap where 0.7 m/s * k * 10 us > 1 mm: k = 143 (1.001 mm); at k = 142, 0.994 mm.
   WorldConfig cfg;
   cfg.gravity = {0, 0, 0};
@@ -237,8 +246,8 @@ TEST(NeighbourSearch, AWallMovingTowardsAParticleAtRestTriggersTheRebuildThatFin
   ASSERT_TRUE(w.advance_steps(142).ok());
   EXPECT_TRUE(events.empty());
   EXPECT_TRUE(w.contacts().empty());
-  EXPECT_EQ(w.particles().pos_z[0], 0.0);               // at rest: no particle displacement could rebuild
-  EXPECT_EQ(w.phase_times().rebuilds, 1u + 142u / 8u);  // the set-up's, then steps 8, 16, ..., 136
+  EXPECT_EQ(w.particles().pos_z[0], 0.0);                // at rest: no particle displacement could rebuild
+  EXPECT_EQ(w.phase_times().rebuilds, 1u + 142u / 15u);  // the set-up's, then steps 15, 30, ..., 135
   ASSERT_TRUE(w.advance_steps(1).ok());
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].type, ContactEvent::Type::begin);
@@ -251,6 +260,58 @@ TEST(NeighbourSearch, AWallMovingTowardsAParticleAtRestTriggersTheRebuildThatFin
   // the wall keeps pushing: the particle leaves upwards at about the wall's speed or more
   ASSERT_TRUE(w.advance_steps(300).ok());
   EXPECT_GT(w.particles().vel_z[0], 0.7);
+}
+
+// The rebuild's radix sort (sorted_order) against std::sort by (cell key, stable id): keys of 7, 17,
+// 26 and 36 bits (one to three passes, digits of up to 12 bits), ids scattered over memory with
+// gaps (index_of_id -1), more than one block of the passes; its blocks run in order and in reverse
+// (a pool may run them in any order): the same permutation. index_cells' coordinates from the keys
+// against the ones the key was made from.
+TEST(NeighbourSearch, TheRadixOrderIsTheSortByCellThenIdForAnyBlockOrderAndKeyWidth) {
+  std::mt19937_64 rng(7);
+  const std::size_t n = 20000;
+  for (const int bits : {7, 17, 26, 36}) {
+    std::vector<std::uint64_t> key(n);
+    // few distinct keys at 7 bits (many ties: the id order decides), distinct ones above
+    for (auto& k : key) k = rng() & ((std::uint64_t{1} << bits) - 1);
+    std::vector<std::uint32_t> id_at(n);  // memory index -> stable id (ids 0 .. 2n, every other one used)
+    for (std::size_t i = 0; i < n; ++i) id_at[i] = static_cast<std::uint32_t>(2 * i + 1);
+    std::shuffle(id_at.begin(), id_at.end(), rng);
+    std::vector<std::int64_t> index_of_id(2 * n + 2, -1);
+    for (std::size_t i = 0; i < n; ++i) index_of_id[id_at[i]] = static_cast<std::int64_t>(i);
+    std::vector<std::uint32_t> want(n);
+    for (std::size_t i = 0; i < n; ++i) want[i] = static_cast<std::uint32_t>(i);
+    std::sort(want.begin(), want.end(), [&](std::uint32_t l, std::uint32_t r) {
+      return key[l] != key[r] ? key[l] < key[r] : id_at[l] < id_at[r];
+    });
+    const detail::BlockRunner forward = [](std::size_t count, std::size_t block, const detail::BlockFn& f) {
+      for (std::size_t b = 0; b * block < count; ++b) f(b, b * block, std::min(count, (b + 1) * block));
+    };
+    const detail::BlockRunner reverse = [](std::size_t count, std::size_t block, const detail::BlockFn& f) {
+      const std::size_t nb = (count + block - 1) / block;
+      for (std::size_t b = nb; b-- > 0;) f(b, b * block, std::min(count, (b + 1) * block));
+    };
+    EXPECT_EQ(detail::sorted_order(key, index_of_id, forward), want) << bits << " bits";
+    EXPECT_EQ(detail::sorted_order(key, index_of_id, reverse), want) << bits << " bits, blocks in reverse";
+  }
+  detail::CellGrid g;
+  g.dims[0] = 5, g.dims[1] = 7, g.dims[2] = 3;
+  std::vector<std::uint64_t> sorted_key;
+  for (std::int64_t z = 0; z < 3; ++z)
+    for (std::int64_t y = 0; y < 7; y += 3)
+      for (std::int64_t x = 0; x < 5; x += 2) sorted_key.insert(sorted_key.end(), 2, x + 5 * (y + 7 * z));
+  detail::index_cells(g, sorted_key);
+  ASSERT_EQ(g.cell_key.size(), sorted_key.size() / 2);
+  std::size_t c = 0;
+  for (std::int64_t z = 0; z < 3; ++z)
+    for (std::int64_t y = 0; y < 7; y += 3)
+      for (std::int64_t x = 0; x < 5; x += 2, ++c) {
+        EXPECT_EQ(g.cell_x[c], x);
+        EXPECT_EQ(g.cell_y[c], y);
+        EXPECT_EQ(g.cell_z[c], z);
+        EXPECT_EQ(g.cell_start[c], 2 * c);
+      }
+  EXPECT_EQ(g.cell_start.back(), sorted_key.size());
 }
 
 }  // namespace

@@ -44,8 +44,9 @@ struct WorldConfig {
   /// Below 3 steps per stiffest quarter-period advance() refuses to run unless this is true.
   bool allow_coarse_time_step = false;
   /// Verlet skin [m]: candidate pairs are kept within r_i + r_j + interaction_range + skin and
-  /// rebuilt when a particle has moved more than skin/2. 0 means rebuild every step (a per-step
-  /// sorted-cell sweep). Negative = automatic (0.5 * smallest radius).
+  /// rebuilt when the two largest particle displacements since the last rebuild add up to more than
+  /// the skin (for a moving wall: the largest displacement and the wall's travel). 0 means rebuild every step (a
+  /// per-step sorted-cell sweep). Negative = automatic (0.5 * smallest radius).
   double skin = -1.0;
   /// Skin frame: the symmetry axis of the walls, if they have one (a spheronizer's vessel), as a
   /// point [m] and a direction. A non-zero direction measures each particle's displacement for

@@ -84,6 +84,7 @@ struct OverlapStatistics {
 /// Wall-clock time spent per phase since the world was created [s].
 struct PhaseTimes {
   double neighbour_upkeep = 0, pair_contacts = 0, wall_contacts = 0, integration = 0;
+  double rebuild = 0;  ///< the neighbour rebuilds' part of neighbour_upkeep (the rest: contacts begun and ended)
   std::uint64_t steps = 0, rebuilds = 0;
 };
 
