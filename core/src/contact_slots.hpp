@@ -85,11 +85,4 @@ struct LiveContacts {
   }
 };
 
-/// Per-particle CSR of the pair slots in which the particle is `a` (the lower stable id), in slot
-/// order. Built at each rebuild; used to re-link rows by key.
-struct Adjacency {
-  std::vector<std::uint32_t> start;  ///< size n + 1
-  std::vector<std::uint32_t> entry;
-};
-
 }  // namespace dem::detail

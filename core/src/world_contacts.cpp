@@ -219,64 +219,69 @@ void World::Impl::rebuild() {
     });
   }
 
-  // 4. each particle's pair slots in which it is `a` (the lower id: a contact key's first half),
-  //    to find a contact's new slot from its key
-  auto& pa = pair_adjacency;
-  pa.start.assign(n + 1, 0);
-  for (std::size_t s = 0; s < n_pair_slots; ++s) ++pa.start[ca[s] + 1];
-  for (std::size_t i = 0; i < n; ++i) pa.start[i + 1] += pa.start[i];
-  pa.entry.assign(pa.start[n], 0);
-  {
-    std::vector<std::uint32_t> fill(pa.start.begin(), pa.start.end() - 1);
-    for (std::size_t s = 0; s < n_pair_slots; ++s) pa.entry[fill[ca[s]]++] = static_cast<std::uint32_t>(s);
+  // 4. the live rows by their first particle's new index (a CSR over particles, a few rows each)
+  const std::size_t nrows = pair_rows.size();
+  relink_b.resize(nrows);
+  relink_start.assign(n + 1, 0);
+  for (std::size_t r = 0; r < nrows; ++r) {
+    const std::uint64_t k = pair_rows.key[r];
+    const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
+    pair_rows.slot[r] = ~std::uint32_t{0};
+    relink_b[r] = ia >= 0 && ib >= 0 ? static_cast<std::uint32_t>(ib) : ~std::uint32_t{0};
+    if (ia >= 0 && ib >= 0) ++relink_start[static_cast<std::size_t>(ia) + 1];
+    pair_rows.a[r] = ia >= 0 ? static_cast<std::uint32_t>(ia) : 0;
   }
-
-  // 5. re-link live contacts to their new slots by key; one without a slot has separated
-  scratch_flags.assign(pair_rows.size(), 0);
-  for_blocks(pair_rows.size(), 4096, [&](std::size_t, std::size_t first, std::size_t last) {  // rows apart
-    for (std::size_t r = first; r < last; ++r) {
-      const std::uint64_t k = pair_rows.key[r];
-      const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
-      bool found = false;
-      if (ia >= 0 && ib >= 0)
-        for (std::uint32_t e = pa.start[ia]; e < pa.start[ia + 1] && !found; ++e) {
-          const std::uint32_t s = pa.entry[e];
-          if (pair_slots.b[s] == static_cast<std::uint32_t>(ib)) {
-            pair_rows.a[r] = static_cast<std::uint32_t>(ia);
-            pair_rows.b[r] = static_cast<std::uint32_t>(ib);
-            pair_rows.slot[r] = s;
-            found = true;
-          }
+  for (std::size_t i = 0; i < n; ++i) relink_start[i + 1] += relink_start[i];
+  relink_row.resize(relink_start[n]);
+  {
+    std::vector<std::uint32_t> fill(relink_start.begin(), relink_start.end() - 1);
+    for (std::size_t r = 0; r < nrows; ++r)
+      if (relink_b[r] != ~std::uint32_t{0}) relink_row[fill[pair_rows.a[r]]++] = static_cast<std::uint32_t>(r);
+  }
+  // 5. each new slot takes the live row of its pair, if there is one (slots by blocks in parallel:
+  //    a pair has one slot, so each row is written by one slot at most); a row left without a slot
+  //    has separated
+  for_blocks(n_pair_slots, kSlotBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t s = first; s < last; ++s) {
+      const std::uint32_t ia = ca[s];
+      for (std::uint32_t e = relink_start[ia]; e < relink_start[ia + 1]; ++e) {
+        const std::uint32_t r = relink_row[e];
+        if (relink_b[r] == pair_slots.b[s]) {
+          pair_rows.b[r] = relink_b[r];
+          pair_rows.slot[r] = static_cast<std::uint32_t>(s);
         }
-      scratch_flags[r] = found ? 0 : 1;
-      if (!found) pair_rows.slot[r] = ~std::uint32_t{0};
+      }
     }
   });
+  scratch_flags.resize(nrows);
+  for (std::size_t r = 0; r < nrows; ++r) scratch_flags[r] = pair_rows.slot[r] == ~std::uint32_t{0} ? 1 : 0;
   end_rows(pair_rows, pair_slots, false);
   sort_rows_by_particles(pair_rows);
   for (std::size_t r = 0; r < pair_rows.size(); ++r) pair_slots.row[pair_rows.slot[r]] = static_cast<std::int32_t>(r);
   scratch_flags.assign(wall_rows.size(), 0);
-  for (std::size_t r = 0; r < wall_rows.size(); ++r) {
-    const std::uint64_t k = wall_rows.key[r];
-    const std::int64_t ia = index_of_id[k >> 32];
-    bool found = false;
-    const auto wi = static_cast<std::uint32_t>((k >> 24) & 0xffu);
-    if (ia >= 0 && wi < walls_now.size()) {  // binary search in the wall's range, by particle index
-      const auto first = wall_slots.a.begin() + wall_slot_start[wi],
-                 last = wall_slots.a.begin() + wall_slot_start[wi + 1];
-      for (auto it = std::lower_bound(first, last, static_cast<std::uint32_t>(ia));
-           it != last && *it == static_cast<std::uint32_t>(ia) && !found; ++it) {
-        const auto s = static_cast<std::uint32_t>(it - wall_slots.a.begin());
-        if (wall_slots.key[s] == k) {
-          wall_rows.a[r] = static_cast<std::uint32_t>(ia);
-          wall_rows.slot[r] = s;
-          found = true;
+  for_blocks(wall_rows.size(), kRowRelinkBlock, [&](std::size_t, std::size_t first_row, std::size_t last_row) {
+    for (std::size_t r = first_row; r < last_row; ++r) {  // rows apart: each writes its own
+      const std::uint64_t k = wall_rows.key[r];
+      const std::int64_t ia = index_of_id[k >> 32];
+      bool found = false;
+      const auto wi = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+      if (ia >= 0 && wi < walls_now.size()) {  // binary search in the wall's range, by particle index
+        const auto first = wall_slots.a.begin() + wall_slot_start[wi],
+                   last = wall_slots.a.begin() + wall_slot_start[wi + 1];
+        for (auto it = std::lower_bound(first, last, static_cast<std::uint32_t>(ia));
+             it != last && *it == static_cast<std::uint32_t>(ia) && !found; ++it) {
+          const auto slot = static_cast<std::uint32_t>(it - wall_slots.a.begin());
+          if (wall_slots.key[slot] == k) {
+            wall_rows.a[r] = static_cast<std::uint32_t>(ia);
+            wall_rows.slot[r] = slot;
+            found = true;
+          }
         }
       }
+      scratch_flags[r] = found ? 0 : 1;
+      if (!found) wall_rows.slot[r] = ~std::uint32_t{0};
     }
-    scratch_flags[r] = found ? 0 : 1;
-    if (!found) wall_rows.slot[r] = ~std::uint32_t{0};
-  }
+  });
   end_rows(wall_rows, wall_slots, true);
   sort_rows_by_particles(wall_rows);
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
@@ -284,9 +289,14 @@ void World::Impl::rebuild() {
   rebuild_feature_candidates(extra);
 
   choose_skin_frame_omega();
-  p.ref_x = p.pos_x;
-  p.ref_y = p.pos_y;
-  p.ref_z = p.pos_z;
+  p.ref_x.resize(p.size());
+  p.ref_y.resize(p.size());
+  p.ref_z.resize(p.size());
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+    std::copy(p.pos_x.begin() + first, p.pos_x.begin() + last, p.ref_x.begin() + first);
+    std::copy(p.pos_y.begin() + first, p.pos_y.begin() + last, p.ref_y.begin() + first);
+    std::copy(p.pos_z.begin() + first, p.pos_z.begin() + last, p.ref_z.begin() + first);
+  });
   rebuild_step = step;
   rebuild_needed = false;
   ++phase.rebuilds;
@@ -306,32 +316,52 @@ void World::Impl::choose_skin_frame_omega() {
   struct Sample {
     double rho, v_turn, v_rest2;  // distance from the axis, speed round it, the rest of v squared
   };
+  // the sample by particle blocks in parallel (block starts are multiples of 8), joined in block order
+  const std::size_t nb = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  std::vector<std::vector<Sample>> per_block(nb);
+  std::vector<double> block_lo(nb, INFINITY), block_hi(nb, -INFINITY);
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; i += 8) {
+      const double r[3] = {p.pos_x[i] - o[0], p.pos_y[i] - o[1], p.pos_z[i] - o[2]};
+      const double along = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
+      const double q[3] = {r[0] - along * n[0], r[1] - along * n[1], r[2] - along * n[2]};  // radial
+      const double rho = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+      const double v[3] = {p.vel_x[i], p.vel_y[i], p.vel_z[i]};
+      const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+      if (!(rho > 1e-9) || !std::isfinite(v2)) continue;
+      // tangential direction t = n x q / rho
+      const double t[3] = {(n[1] * q[2] - n[2] * q[1]) / rho, (n[2] * q[0] - n[0] * q[2]) / rho,
+                           (n[0] * q[1] - n[1] * q[0]) / rho};
+      const double vt = v[0] * t[0] + v[1] * t[1] + v[2] * t[2];
+      per_block[blk].push_back({rho, vt, std::max(0.0, v2 - vt * vt)});
+      block_lo[blk] = std::min(block_lo[blk], vt / rho);
+      block_hi[blk] = std::max(block_hi[blk], vt / rho);
+    }
+  });
   std::vector<Sample> sample;
   double lo = INFINITY, hi = -INFINITY;
-  for (std::size_t i = 0; i < p.size(); i += 8) {
-    const double r[3] = {p.pos_x[i] - o[0], p.pos_y[i] - o[1], p.pos_z[i] - o[2]};
-    const double along = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];
-    const double q[3] = {r[0] - along * n[0], r[1] - along * n[1], r[2] - along * n[2]};  // radial
-    const double rho = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    const double v[3] = {p.vel_x[i], p.vel_y[i], p.vel_z[i]};
-    const double v2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    if (!(rho > 1e-9) || !std::isfinite(v2)) continue;
-    // tangential direction t = n x q / rho
-    const double t[3] = {(n[1] * q[2] - n[2] * q[1]) / rho, (n[2] * q[0] - n[0] * q[2]) / rho,
-                         (n[0] * q[1] - n[1] * q[0]) / rho};
-    const double vt = v[0] * t[0] + v[1] * t[1] + v[2] * t[2];
-    sample.push_back({rho, vt, std::max(0.0, v2 - vt * vt)});
-    lo = std::min(lo, vt / rho);
-    hi = std::max(hi, vt / rho);
+  for (std::size_t blk = 0; blk < nb; ++blk) {
+    sample.insert(sample.end(), per_block[blk].begin(), per_block[blk].end());
+    lo = std::min(lo, block_lo[blk]);
+    hi = std::max(hi, block_hi[blk]);
   }
   if (sample.empty() || !(hi >= lo)) return;
+  constexpr std::size_t kSampleBlock = 16384;  // a large sample's maximum by blocks (max: any order)
+  std::vector<double> block_worst((sample.size() + kSampleBlock - 1) / kSampleBlock);
   auto worst = [&](double w) {
-    double m = 0.0;
-    for (const Sample& s : sample) {
-      const double d = s.v_turn - w * s.rho;
-      m = std::max(m, s.v_rest2 + d * d);
-    }
-    return m;
+    auto range_worst = [&](std::size_t first, std::size_t last) {
+      double m = 0.0;
+      for (std::size_t k = first; k < last; ++k) {
+        const double d = sample[k].v_turn - w * sample[k].rho;
+        m = std::max(m, sample[k].v_rest2 + d * d);
+      }
+      return m;
+    };
+    if (block_worst.size() <= 1) return range_worst(0, sample.size());
+    for_blocks(sample.size(), kSampleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+      block_worst[blk] = range_worst(first, last);
+    });
+    return *std::max_element(block_worst.begin(), block_worst.end());
   };
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
   double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo), f1 = worst(x1), f2 = worst(x2);

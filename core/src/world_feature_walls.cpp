@@ -47,35 +47,42 @@ void World::Impl::rebuild_feature_candidates(double margin) {
   const detail::ParticleStore& p = store;
   feature_candidates.clear();
   if (feature_walls.empty()) return;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
-    for (std::size_t w = 0; w < walls.size(); ++w)
-      if (feature_wall_of[w] >= 0 &&
-          feature_walls[static_cast<std::size_t>(feature_wall_of[w])]->near(x, p.radius[i], margin))
-        feature_candidates.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
-  }
+  // particle blocks in parallel, each its own list, joined in block order: particle-major, ascending
+  const std::size_t nb = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  std::vector<std::vector<FeatureCandidate>> found_in(nb);
+  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+    for (std::size_t i = first; i < last; ++i) {
+      const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
+      for (std::size_t w = 0; w < walls.size(); ++w)
+        if (feature_wall_of[w] >= 0 &&
+            feature_walls[static_cast<std::size_t>(feature_wall_of[w])]->near(x, p.radius[i], margin))
+          found_in[blk].push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(w)});
+    }
+  });
+  for (const auto& f : found_in) feature_candidates.insert(feature_candidates.end(), f.begin(), f.end());
   // re-link live rows: new particle index and candidate; a row without a candidate has separated
   scratch_flags.assign(feature_rows.size(), 0);
-  bool any = false;
-  for (std::size_t r = 0; r < feature_rows.size(); ++r) {
-    const std::uint64_t k = feature_rows.key[r];
-    const std::int64_t ia = index_of_id[k >> 32];
-    const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
-    const auto it = std::lower_bound(feature_candidates.begin(), feature_candidates.end(), FeatureCandidate{0, 0},
-                                     [&](const FeatureCandidate& c, const FeatureCandidate&) {
-                                       return c.particle < static_cast<std::uint64_t>(ia) ||
-                                              (c.particle == static_cast<std::uint64_t>(ia) && c.wall < wall);
-                                     });
-    const bool found =
-        ia >= 0 && it != feature_candidates.end() && it->particle == static_cast<std::uint32_t>(ia) && it->wall == wall;
-    if (found) {
-      feature_rows.a[r] = static_cast<std::uint32_t>(ia);
-      feature_rows.slot[r] = static_cast<std::uint32_t>(it - feature_candidates.begin());
-    } else {
-      scratch_flags[r] = 1;
-      any = true;
+  for_blocks(feature_rows.size(), kRowRelinkBlock, [&](std::size_t, std::size_t first, std::size_t last) {
+    for (std::size_t r = first; r < last; ++r) {  // rows apart: each writes its own
+      const std::uint64_t k = feature_rows.key[r];
+      const std::int64_t ia = index_of_id[k >> 32];
+      const auto wall = static_cast<std::uint32_t>((k >> 24) & 0xffu);
+      const auto it = std::lower_bound(feature_candidates.begin(), feature_candidates.end(), FeatureCandidate{0, 0},
+                                       [&](const FeatureCandidate& c, const FeatureCandidate&) {
+                                         return c.particle < static_cast<std::uint64_t>(ia) ||
+                                                (c.particle == static_cast<std::uint64_t>(ia) && c.wall < wall);
+                                       });
+      const bool found = ia >= 0 && it != feature_candidates.end() && it->particle == static_cast<std::uint32_t>(ia) &&
+                         it->wall == wall;
+      if (found) {
+        feature_rows.a[r] = static_cast<std::uint32_t>(ia);
+        feature_rows.slot[r] = static_cast<std::uint32_t>(it - feature_candidates.begin());
+      } else {
+        scratch_flags[r] = 1;
+      }
     }
-  }
+  });
+  const bool any = std::find(scratch_flags.begin(), scratch_flags.end(), 1) != scratch_flags.end();
   if (any) {
     scratch_rows.clear();
     for (std::size_t r = 0; r < feature_rows.size(); ++r)

@@ -36,6 +36,7 @@ struct World::Impl {
   static constexpr std::size_t kParticleBlock = 2048;  ///< kick, drift, contact sums
   static constexpr std::size_t kSlotBlock = 4096;      ///< candidate filters
   static constexpr std::size_t kChunk = 8192;          ///< rows per chunk of the sums' bucketing
+  static constexpr std::size_t kRowRelinkBlock = 512;  ///< rows per block of the rebuild's re-linking
   WorldConfig config;
   double dt = 0.0;    ///< resolved time step [s], 0 until resolved
   double skin = 0.0;  ///< resolved skin [m]
@@ -71,7 +72,8 @@ struct World::Impl {
   detail::ParticleStore store;
   detail::CandidateSlots pair_slots, wall_slots;  ///< wall slots wall-major, particles ascending
   detail::LiveContacts pair_rows, wall_rows;
-  detail::Adjacency pair_adjacency;            ///< static per rebuild, to re-link rows by key
+  /// the rebuild's re-linking: live pair rows by their first particle (CSR), each row's partner
+  std::vector<std::uint32_t> relink_start, relink_row, relink_b;
   std::vector<std::uint32_t> wall_slot_start;  ///< first slot of each wall, size walls + 1
   /// Per-block outputs of the filters: slots that begin a contact, rows whose contact ended.
   struct BlockLists {
