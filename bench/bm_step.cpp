@@ -1,10 +1,10 @@
 // The whole step on a dense bed of 12,000 pellets with walls: ns per particle-step, by phase.
 // BM_Scale: the same bed of 12,000, 186,000 (PS-'s count) and 1.5 M pellets (smaller pellets in the
 // same vessel: the same packing, the cost per particle-step should not grow), with the memory per
-// particle (resident set growth while the bed is made, at its size after the settling steps).
+// particle (heap growth while the bed is made and settled: particles, candidates, contacts, lists).
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <malloc.h>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -56,13 +56,10 @@ BENCHMARK(BM_DenseBedStep)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-long resident_bytes() {
-  long pages = 0, resident = 0;
-  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
-    if (std::fscanf(f, "%ld %ld", &pages, &resident) != 2) resident = 0;
-    std::fclose(f);
-  }
-  return resident * 4096;
+/// Heap bytes in use (glibc's mallinfo2: small blocks and mmapped large ones): the world's arrays.
+double heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
 }
 
 // args: particles, threads
@@ -72,9 +69,9 @@ void BM_Scale(benchmark::State& state) {
   spec.threads = static_cast<int>(state.range(1));
   spec.particle_radius = 0.002 * std::cbrt(12000.0 / static_cast<double>(spec.particles));
   spec.settle_steps = 300;
-  const long before = resident_bytes();
+  const double before = heap_in_use();
   dem::World w = dem::bench::make_dense_bed(spec);
-  const long after = resident_bytes();
+  const double after = heap_in_use();
   const dem::PhaseTimes p0 = w.phase_times();
   std::uint64_t steps = 0;
   for (auto _ : state) {
