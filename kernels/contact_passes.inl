@@ -83,6 +83,12 @@ void pair_filter(FilterArgs& f) {
   constexpr std::size_t W = P::width;
   for (std::size_t i = f.begin; i < f.end; i += W) {
     const std::size_t n = f.end - i < W ? f.end - i : W;
+    if (f.gap_at_rebuild != nullptr) {  // no lane live, every gap wider than can have closed: none touches
+      bool apart = true;
+      for (std::size_t l = 0; l < n; ++l)
+        apart = apart && f.slots.row[i + l] < 0 && f.gap_at_rebuild[i + l] > f.closable;
+      if (apart) continue;
+    }
     const PairGeometry<P> g(f.particles, lane_indices<P>(f.slots.a + i, n), lane_indices<P>(f.slots.b + i, n));
     if (f.bridging_laws == nullptr) {
       classify_batch<P>(f, i, n, g.touching());

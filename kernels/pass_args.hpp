@@ -101,6 +101,12 @@ struct FilterArgs {
   /// Laws whose contacts outlive the touch (liquid bridges): a live contact then ends only where
   /// the gap exceeds its law's bridge_rupture; null when no law of the world has one.
   const LawRecord* bridging_laws = nullptr;
+  /// Pair filters: each slot's gap at the last rebuild (centre distance - r_a - r_b) and the most
+  /// two particles can have closed a gap since (the two largest displacements' sum, with a
+  /// rounding margin): a batch of slots none of which is live and all of whose gaps exceed it
+  /// cannot touch, and is passed over. Null: every slot is tested.
+  const double* gap_at_rebuild = nullptr;
+  double closable = 0.0;
 };
 
 /// Contact law over live rows [begin, end).

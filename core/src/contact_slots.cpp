@@ -11,6 +11,7 @@ void CandidateSlots::resize(std::size_t n) {
   law.resize(n);
   key.resize(n);
   row.assign(n, -1);
+  gap.resize(n);
 }
 
 kernels::CandidateColumns CandidateSlots::columns() { return {a.data(), b.data(), row.data(), law.data()}; }

@@ -19,6 +19,7 @@ struct CandidateSlots {
   AlignedVector<std::uint32_t> law;  ///< index into the law table
   AlignedVector<std::uint64_t> key;  ///< pair: id_lo << 32 | id_hi; wall: id << 32 | wall << 24 | feature
   AlignedVector<std::int32_t> row;   ///< live contact row, -1 if not touching
+  AlignedVector<double> gap;         ///< pair slots: centre distance - r_a - r_b at the rebuild [m]
   [[nodiscard]] std::size_t size() const { return key.size(); }
   void resize(std::size_t n);
   kernels::CandidateColumns columns();

@@ -101,6 +101,7 @@ void World::Impl::update_rows() {
 }
 
 void World::Impl::rebuild() {
+  closable_since_rebuild = 0.0;  // the reference positions are the current ones again (below)
   const auto t_start = std::chrono::steady_clock::now();
   detail::ParticleStore& p = store;
   const detail::BlockRunner run = block_runner();
@@ -168,14 +169,33 @@ void World::Impl::rebuild() {
   for (std::size_t blk = 0; blk < ncb; ++blk) block_at[blk + 1] = block_at[blk] + cell_block_pairs[blk].first.size();
   const auto nmat = static_cast<std::uint32_t>(materials.size());
   pair_slots.resize(block_at[ncb]);
+  // Within its block, each pair goes to one of kGapBins by its gap (touching first, then bands of
+  // the candidate reach), in a stable counting sort: the filter's batches of slots wider than two
+  // particles can have closed since the rebuild are then whole, and it passes over them.
+  constexpr std::size_t kGapBins = 8;
+  const double band = extra / static_cast<double>(kGapBins - 1);
   for_blocks(ncb, 1, [&](std::size_t blk, std::size_t, std::size_t) {
     const std::vector<std::uint32_t>& ba = cell_block_pairs[blk].first;
     const std::vector<std::uint32_t>& bb = cell_block_pairs[blk].second;
-    for (std::size_t k = 0, s = block_at[blk]; k < ba.size(); ++k, ++s) {
+    std::vector<double> gap(ba.size());
+    std::vector<std::uint8_t> bin(ba.size());
+    std::size_t at[kGapBins + 1] = {};
+    for (std::size_t k = 0; k < ba.size(); ++k) {
+      const double dx = p.pos_x[bb[k]] - p.pos_x[ba[k]], dy = p.pos_y[bb[k]] - p.pos_y[ba[k]],
+                   dz = p.pos_z[bb[k]] - p.pos_z[ba[k]];
+      gap[k] = std::sqrt(dx * dx + dy * dy + dz * dz) - (p.radius[ba[k]] + p.radius[bb[k]]);
+      const double b = gap[k] <= 0.0 || !(band > 0.0) ? 0.0 : 1.0 + std::floor(gap[k] / band);
+      bin[k] = static_cast<std::uint8_t>(std::min<double>(b, kGapBins - 1));
+      ++at[bin[k] + 1];
+    }
+    for (std::size_t q = 0; q < kGapBins; ++q) at[q + 1] += at[q];
+    for (std::size_t k = 0; k < ba.size(); ++k) {
+      const std::size_t s = block_at[blk] + at[bin[k]]++;
       pair_slots.a[s] = ba[k];
       pair_slots.b[s] = bb[k];
       pair_slots.law[s] = p.material[ba[k]] * nmat + p.material[bb[k]];
       pair_slots.key[s] = pair_key(p.id[ba[k]], p.id[bb[k]]);
+      pair_slots.gap[s] = gap[k];
     }
   });
   const std::uint32_t* ca = pair_slots.a.data();

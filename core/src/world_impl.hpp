@@ -148,6 +148,9 @@ struct World::Impl {
   bool rebuild_needed = true;
   bool tables_dirty = true;
   std::uint64_t rebuild_step = 0;  ///< step of the last neighbour rebuild
+  /// the most two particles can have closed a gap since the last rebuild [m] (the two largest
+  /// displacements' sum and a rounding margin): the pair filter passes over slots that are wider
+  double closable_since_rebuild = 0.0;
 
   std::unique_ptr<tbb::task_arena> arena;
 

@@ -186,21 +186,25 @@ bool World::Impl::evaluate_forces(bool then_kick) {
   const kernels::ParticleColumns columns = p.columns();
   // 1. filters: which candidates touch; begins and ends (each block owns its slots and lists)
   auto t0 = Clock::now();
-  auto filter = [&](detail::CandidateSlots& slots, std::vector<BlockLists>& blocks, auto pass) {
+  auto filter = [&](detail::CandidateSlots& slots, std::vector<BlockLists>& blocks, auto pass, bool pairs) {
     const kernels::CandidateColumns cand = slots.columns();
     prepare_blocks(blocks, (slots.size() + kSlotBlock - 1) / kSlotBlock);
     for_blocks(slots.size(), kSlotBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
       BlockLists& out = blocks[blk];
       kernels::FilterArgs f{columns,          cand, walls_now.data(), begin, end,
                             out.began.data(), 0,    out.ended.data(), 0,     any_bridge ? law_table.data() : nullptr};
+      if (pairs && !any_bridge) {  // slots whose gap at the rebuild is wider than can have closed since are passed over
+        f.gap_at_rebuild = slots.gap.data();
+        f.closable = closable_since_rebuild;
+      }
       pass(f);
       out.n_began = f.n_began;
       out.n_ended = f.n_ended;
     });
   };
-  filter(pair_slots, pair_blocks, kernels->pair_filter);
+  filter(pair_slots, pair_blocks, kernels->pair_filter, true);
   const auto t1 = Clock::now();
-  filter(wall_slots, wall_blocks, kernels->wall_filter);
+  filter(wall_slots, wall_blocks, kernels->wall_filter, false);
   feature_filter();
   const auto t2 = Clock::now();
   // 2. rows: ended contacts leave, new ones join (serial, in block order)
@@ -312,6 +316,9 @@ Status World::Impl::step_once() {
   // frame, a hair below the skin: its turn is exact to rounding, not bit-exact.
   const double reach = skin * (skin_frame_omega != 0.0 ? 1.0 - 1e-9 : 1.0);
   const double d1 = std::sqrt(max_d2), d2 = std::sqrt(second_d2);
+  // a rounding margin far above the distances' rounding (~1e-18 m) and far below any gap that matters
+  // (the largest so far: any bound at or above the current one is valid)
+  closable_since_rebuild = std::max(closable_since_rebuild, (d1 + d2) * (1.0 + 1e-9) + 1e-12);
   if (rebuild_needed || skin == 0.0 || !(d1 + d2 <= reach) || !(d1 + wall_travel <= reach)) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 
