@@ -727,14 +727,16 @@ std::size_t pair_candidates(const PairCandidateArgs& a) {
   const double* __restrict px = a.pos_x, * __restrict py = a.pos_y, * __restrict pz = a.pos_z, * __restrict rad = a.radius;
   const std::uint32_t* __restrict id = a.id;
   std::uint32_t* __restrict out_a = a.out_a, * __restrict out_b = a.out_b;
+  double* __restrict out_gap = a.out_gap;
   const double extra = a.extra;
   const std::uint32_t i_begin = a.i_begin, i_end = a.i_end, row_begin = a.j_begin, row_end = a.j_end;
   const bool same = a.same_range;
   std::size_t count = a.count;
-  auto emit = [&](std::uint32_t i, std::uint32_t j) {
+  auto emit = [&](std::uint32_t i, std::uint32_t j, double d2) {
     const bool i_first = id[i] < id[j];
     out_a[count] = i_first ? i : j;
     out_b[count] = i_first ? j : i;
+    if (out_gap) out_gap[count] = __builtin_sqrt(d2) - (rad[i] + rad[j]);
     ++count;
   };
   for (std::uint32_t i = i_begin; i < i_end; ++i) {
@@ -748,9 +750,17 @@ std::size_t pair_candidates(const PairCandidateArgs& a) {
           const std::uint32_t at = j + W <= j_end ? j : j_end - static_cast<std::uint32_t>(W);
           const V dx = P::load(px + at) - x, dy = P::load(py + at) - y, dz = P::load(pz + at) - z;
           const V reach = r + P::load(rad + at);
-          std::uint64_t bits = P::mask_bits(dx * dx + dy * dy + dz * dz < reach * reach);
+          const V d2 = dx * dx + dy * dy + dz * dz;
+          std::uint64_t bits = P::mask_bits(d2 < reach * reach);
           bits &= ~((std::uint64_t{1} << (j - at)) - 1);  // lanes before j were done (or are not ours)
-          for (; bits != 0; bits &= bits - 1) emit(i, at + static_cast<std::uint32_t>(__builtin_ctzll(bits)));
+          if (bits != 0) {
+            alignas(64) double d2_lanes[W];
+            P::to_lanes(d2_lanes, d2);
+            for (; bits != 0; bits &= bits - 1) {
+              const auto l = static_cast<std::uint32_t>(__builtin_ctzll(bits));
+              emit(i, at + l, d2_lanes[l]);
+            }
+          }
           j = at + static_cast<std::uint32_t>(W);
         }
       }
@@ -758,7 +768,8 @@ std::size_t pair_candidates(const PairCandidateArgs& a) {
     for (; j < j_end; ++j) {
       const double dx = px[j] - xi, dy = py[j] - yi, dz = pz[j] - zi;
       const double reach = ri + rad[j];
-      if (dx * dx + dy * dy + dz * dz < reach * reach) emit(i, j);
+      const double d2 = dx * dx + dy * dy + dz * dz;
+      if (d2 < reach * reach) emit(i, j, d2);
     }
   }
   return count;

@@ -179,6 +179,8 @@ struct PairCandidateArgs {
   bool same_range;
   std::uint32_t *out_a, *out_b;
   std::size_t count;
+  /// out (if set): each candidate's gap, centre distance - r_a - r_b [m]
+  double* out_gap = nullptr;
 };
 
 /// One implementation of every pass, for one instruction set.

@@ -105,7 +105,7 @@ void index_cells(CellGrid& grid, const std::vector<std::uint64_t>& sorted_key) {
 
 void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, std::size_t cell_begin,
                      std::size_t cell_end, PairCandidateScan scan, std::vector<std::uint32_t>& out_a,
-                     std::vector<std::uint32_t>& out_b) {
+                     std::vector<std::uint32_t>& out_b, std::vector<double>& out_gap) {
   const std::int64_t nx = g.dims[0], ny = g.dims[1], nz = g.dims[2];
   const std::size_t ncell = g.cell_key.size();
   kernels::PairCandidateArgs args{s.pos_x.data(),
@@ -131,6 +131,7 @@ void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, st
     args.same_range = same;
     args.out_a = out_a.data();
     args.out_b = out_b.data();
+    args.out_gap = out_gap.data();
     args.count = count;
     count = scan(args);
   };
@@ -138,11 +139,13 @@ void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, st
   if (out_a.size() < guess) {
     out_a.resize(guess);
     out_b.resize(guess);
+    out_gap.resize(guess);
   }
   auto room = [&](std::size_t more) {  // keeps `more` free entries past `count`
     if (count + more > out_a.size()) {
       out_a.resize(2 * (count + more));
       out_b.resize(2 * (count + more));
+      out_gap.resize(2 * (count + more));
     }
   };
   // The half shell of a cell: the rest of its own x-row (dx = +1), the row dy = +1, and the three
@@ -180,6 +183,7 @@ void candidate_pairs(const CellGrid& g, const ParticleStore& s, double extra, st
   }
   out_a.resize(count);
   out_b.resize(count);
+  out_gap.resize(count);
 }
 
 }  // namespace dem::detail

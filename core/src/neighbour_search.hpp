@@ -48,10 +48,11 @@ void index_cells(CellGrid& grid, const std::vector<std::uint64_t>& sorted_key);
 /// Candidate pairs with centre distance < r_a + r_b + extra whose first particle lies in the
 /// occupied cells [cell_begin, cell_end); a has the lower stable id. Blocks of cells are
 /// independent, so they may run in parallel and be concatenated in block order. `scan` is the
-/// kernel path's pass over a cell against a row of cells (every path gives the same list).
+/// kernel path's pass over a cell against a row of cells (every path gives the same list). `gap`:
+/// each candidate's centre distance - r_a - r_b [m].
 using PairCandidateScan = std::size_t (*)(const kernels::PairCandidateArgs&);
 void candidate_pairs(const CellGrid& grid, const ParticleStore& store, double extra, std::size_t cell_begin,
                      std::size_t cell_end, PairCandidateScan scan, std::vector<std::uint32_t>& a,
-                     std::vector<std::uint32_t>& b);
+                     std::vector<std::uint32_t>& b, std::vector<double>& gap);
 
 }  // namespace dem::detail

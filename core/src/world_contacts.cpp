@@ -161,12 +161,12 @@ void World::Impl::rebuild() {
   const std::size_t ncell = grid.cell_key.size(), ncb = (ncell + kCellBlock - 1) / kCellBlock;
   if (cell_block_pairs.size() < ncb) cell_block_pairs.resize(ncb);
   for_blocks(ncell, kCellBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
-    detail::candidate_pairs(grid, p, extra, begin, end, kernels->pair_candidates, cell_block_pairs[blk].first,
-                            cell_block_pairs[blk].second);
+    CellBlockPairs& out = cell_block_pairs[blk];
+    detail::candidate_pairs(grid, p, extra, begin, end, kernels->pair_candidates, out.a, out.b, out.gap);
   });
   // the blocks' pairs go to the slots at their block's offset, in parallel (the order is the blocks')
   std::vector<std::size_t> block_at(ncb + 1, 0);
-  for (std::size_t blk = 0; blk < ncb; ++blk) block_at[blk + 1] = block_at[blk] + cell_block_pairs[blk].first.size();
+  for (std::size_t blk = 0; blk < ncb; ++blk) block_at[blk + 1] = block_at[blk] + cell_block_pairs[blk].a.size();
   const auto nmat = static_cast<std::uint32_t>(materials.size());
   pair_slots.resize(block_at[ncb]);
   // Within its block, each pair goes to one of kGapBins by its gap (touching first, then bands of
@@ -175,15 +175,13 @@ void World::Impl::rebuild() {
   constexpr std::size_t kGapBins = 8;
   const double band = extra / static_cast<double>(kGapBins - 1);
   for_blocks(ncb, 1, [&](std::size_t blk, std::size_t, std::size_t) {
-    const std::vector<std::uint32_t>& ba = cell_block_pairs[blk].first;
-    const std::vector<std::uint32_t>& bb = cell_block_pairs[blk].second;
-    std::vector<double> gap(ba.size());
-    std::vector<std::uint8_t> bin(ba.size());
+    const std::vector<std::uint32_t>& ba = cell_block_pairs[blk].a;
+    const std::vector<std::uint32_t>& bb = cell_block_pairs[blk].b;
+    const std::vector<double>& gap = cell_block_pairs[blk].gap;  // from the sweep: no second gather
+    static thread_local std::vector<std::uint8_t> bin;
+    bin.resize(ba.size());
     std::size_t at[kGapBins + 1] = {};
     for (std::size_t k = 0; k < ba.size(); ++k) {
-      const double dx = p.pos_x[bb[k]] - p.pos_x[ba[k]], dy = p.pos_y[bb[k]] - p.pos_y[ba[k]],
-                   dz = p.pos_z[bb[k]] - p.pos_z[ba[k]];
-      gap[k] = std::sqrt(dx * dx + dy * dy + dz * dz) - (p.radius[ba[k]] + p.radius[bb[k]]);
       const double b = gap[k] <= 0.0 || !(band > 0.0) ? 0.0 : 1.0 + std::floor(gap[k] / band);
       bin[k] = static_cast<std::uint8_t>(std::min<double>(b, kGapBins - 1));
       ++at[bin[k] + 1];

@@ -126,7 +126,11 @@ struct World::Impl {
   kernels::Isa isa = kernels::Isa::reference;
 
   detail::CellGrid grid;
-  std::vector<std::pair<std::vector<std::uint32_t>, std::vector<std::uint32_t>>> cell_block_pairs;
+  struct CellBlockPairs {  ///< one block of cells' candidate pairs (a, b, gap), in the sweep's order
+    std::vector<std::uint32_t> a, b;
+    std::vector<double> gap;
+  };
+  std::vector<CellBlockPairs> cell_block_pairs;
   std::vector<std::int64_t> index_of_id;  ///< stable id -> memory index, -1 when gone
   std::uint32_t next_particle_id = 0;
   /// ids of spheres added since the last check of new spheres (initial_check.cpp), which runs
