@@ -73,7 +73,9 @@ bool World::Impl::sum_contact_forces(bool then_kick) {
     }
   });
   // 2. per block, in parallel: the block's particles' entries in a fixed order given by stable
-  //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums
+  //    ids (pair partners by id, then walls and plates by (wall, feature)), then the sums. Each
+  //    entry's order key is read once, as it joins its particle's list; the pairs come first, so
+  //    the pair loop reads the pair rows' columns alone.
   const std::uint64_t* keys[4] = {pair_rows.key.data(), pair_rows.key.data(), wall_rows.key.data(),
                                   feature_rows.key.data()};
   auto order_key = [&](std::uint32_t e) -> std::uint64_t {
@@ -82,50 +84,68 @@ bool World::Impl::sum_contact_forces(bool then_kick) {
     if (tag >= 2u) return (std::uint64_t{1} << 63) | (k & 0xffffffffu);
     return tag == 0u ? (k & 0xffffffffu) : (k >> 32);
   };
-  const kernels::ContactColumns by_tag[4] = {pair_rows.columns(), pair_rows.columns(), wall_rows.columns(),
-                                             feature_rows.columns()};
+  const kernels::ContactColumns pc = pair_rows.columns(), wc = wall_rows.columns(), fc = feature_rows.columns();
   double *cx = q.contact_x.data(), *cy = q.contact_y.data(), *cz = q.contact_z.data();
   double *tx = q.torque_x.data(), *ty = q.torque_y.data(), *tz = q.torque_z.data();
   const bool drag = config.air_drag.enabled;
   std::vector<char> bad(nblocks, 0);
   for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
     const std::uint32_t b0 = touch_start[blk], b1 = touch_start[blk + 1];
-    std::vector<std::uint32_t> start(last - first + 1, 0);  // local CSR of this block
+    static thread_local std::vector<std::uint32_t> start, fill;  // local CSR of this block
+    static thread_local std::vector<std::uint64_t> okey;         // each entry's order key
+    start.assign(last - first + 1, 0);
     for (std::uint32_t k = b0; k < b1; ++k) ++start[touch_particle[k] - first + 1];
     for (std::size_t i = 0; i + 1 < start.size(); ++i) start[i + 1] += start[i];
     std::uint32_t* entry = touch_entry.data() + total + b0;
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for (std::uint32_t k = b0; k < b1; ++k) entry[fill[touch_particle[k] - first]++] = touch_entry[k];
+    okey.resize(b1 - b0);
+    fill.assign(start.begin(), start.end() - 1);
+    for (std::uint32_t k = b0; k < b1; ++k) {
+      const std::uint32_t at = fill[touch_particle[k] - first]++;
+      entry[at] = touch_entry[k];
+      okey[at] = order_key(touch_entry[k]);
     }
     for (std::size_t i = first; i < last; ++i) {
       const std::uint32_t s0 = start[i - first], s1 = start[i - first + 1];
       for (std::uint32_t e = s0 + 1; e < s1; ++e) {  // segments are short: insertion sort
         const std::uint32_t v = entry[e];
-        const std::uint64_t key = order_key(v);
+        const std::uint64_t key = okey[e];
         std::uint32_t j = e;
-        for (; j > s0 && order_key(entry[j - 1]) > key; --j) entry[j] = entry[j - 1];
+        for (; j > s0 && okey[j - 1] > key; --j) {
+          entry[j] = entry[j - 1];
+          okey[j] = okey[j - 1];
+        }
         entry[j] = v;
+        okey[j] = key;
       }
       double fx = 0, fy = 0, fz = 0, mx = 0, my = 0, mz = 0;  // 0 without contacts; the kick adds m g
-      for (std::uint32_t e = s0; e < s1; ++e) {
-        const std::uint32_t r = entry[e] >> 2, tag = entry[e] & 3u;
-        const kernels::ContactColumns& c = by_tag[tag];
-        if (tag == 1u) {
-          fx = fx - c.fa_x[r];
-          fy = fy - c.fa_y[r];
-          fz = fz - c.fa_z[r];
-          mx = mx + c.tb_x[r];
-          my = my + c.tb_y[r];
-          mz = mz + c.tb_z[r];
+      std::uint32_t e = s0;
+      for (; e < s1 && (entry[e] & 3u) < 2u; ++e) {  // pairs: as a (tag 0) or as b (tag 1)
+        const std::uint32_t r = entry[e] >> 2;
+        if (entry[e] & 1u) {
+          fx = fx - pc.fa_x[r];
+          fy = fy - pc.fa_y[r];
+          fz = fz - pc.fa_z[r];
+          mx = mx + pc.tb_x[r];
+          my = my + pc.tb_y[r];
+          mz = mz + pc.tb_z[r];
         } else {
-          fx = fx + c.fa_x[r];
-          fy = fy + c.fa_y[r];
-          fz = fz + c.fa_z[r];
-          mx = mx + c.ta_x[r];
-          my = my + c.ta_y[r];
-          mz = mz + c.ta_z[r];
+          fx = fx + pc.fa_x[r];
+          fy = fy + pc.fa_y[r];
+          fz = fz + pc.fa_z[r];
+          mx = mx + pc.ta_x[r];
+          my = my + pc.ta_y[r];
+          mz = mz + pc.ta_z[r];
         }
+      }
+      for (; e < s1; ++e) {  // walls (tag 2) and plates (tag 3)
+        const std::uint32_t r = entry[e] >> 2;
+        const kernels::ContactColumns& c = (entry[e] & 3u) == 2u ? wc : fc;
+        fx = fx + c.fa_x[r];
+        fy = fy + c.fa_y[r];
+        fz = fz + c.fa_z[r];
+        mx = mx + c.ta_x[r];
+        my = my + c.ta_y[r];
+        mz = mz + c.ta_z[r];
       }
       cx[i] = fx;
       cy[i] = fy;

@@ -101,7 +101,10 @@ void World::Impl::update_rows() {
 }
 
 void World::Impl::rebuild() {
-  closable_since_rebuild = 0.0;  // the reference positions are the current ones again (below)
+  // the reference positions are the current ones again (below): nothing has closed but the margin,
+  // far above the rounding of a gap (~1e-18 m), so that a pair the filter's own arithmetic finds
+  // touching is never passed over by the gap's
+  closable_since_rebuild = kGapMargin;
   const auto t_start = std::chrono::steady_clock::now();
   detail::ParticleStore& p = store;
   const detail::BlockRunner run = block_runner();

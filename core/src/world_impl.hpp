@@ -155,6 +155,7 @@ struct World::Impl {
   /// the most two particles can have closed a gap since the last rebuild [m] (the two largest
   /// displacements' sum and a rounding margin): the pair filter passes over slots that are wider
   double closable_since_rebuild = 0.0;
+  static constexpr double kGapMargin = 1e-12;  ///< [m] added to closable_since_rebuild
 
   std::unique_ptr<tbb::task_arena> arena;
 

@@ -318,7 +318,7 @@ Status World::Impl::step_once() {
   const double d1 = std::sqrt(max_d2), d2 = std::sqrt(second_d2);
   // a rounding margin far above the distances' rounding (~1e-18 m) and far below any gap that matters
   // (the largest so far: any bound at or above the current one is valid)
-  closable_since_rebuild = std::max(closable_since_rebuild, (d1 + d2) * (1.0 + 1e-9) + 1e-12);
+  closable_since_rebuild = std::max(closable_since_rebuild, (d1 + d2) * (1.0 + 1e-9) + kGapMargin);
   if (rebuild_needed || skin == 0.0 || !(d1 + d2 <= reach) || !(d1 + wall_travel <= reach)) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 
