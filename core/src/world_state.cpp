@@ -320,6 +320,27 @@ Status World::read_state(std::istream& file) noexcept {
     for (std::size_t i = 0; i < kinds.size(); ++i)
       if (kinds[i].first != w.walls[i].at_rest.kind)
         return Status::error(StatusCode::invalid_parameter, "state: wall " + std::to_string(i) + " is of another kind");
+    // every number the dynamics go on from is finite (a NaN wall angle reached the plate's stud
+    // index as UB: a libFuzzer input, tests/fuzz/regressions/restart/)
+    if (!(std::isfinite(dt) && dt > 0.0))
+      return Status::error(StatusCode::invalid_parameter, "state: time step must be finite and > 0");
+    if (!(std::isfinite(skin) && skin >= 0.0))
+      return Status::error(StatusCode::invalid_parameter, "state: skin must be finite and >= 0");
+    for (std::size_t i = 0; i < kinds.size(); ++i) {
+      bool finite = std::isfinite(kinds[i].second);
+      for (double x : motion[i]) finite = finite && std::isfinite(x);
+      if (!finite)
+        return Status::error(
+            StatusCode::invalid_parameter,
+            "state: wall " + std::to_string(i) + "'s motion (point, velocity, angular velocity) is not finite");
+    }
+    const double now = static_cast<double>(step) * dt;
+    for (std::size_t i = 0; i < angles.size(); ++i)
+      if (!std::isfinite(angles[i].first) || !std::isfinite(angles[i].second) ||
+          !std::isfinite(angles[i].first + angles[i].second * now))
+        return Status::error(
+            StatusCode::invalid_parameter,
+            "state: feature wall " + std::to_string(i) + "'s angle is not finite at step " + std::to_string(step));
     detail::ParticleStore store;
     store.for_each_column([&](auto& c) { rd.column(c); });
     detail::LiveContacts rows[3];
