@@ -1,6 +1,10 @@
 // dem_bench_machine: what a second thread can give on this machine at all, for kinds of work the
 // engine's passes are made of; the ceiling against which the engine's 1 -> 2 thread scaling is read.
-//   compute:       four independent FMA chains in registers (no memory traffic)
+//   compute:       four independent FMA chains in registers (no memory traffic): latency-bound,
+//                  so two hardware threads of one core also give 2x here
+//   compute_wide:  48 independent multiply-add chains (vectorised: enough in flight to fill the
+//                  FMA ports): throughput-bound, so two hardware threads of one core give ~1x and
+//                  two cores 2x. This one tells whether the two vCPUs are two cores.
 //   stream:        sum of a per-thread array far larger than L2 (bandwidth)
 //   pointer_chase: a dependent random walk over a per-thread array (memory latency), at an
 //                  L2-sized (1 MiB) and a large (256 MiB) working set
@@ -33,6 +37,24 @@ void BM_Compute(benchmark::State& state) {
     benchmark::DoNotOptimize(d);
   }
   state.SetItemsProcessed(state.iterations() * kInner * 4);
+}
+
+// AVX2 + FMA (every machine this engine targets has them): 12 ymm chains, in registers
+__attribute__((target("avx2,fma"))) void BM_ComputeWide(benchmark::State& state) {
+  constexpr int kLanes = 48;
+  alignas(64) double acc[kLanes];
+  for (int j = 0; j < kLanes; ++j) acc[j] = 1.0 + 0.01 * j;
+  const double m = 0.999999, k = 1e-7;
+  constexpr int kInner = 1024;
+  for (auto _ : state) {
+    for (int i = 0; i < kInner; ++i) {
+#pragma GCC unroll 48
+      for (int j = 0; j < kLanes; ++j) acc[j] = acc[j] * m + k;
+    }
+    benchmark::DoNotOptimize(acc);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * kInner * kLanes);
 }
 
 void BM_Stream(benchmark::State& state) {
@@ -73,6 +95,7 @@ void BM_PointerChase(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_Compute)->Threads(1)->Threads(2)->UseRealTime();
+BENCHMARK(BM_ComputeWide)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_Stream)->Arg(256)->Threads(1)->Threads(2)->UseRealTime();
 BENCHMARK(BM_PointerChase)->Arg(1)->Arg(256)->Threads(1)->Threads(2)->UseRealTime();
 
