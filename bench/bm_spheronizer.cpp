@@ -43,11 +43,14 @@ spheronizer::Config config_for(int load_g, const std::string& plate, int threads
   }
   if (plate == "peer") {  // DEM_PEER_SKIN_MM: the skin, as bench/peer_engine.cpp reads it (3 mm)
     const std::string skin = std::getenv("DEM_PEER_SKIN_MM") ? std::getenv("DEM_PEER_SKIN_MM") : "3.0";
-    for (const std::string kv :
+    for (const std::string& kv :
          {std::string("material.model=hooke"), std::string("CoR=0.25"), std::string("CoF=1.0"),
           std::string("time.dt=1.8561093e-5"), "time.skin=" + skin, std::string("geometry.lid_height=238.5")})
       if (s.ok()) s = spheronizer::apply_set(c, kv);
   }
+  // DEM_BENCH_SKIN_MM: the other cases' skin (default: the run's, 1.5 PS), to measure the skin's trade-off
+  if (plate != "peer" && std::getenv("DEM_BENCH_SKIN_MM") && s.ok())
+    s = spheronizer::apply_set(c, std::string("time.skin=") + std::getenv("DEM_BENCH_SKIN_MM"));
   if (s.ok()) s = spheronizer::apply_set(c, "geometry.plate=" + std::string(plate == "peer" ? "hatched" : plate));
   if (!s.ok()) throw std::runtime_error(s.message);
   return c;

@@ -162,6 +162,24 @@ double World::Impl::remove_leaving_particles() {
   return r_max;
 }
 
+void World::Impl::pair_filter_ranges(double closable, std::vector<std::pair<std::size_t, std::size_t>>& out) const {
+  out.clear();
+  // the first bin whose every gap exceeds closable: bin q >= 1 holds gaps >= (q - 1) band (the
+  // bin was found by floor(gap / band): a relative margin covers that division's rounding)
+  std::size_t read = kGapBins;
+  if (pair_gap_bins.band > 0.0)
+    for (std::size_t q = 1; q < kGapBins; ++q)
+      if (static_cast<double>(q - 1) * pair_gap_bins.band * (1.0 - 1e-9) > closable) {
+        read = q;
+        break;
+      }
+  const std::size_t ncb = pair_gap_bins.start.size() / (kGapBins + 1);
+  for (std::size_t blk = 0; blk < ncb; ++blk) {
+    const std::size_t* at = pair_gap_bins.start.data() + blk * (kGapBins + 1);
+    if (at[read] > at[0]) out.emplace_back(at[0], at[read]);
+  }
+}
+
 void World::Impl::rebuild() {
   // the reference positions are the current ones again (below): nothing has closed but the margin,
   // far above the rounding of a gap (~1e-18 m), so that a pair the filter's own arithmetic finds
@@ -207,8 +225,9 @@ void World::Impl::rebuild() {
   // Within its block, each pair goes to one of kGapBins by its gap (touching first, then bands of
   // the candidate reach), in a stable counting sort: the filter's batches of slots wider than two
   // particles can have closed since the rebuild are then whole, and it passes over them.
-  constexpr std::size_t kGapBins = 8;
   const double band = extra / static_cast<double>(kGapBins - 1);
+  pair_gap_bins.band = band > 0.0 ? band : 0.0;
+  pair_gap_bins.start.assign(ncb * (kGapBins + 1), 0);
   for_blocks(ncb, 1, [&](std::size_t blk, std::size_t, std::size_t) {
     const std::vector<std::uint32_t>& ba = cell_block_pairs[blk].a;
     const std::vector<std::uint32_t>& bb = cell_block_pairs[blk].b;
@@ -222,6 +241,7 @@ void World::Impl::rebuild() {
       ++at[bin[k] + 1];
     }
     for (std::size_t q = 0; q < kGapBins; ++q) at[q + 1] += at[q];
+    for (std::size_t q = 0; q <= kGapBins; ++q) pair_gap_bins.start[blk * (kGapBins + 1) + q] = block_at[blk] + at[q];
     for (std::size_t k = 0; k < ba.size(); ++k) {
       const std::size_t s = block_at[blk] + at[bin[k]]++;
       pair_slots.a[s] = ba[k];

@@ -159,7 +159,21 @@ struct World::Impl {
     std::vector<double> gap;
   };
   std::vector<CellBlockPairs> cell_block_pairs;
-  std::vector<std::int64_t> index_of_id;  ///< stable id -> memory index, -1 when gone
+  /// The pair slots' gap bins, made at each rebuild: each cell block's slots are ordered by the
+  /// bin of their gap at the rebuild (bin 0: touching; bin q >= 1: gap in [(q - 1) band, q band),
+  /// the last open above), and `start` holds, per cell block, the first slot of each bin and the
+  /// block's end (kGapBins + 1 entries per block). The pair filter runs only over the bins that
+  /// can touch: a slot whose gap at the rebuild exceeds what two particles can have closed since
+  /// neither touches nor is live, so the slots of every bin above that are never read.
+  static constexpr std::size_t kGapBins = 8;
+  struct PairGapBins {
+    std::vector<std::size_t> start;
+    double band = 0.0;  ///< [m] the bins' width; 0: one bin
+  } pair_gap_bins;
+  /// The slot ranges [first, last) the pair filter reads at this closable distance, ascending.
+  void pair_filter_ranges(double closable, std::vector<std::pair<std::size_t, std::size_t>>& out) const;
+  std::vector<std::pair<std::size_t, std::size_t>> pair_ranges;  ///< this step's, kept for its storage
+  std::vector<std::int64_t> index_of_id;                         ///< stable id -> memory index, -1 when gone
   std::uint32_t next_particle_id = 0;
   /// ids of spheres added since the last check of new spheres (initial_check.cpp), which runs
   /// once at the next prepare(), after the neighbour rebuild and before the first forces

@@ -187,6 +187,10 @@ bool World::Impl::evaluate_forces(bool then_kick) {
   const kernels::ParticleColumns columns = p.columns();
   // 1. filters: which candidates touch; begins and ends (each block owns its slots and lists)
   auto t0 = Clock::now();
+  // The pair filter reads only the gap bins that can touch (pair_filter_ranges); not with liquid
+  // bridges, whose contacts outlive the touch, and not before the bins exist.
+  const bool by_gap = !any_bridge && !pair_gap_bins.start.empty() && pair_gap_bins.start.back() == pair_slots.size();
+  if (by_gap) pair_filter_ranges(closable_since_rebuild, pair_ranges);
   auto filter = [&](detail::CandidateSlots& slots, std::vector<BlockLists>& blocks, auto pass, bool pairs) {
     const kernels::CandidateColumns cand = slots.columns();
     prepare_blocks(blocks, (slots.size() + kSlotBlock - 1) / kSlotBlock);
@@ -198,7 +202,17 @@ bool World::Impl::evaluate_forces(bool then_kick) {
         f.gap_at_rebuild = slots.gap.data();
         f.closable = closable_since_rebuild;
       }
-      pass(f);
+      if (pairs && by_gap) {  // the block's part of each range the bins leave to read, in slot order
+        auto r = std::partition_point(pair_ranges.begin(), pair_ranges.end(),
+                                      [&](const std::pair<std::size_t, std::size_t>& q) { return q.second <= begin; });
+        for (; r != pair_ranges.end() && r->first < end; ++r) {
+          f.begin = std::max(begin, r->first);
+          f.end = std::min(end, r->second);
+          pass(f);
+        }
+      } else {
+        pass(f);
+      }
       out.n_began = f.n_began;
       out.n_ended = f.n_ended;
     });
