@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Our engine and LIGGGHTS 3.8 side by side on the same machine, case, law, time step, lid and state:
-#   bash bench/peer_side_by_side.sh [--all] [--windows N] [--steps N] [--prepare-only]
-# Default 600 g, cross-hatched and flat plates; --all adds 300, 900 and 1200 g. Both engines use
+#   bash bench/peer_side_by_side.sh [--all | --loads "G ..."] [--windows N] [--steps N] [--prepare-only]
+# Default 600 g, cross-hatched and flat plates; --all adds 300, 900 and 1200 g; --loads names them. Both engines use
 # LIGGGHTS' linear spring-dashpot (`model hooke tangential history`, e = 0.25, the peer deck's
 # Young's moduli: K1 = 800 N/m), dt = 1.8561093e-5 s, skin 2 mm, the deck's lid. LIGGGHTS fills and
 # settles (0.2 s); its settled state (a dump) is where both start: the plate at 1000 rpm from
@@ -23,10 +23,11 @@ loads=(600); windows=3; steps=3000; prepare_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --all) loads=(300 600 900 1200) ;;
+    --loads) read -r -a loads <<< "$2"; shift ;;
     --windows) windows=$2; shift ;;
     --steps) steps=$2; shift ;;
     --prepare-only) prepare_only=1 ;;
-    *) echo "usage: $0 [--all] [--windows N] [--steps N] [--prepare-only]" >&2; exit 2 ;;
+    *) echo "usage: $0 [--all | --loads \"G ...\"] [--windows N] [--steps N] [--prepare-only]" >&2; exit 2 ;;
   esac
   shift
 done
