@@ -223,8 +223,8 @@ void World::Impl::rebuild() {
   const auto nmat = static_cast<std::uint32_t>(materials.size());
   pair_slots.resize(block_at[ncb]);
   // Within its block, each pair goes to one of kGapBins by its gap (touching first, then bands of
-  // the candidate reach), in a stable counting sort: the filter's batches of slots wider than two
-  // particles can have closed since the rebuild are then whole, and it passes over them.
+  // the candidate reach), in a stable counting sort, and pair_gap_bins keeps where each bin starts:
+  // the filter reads only the bins whose gaps two particles can have closed since the rebuild.
   const double band = extra / static_cast<double>(kGapBins - 1);
   pair_gap_bins.band = band > 0.0 ? band : 0.0;
   pair_gap_bins.start.assign(ncb * (kGapBins + 1), 0);
