@@ -6,6 +6,7 @@ add_library(dem_core STATIC
   src/contact_access.cpp
   src/external_loads.cpp
   src/world_feature_walls.cpp
+  src/world_wedge.cpp
   src/world_state.cpp
   src/hatched_plate.cpp
   src/mesh_body.cpp

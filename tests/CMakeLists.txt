@@ -20,6 +20,7 @@ add_executable(dem_tests
   unit/speed_dependent_laws_test.cpp
   unit/air_drag_test.cpp
   unit/skin_frame_test.cpp
+  unit/quarter_wedge_test.cpp
   unit/neighbour_search_test.cpp
   unit/overlap_statistics_test.cpp
   unit/stl_reader_test.cpp

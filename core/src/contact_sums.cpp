@@ -83,6 +83,16 @@ bool World::Impl::sum_contact_forces(bool then_kick) {
     add_external_loads_to_sums(first, last);  // a host's loads, after the contacts and the drag
     if (then_kick) bad[blk] = kernels->kick(kick_args(0.5 * dt, true, first, last)) ? 1 : 0;
   };
+  // With a quarter wedge's images (at the store's tail) the sums run first for every particle and
+  // image, then each particle adds its images' sums, turned back, before its drag, loads and kick.
+  const std::size_t n_real = real_count();
+  const bool images = image_count > 0;
+  auto finish_real_blocks = [&] {
+    for_blocks(n_real, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+      add_image_sums(first, last);
+      finish_block(blk, first, last);
+    });
+  };
   auto any_bad = [&] {
     for (char b : bad)
       if (b) return true;
@@ -101,8 +111,9 @@ bool World::Impl::sum_contact_forces(bool then_kick) {
         sum_entries(columns, entry, s0, s0 + count[i], f);
         cx[i] = f[0], cy[i] = f[1], cz[i] = f[2], tx[i] = f[3], ty[i] = f[4], tz[i] = f[5];
       }
-      finish_block(blk, first, last);
+      if (!images) finish_block(blk, first, last);
     });
+    if (images) finish_real_blocks();
     return any_bad();
   }
   // per-step lists (after an overflow, or as the kept lists' oracle)
@@ -196,8 +207,9 @@ bool World::Impl::sum_contact_forces(bool then_kick) {
       sum_entries(columns, entry, s0, s1, f);
       cx[i] = f[0], cy[i] = f[1], cz[i] = f[2], tx[i] = f[3], ty[i] = f[4], tz[i] = f[5];
     }
-    finish_block(blk, first, last);
+    if (!images) finish_block(blk, first, last);
   });
+  if (images) finish_real_blocks();
   return any_bad();
 }
 

@@ -74,6 +74,13 @@ class FeatureWall {
   /// The feature's extent along its normal that counts as "deep" (the stud height): overlap
   /// classes report contacts deeper than this; infinity where it has no meaning.
   [[nodiscard]] virtual double feature_height(std::uint32_t feature) const = 0;
+  /// The feature a contact is with once its sphere is turned by `quarter_turns` x 90 degrees
+  /// about the z axis (the quarter wedge), or -1 if the wall does not have that symmetry.
+  [[nodiscard]] virtual std::int64_t feature_turned(std::uint32_t feature, int quarter_turns) const {
+    (void)feature;
+    (void)quarter_turns;
+    return -1;
+  }
 
  protected:
   FeatureWall() = default;

@@ -57,6 +57,27 @@ std::uint32_t HatchedPlate::stud_count() const {
 
 double HatchedPlate::feature_height(std::uint32_t feature) const { return feature == 0 ? INFINITY : depth; }
 
+std::int64_t HatchedPlate::feature_turned(std::uint32_t feature, int quarter_turns) const {
+  // a quarter turn about z maps the plate onto itself when its normal is along z and its centre on
+  // the axis (the quarter wedge checks both when the plate is added); the floor stays the floor
+  const double along = std::abs(n[2]);
+  if (!(along > 1.0 - 1e-12) || std::abs(center[0]) > 1e-9 || std::abs(center[1]) > 1e-9) return -1;
+  if (feature == 0 || (quarter_turns & 3) == 0) return feature;
+  const int side = 2 * lattice + 1;
+  const int cell = static_cast<int>(feature) - 1, i = cell / side - lattice, j = cell % side - lattice;
+  // the stud's centre in the plate's frame at rest, turned about z, read back on the grid
+  double o[3] = {pitch * (i * e1[0] + j * e2[0]), pitch * (i * e1[1] + j * e2[1]), pitch * (i * e1[2] + j * e2[2])};
+  for (int k = 0; k < (quarter_turns & 3); ++k) {
+    const double x = o[0];
+    o[0] = -o[1];
+    o[1] = x;
+  }
+  const int ti = static_cast<int>(std::lround(dot(o, e1) / pitch)),
+            tj = static_cast<int>(std::lround(dot(o, e2) / pitch));
+  if (!stud_exists(ti, tj)) return -1;
+  return feature_of(ti, tj);
+}
+
 bool HatchedPlate::near(const double x[3], double r, double margin) const {
   const HatchedPlate& p = *this;
   const double q[3] = {x[0] - p.center[0], x[1] - p.center[1], x[2] - p.center[2]};

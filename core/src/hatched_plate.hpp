@@ -37,6 +37,7 @@ struct HatchedPlate final : FeatureWall {
   bool behind(const WallFrame& f, const double x[3], double r, std::uint32_t& feature, double& depth) const override;
   [[nodiscard]] const char* kind_name() const override { return "hatched plate"; }
   [[nodiscard]] double feature_height(std::uint32_t feature) const override;
+  [[nodiscard]] std::int64_t feature_turned(std::uint32_t feature, int quarter_turns) const override;
 };
 
 }  // namespace dem::detail

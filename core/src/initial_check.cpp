@@ -42,6 +42,7 @@ Status World::Impl::check_new_particles() {
   std::vector<char> fresh(n, 0);
   for (std::uint32_t id : unchecked_particles)
     if (id < index_of_id.size() && index_of_id[id] >= 0) fresh[static_cast<std::size_t>(index_of_id[id])] = 1;
+  for (std::size_t g = 0; g < image_count; ++g) fresh[real_count() + g] = fresh[image_source[g]];  // a quarter wedge's
   const double f = config.max_initial_overlap_fraction;
   std::vector<Problem> problems;
   auto fraction = [](double overlap, double radius) {
@@ -65,7 +66,8 @@ Status World::Impl::check_new_particles() {
     const std::uint32_t named = fresh[a] ? a : b, other = named == a ? b : a;  // a new one first
     std::string text = at(p, named) + (d == 0.0 ? " has the same centre as " : " overlaps ") + at(p, other);
     if (d > 0.0) text += " by " + fraction(overlap, r_small) + " of the smaller radius" + limit();
-    problems.push_back({p.id[named], 1, p.id[other], std::move(text)});
+    const std::uint32_t mask = config.quarter_wedge ? kSourceIdMask : ~std::uint32_t{0};  // an image: its particle
+    problems.push_back({p.id[named] & mask, 1, p.id[other] & mask, std::move(text)});
   }
   // 2. analytic walls, as the wall pass sees them (no margin)
   for (std::size_t w = 0; w + 1 < wall_slot_start.size(); ++w) {

@@ -59,9 +59,8 @@ Status check_wall_count(const World::Impl& w) {
 struct WallNames {
   const char *kind, *axis, *point;  ///< e.g. "disk", "normal", "center"
 };
-Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallNames& names) {
-  if (!w.skin_frame_on) return Status::success();
-  const Vec3 n{w.skin_frame_n[0], w.skin_frame_n[1], w.skin_frame_n[2]}, o = w.config.skin_frame_point;
+Status check_symmetric_about(const WallRecord& r, const WallNames& names, Vec3 n, Vec3 o, const char* config_name,
+                             const char* rule) {
   const kernels::WallGeometry& g = r.at_rest;
   const char* kind = names.kind;
   auto parallel = [&](const double v[3], double length) {  // |v x n| small against |v|
@@ -69,11 +68,8 @@ Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallName
     return std::sqrt(cx * cx + cy * cy + cz * cz) <= 1e-9 * length;
   };
   auto fail = [&](const std::string& what) {
-    return Status::error(StatusCode::invalid_parameter,
-                         std::string("parameter '") + kind + "." + what +
-                             "' does not fit config.skin_frame_axis: with a skin frame every wall must be symmetric "
-                             "about the axis (planes and disks normal to it, disks, cylinders and plates centred on "
-                             "it, translations along it)");
+    return Status::error(StatusCode::invalid_parameter, std::string("parameter '") + kind + "." + what +
+                                                            "' does not fit " + config_name + ": " + rule);
   };
   const double* axis = g.axis;
   if (!parallel(axis, std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]))) return fail(names.axis);
@@ -86,11 +82,36 @@ Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallName
   }
   return Status::success();
 }
+Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallNames& names,
+                       const detail::FeatureWall* features) {
+  if (w.skin_frame_on)
+    if (Status s = check_symmetric_about(r, names, {w.skin_frame_n[0], w.skin_frame_n[1], w.skin_frame_n[2]},
+                                         w.config.skin_frame_point, "config.skin_frame_axis",
+                                         "with a skin frame every wall must be symmetric about the axis (planes and "
+                                         "disks normal to it, disks, cylinders and plates centred on it, translations "
+                                         "along it)");
+        !s.ok())
+      return s;
+  if (!w.config.quarter_wedge) return Status::success();
+  if (Status s = check_symmetric_about(r, names, {0.0, 0.0, 1.0}, {0.0, 0.0, 0.0}, "config.quarter_wedge",
+                                       "in a quarter wedge every wall must be the same after a quarter turn about the "
+                                       "z axis (planes and disks normal to it, disks, cylinders and plates centred on "
+                                       "it, translations along it)");
+      !s.ok())
+    return s;
+  if (features != nullptr && features->feature_turned(0, 1) < 0)
+    return Status::error(
+        StatusCode::invalid_parameter,
+        std::string("parameter '") + names.kind + "' is a " + features->kind_name() +
+            ": config.quarter_wedge takes analytic walls and cross-hatched plates centred on the z axis "
+            "(a mesh's triangles have no known quarter-turn map)");
+  return Status::success();
+}
 
 /// Appends a validated wall; feature walls (plates, meshes) also hand over their geometry.
 Result<WallId> push_wall(World::Impl& w, const WallRecord& r, std::unique_ptr<detail::FeatureWall> features,
                          const WallNames& names) {
-  if (Status s = check_symmetric(w, r, names); !s.ok()) return s;
+  if (Status s = check_symmetric(w, r, names, features.get()); !s.ok()) return s;
   w.walls.push_back(r);
   w.feature_wall_of.push_back(features ? static_cast<std::int32_t>(w.feature_walls.size()) : -1);
   if (features) w.feature_walls.push_back(std::move(features));
@@ -531,6 +552,7 @@ Status check_sphere(const World::Impl& w, const SphereDef& d) {
 
 /// Appends a checked sphere.
 ParticleId push_sphere(World::Impl& w, const SphereDef& d) {
+  w.drop_images();  // a quarter wedge's images sit at the store's tail: the next rebuild makes them again
   detail::ParticleStore& p = w.store;
   const double mass = w.materials[d.material.value].density * (4.0 / 3.0) * M_PI * d.radius * d.radius * d.radius;
   p.pos_x.push_back(d.position.x);
@@ -570,6 +592,10 @@ ParticleId push_sphere(World::Impl& w, const SphereDef& d) {
 }
 
 Status check_id_space(const World::Impl& w, std::size_t more) {
+  if (w.config.quarter_wedge) {  // an image's id is its particle's | k << 30
+    if (more <= std::size_t{World::Impl::kSourceIdMask} - w.next_particle_id) return Status::success();
+    return Status::error(StatusCode::invalid_state, "particle id space exhausted (2^30 - 1 ids in a quarter wedge)");
+  }
   if (more <= std::size_t{~std::uint32_t{0}} - w.next_particle_id) return Status::success();
   return Status::error(StatusCode::invalid_state, "particle id space exhausted (2^32 - 1 ids)");
 }
@@ -776,8 +802,11 @@ Status World::set_thread_count(int threads) noexcept {
 
 ParticleView World::particles() const noexcept {
   const detail::ParticleStore& p = impl_->store;
-  return {p.id,      p.pos_x,   p.pos_y,   p.pos_z,   p.vel_x,   p.vel_y,  p.vel_z, p.omega_x,
-          p.omega_y, p.omega_z, p.force_x, p.force_y, p.force_z, p.radius, p.mass,  p.material};
+  const std::size_t n = impl_->real_count();  // not a quarter wedge's images
+  auto first = [n](const auto& c) { return std::span(c.data(), n); };
+  return {first(p.id),      first(p.pos_x),   first(p.pos_y),   first(p.pos_z),   first(p.vel_x),   first(p.vel_y),
+          first(p.vel_z),   first(p.omega_x), first(p.omega_y), first(p.omega_z), first(p.force_x), first(p.force_y),
+          first(p.force_z), first(p.radius),  first(p.mass),    first(p.material)};
 }
 
 std::span<const LostParticle> World::lost_particles() const noexcept { return impl_->lost; }

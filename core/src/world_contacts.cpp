@@ -48,7 +48,8 @@ ContactView World::Impl::view_of(const detail::LiveContacts& c, std::size_t r, b
     v.feature = static_cast<std::uint32_t>(k & 0xffffffu);
     v.material_b = v.wall.value < walls.size() ? walls[v.wall.value].material : MaterialId{c.law[r] % nmat};
   } else {
-    v.b = ParticleId{static_cast<std::uint32_t>(k & 0xffffffffu)};
+    // a quarter wedge's image partner is named by its particle (the row's vectors are a's side)
+    v.b = ParticleId{static_cast<std::uint32_t>(k & (config.quarter_wedge ? kSourceIdMask : 0xffffffffu))};
     v.material_b = material_of(v.b, c.law[r] % nmat);
   }
   v.overlap = c.overlap[r];
@@ -114,6 +115,7 @@ void World::Impl::update_rows() {
 }
 
 double World::Impl::remove_leaving_particles() {
+  drop_images();  // the next rebuild makes them again
   detail::ParticleStore& p = store;
   auto requested = [&](std::size_t i) {
     return removal_pending && p.id[i] < removal_requested.size() && removal_requested[p.id[i]] != 0;
@@ -189,6 +191,13 @@ void World::Impl::rebuild() {
   const auto t_start = std::chrono::steady_clock::now();
   detail::ParticleStore& p = store;
   const detail::BlockRunner run = block_runner();
+  // 0. the quarter wedge: images go; particles that left the wedge come back turned, with their contacts
+  //    (only when one is further out than the fold margin: then the folds' steps are fixed by the
+  //    motion alone, not by when lists are rebuilt, and a continuation from a state keeps every bit)
+  if (config.quarter_wedge) {
+    drop_images();
+    if (wedge_outside2() > wedge_fold_margin() * wedge_fold_margin()) fold_into_wedge();
+  }
   // 1. particles whose centre left the domain are removed and recorded, never dropped silently,
   //    with those the host removed
   const double r_max = remove_leaving_particles();
@@ -207,12 +216,17 @@ void World::Impl::rebuild() {
     for (std::size_t i = first; i < last; ++i) index_of_id[p.id[i]] = static_cast<std::int64_t>(i);  // ids differ
   });
   detail::index_cells(grid, scratch_keys);
+  // the wedge's images, at the store's tail (not in the cells: they look for partners themselves)
+  if (config.quarter_wedge) make_images(2.0 * r_max + extra + wedge_fold_margin());
 
   // 3. candidate slots: pairs from the cell sweep, walls particle-major
   // blocks of cells in parallel, concatenated in block order (the same list for any thread count)
   constexpr std::size_t kCellBlock = 512;
-  const std::size_t ncell = grid.cell_key.size(), ncb = (ncell + kCellBlock - 1) / kCellBlock;
+  const std::size_t ncell = grid.cell_key.size(), ncell_blocks = (ncell + kCellBlock - 1) / kCellBlock;
+  // the wedge's pairs of a particle and an image: one block more, after the cells'
+  const std::size_t ncb = ncell_blocks + (config.quarter_wedge ? 1 : 0);
   if (cell_block_pairs.size() < ncb) cell_block_pairs.resize(ncb);
+  if (config.quarter_wedge) image_pairs(extra, cell_block_pairs[ncell_blocks]);
   for_blocks(ncell, kCellBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
     CellBlockPairs& out = cell_block_pairs[blk];
     detail::candidate_pairs(grid, p, extra, begin, end, kernels->pair_candidates, out.a, out.b, out.gap);
@@ -253,7 +267,7 @@ void World::Impl::rebuild() {
   });
   const std::uint32_t* ca = pair_slots.a.data();
   const std::size_t n_pair_slots = pair_slots.size();
-  const std::size_t n = p.size();
+  const std::size_t n = real_count();  // images touch no wall: their particles do
   // wall slots are wall-major, particles ascending within a wall
   const kernels::ParticleColumns columns = p.columns();
   std::vector<std::uint32_t> wa(n * walls_now.size()), wb;
@@ -298,7 +312,9 @@ void World::Impl::rebuild() {
   relink_start.assign(n + 1, 0);
   for (std::size_t r = 0; r < nrows; ++r) {
     const std::uint64_t k = pair_rows.key[r];
-    const std::int64_t ia = index_of_id[k >> 32], ib = index_of_id[k & 0xffffffffu];
+    const auto partner = static_cast<std::uint32_t>(k & 0xffffffffu);
+    const std::int64_t ia = index_of_id[k >> 32],
+                       ib = config.quarter_wedge ? index_of_partner(partner) : index_of_id[partner];
     pair_rows.slot[r] = ~std::uint32_t{0};
     relink_b[r] = ia >= 0 && ib >= 0 ? static_cast<std::uint32_t>(ib) : ~std::uint32_t{0};
     if (ia >= 0 && ib >= 0) ++relink_start[static_cast<std::size_t>(ia) + 1];
@@ -360,6 +376,7 @@ void World::Impl::rebuild() {
   for (std::size_t r = 0; r < wall_rows.size(); ++r) wall_slots.row[wall_rows.slot[r]] = static_cast<std::int32_t>(r);
 
   rebuild_feature_candidates(extra);
+  if (config.quarter_wedge) report_wedge_axis();
 
   choose_skin_frame_omega();
   p.ref_x.resize(p.size());
@@ -385,16 +402,17 @@ void World::Impl::choose_skin_frame_omega() {
   // in W, so their max is, and a golden-section search within the sample's own rates finds it.
   // Any rate is a valid frame (the criterion stays exact); a good one makes rebuilds rarer.
   const detail::ParticleStore& p = store;
+  const std::size_t n_real = real_count();  // images move as their particles
   const double* n = skin_frame_n;
   const double o[3] = {config.skin_frame_point.x, config.skin_frame_point.y, config.skin_frame_point.z};
   struct Sample {
     double rho, v_turn, v_rest2;  // distance from the axis, speed round it, the rest of v squared
   };
   // the sample by particle blocks in parallel (block starts are multiples of 8), joined in block order
-  const std::size_t nb = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  const std::size_t nb = (n_real + kParticleBlock - 1) / kParticleBlock;
   std::vector<std::vector<Sample>> per_block(nb);
   std::vector<double> block_lo(nb, INFINITY), block_hi(nb, -INFINITY);
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+  for_blocks(n_real, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; i += 8) {
       const double r[3] = {p.pos_x[i] - o[0], p.pos_y[i] - o[1], p.pos_z[i] - o[2]};
       const double along = r[0] * n[0] + r[1] * n[1] + r[2] * n[2];

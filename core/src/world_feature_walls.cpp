@@ -48,9 +48,10 @@ void World::Impl::rebuild_feature_candidates(double margin) {
   feature_candidates.clear();
   if (feature_walls.empty()) return;
   // particle blocks in parallel, each its own list, joined in block order: particle-major, ascending
-  const std::size_t nb = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  const std::size_t n = real_count();  // a quarter wedge's images touch no wall: their particles do
+  const std::size_t nb = (n + kParticleBlock - 1) / kParticleBlock;
   std::vector<std::vector<FeatureCandidate>> found_in(nb);
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
+  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t first, std::size_t last) {
     for (std::size_t i = first; i < last; ++i) {
       const double x[3] = {p.pos_x[i], p.pos_y[i], p.pos_z[i]};
       for (std::size_t w = 0; w < walls.size(); ++w)

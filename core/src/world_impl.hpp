@@ -293,6 +293,34 @@ struct World::Impl {
     return [this](std::size_t n, std::size_t block, const detail::BlockFn& f) { for_blocks(n, block, f); };
   }
 
+  // ---- the quarter wedge (WorldConfig::quarter_wedge, world_wedge.cpp): images at the store's
+  //      tail [real_count(), store.size()), made at each rebuild, copied from their particles after
+  //      each drift ----
+  static constexpr std::uint32_t kImageShift = 30;  ///< an image's id: its particle's id | k << 30
+  static constexpr std::uint32_t kSourceIdMask = (std::uint32_t{1} << kImageShift) - 1;
+  std::size_t image_count = 0;
+  [[nodiscard]] std::size_t real_count() const { return store.size() - image_count; }
+  std::vector<std::uint32_t> image_source;  ///< per image: its particle's memory index
+  std::vector<std::uint8_t> image_turns;    ///< per image: k, the quarter turns (1..3)
+  std::vector<std::int64_t> image_of;       ///< per particle, 3 entries (k = 1..3): the image's index or -1
+  std::vector<std::uint8_t> scratch_turns;  ///< the fold's quarter turns per particle
+  std::uint64_t wedge_crossings = 0;        ///< particles turned back into the wedge so far
+  std::size_t wedge_turned_rows = 0;        ///< live contacts turned with them so far
+  std::uint64_t wedge_axis_skipped = 0, wedge_axis_warned = 0;
+  /// The memory index of a pair row's partner id (a particle's or an image's), -1 if none.
+  [[nodiscard]] std::int64_t index_of_partner(std::uint32_t id) const;
+  void drop_images();      ///< the store back to its particles (before edits and the re-sort)
+  void fold_into_wedge();  ///< particles outside turned back, their contacts re-keyed and turned
+  /// The largest squared distance of a particle outside the wedge [m^2] (0 when all are inside).
+  [[nodiscard]] double wedge_outside2();
+  /// How far a particle may be outside the wedge before a fold [m]: the skin. Between folds the
+  /// images reach this much further.
+  [[nodiscard]] double wedge_fold_margin() const { return skin > 0.0 ? skin : 0.0; }
+  void make_images(double reach);  ///< after the re-sort: every particle within `reach` of the wedge once turned
+  void refresh_images();           ///< images copied again from their particles (after each drift)
+  void image_pairs(double extra, CellBlockPairs& out);       ///< candidate pairs (particle, image)
+  void add_image_sums(std::size_t first, std::size_t last);  ///< images' sums turned back into their particles'
+  void report_wedge_axis();
   // ---- world_contacts.cpp ----
   void rebuild();  ///< re-sort, remove lost, candidates, re-link live contacts
   /// Removes particles whose centre left the domain (recorded in `lost`) and those marked by

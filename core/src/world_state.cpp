@@ -91,8 +91,13 @@ struct Writer {
   }
   template <class Column>
   void column(const Column& c) {
-    pod(static_cast<std::uint64_t>(c.size()));
-    out.write(reinterpret_cast<const char*>(c.data()), static_cast<std::streamsize>(c.size() * sizeof(c[0])));
+    column(c, c.size());
+  }
+  /// the first n entries (a quarter wedge's particles, without the images at the tail)
+  template <class Column>
+  void column(const Column& c, std::size_t n) {
+    pod(static_cast<std::uint64_t>(n));
+    out.write(reinterpret_cast<const char*>(c.data()), static_cast<std::streamsize>(n * sizeof(c[0])));
   }
 };
 
@@ -139,7 +144,7 @@ struct Reader {
 /// indices a step dereferences are checked before anything is committed.
 Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&rows)[3],
                          const std::vector<std::int64_t>& index_of_id, std::size_t materials, std::size_t walls,
-                         std::uint32_t next_particle_id, const Vec3& lo, const Vec3& hi) {
+                         std::uint32_t next_particle_id, const Vec3& lo, const Vec3& hi, bool quarter_wedge) {
   const double domain_min[3] = {lo.x, lo.y, lo.z}, domain_max[3] = {hi.x, hi.y, hi.z};
   auto bad = [](const std::string& why) { return Status::error(StatusCode::invalid_parameter, "state: " + why); };
   const std::size_t n = store.id.size();
@@ -170,6 +175,8 @@ Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&ro
   }
   const std::size_t laws = materials * materials;
   auto id_ok = [&](std::uint64_t id) { return id < index_of_id.size() && index_of_id[id] >= 0; };
+  // a quarter wedge's pair partner may be an image: its particle's id | k << 30
+  const std::uint64_t partner_mask = quarter_wedge ? World::Impl::kSourceIdMask : 0xffffffffu;
   const char* names[3] = {"pair", "wall", "plate/mesh"};
   for (int t = 0; t < 3; ++t) {
     detail::LiveContacts& r = rows[t];
@@ -180,7 +187,7 @@ Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&ro
     for (std::size_t k = 0; k < m; ++k) {
       const std::uint64_t key = r.key[k];
       const bool ok = r.a[k] < n && r.law[k] < laws &&
-                      (t == 0 ? r.b[k] < n && id_ok(key >> 32) && id_ok(key & 0xffffffffu)
+                      (t == 0 ? r.b[k] < n && id_ok(key >> 32) && id_ok(key & partner_mask)
                               : id_ok(key >> 32) && ((key >> 24) & 0xffu) < walls && (t == 2 || r.b[k] < walls));
       if (!ok)
         return bad(std::string(names[t]) + " contact " + std::to_string(k) + ": a particle, wall or law out of range");
@@ -217,9 +224,23 @@ Status World::write_state(std::ostream& file) const noexcept {
       wr.pod(b);
     }
     auto& store = const_cast<detail::ParticleStore&>(w.store);
-    store.for_each_column([&](const auto& c) { wr.column(c); });
+    // without a quarter wedge's images (made again by the continuation's rebuild); a pair row's
+    // image partner is written as its particle's index (rows re-link by key)
+    const std::size_t n_real = w.real_count();
+    store.for_each_column([&](const auto& c) { wr.column(c, n_real); });
+    std::vector<std::uint32_t> pair_b;
+    if (w.image_count > 0) {
+      pair_b.assign(w.pair_rows.b.begin(), w.pair_rows.b.end());
+      for (std::uint32_t& b : pair_b)
+        if (b >= n_real && b - n_real < w.image_source.size()) b = w.image_source[b - n_real];
+    }
     for (const detail::LiveContacts* rows : {&w.pair_rows, &w.wall_rows, &w.feature_rows})
-      const_cast<detail::LiveContacts*>(rows)->for_each_column([&](const auto& c) { wr.column(c); });
+      const_cast<detail::LiveContacts*>(rows)->for_each_column([&](const auto& c) {
+        if (static_cast<const void*>(&c) == static_cast<const void*>(&w.pair_rows.b) && w.image_count > 0)
+          wr.column(pair_b);
+        else
+          wr.column(c);
+      });
     wr.column(w.index_of_id);
     wr.pod(static_cast<std::uint64_t>(w.lost.size()));
     for (const LostParticle& l : w.lost) wr.pod(l);
@@ -359,7 +380,7 @@ Status World::read_state(std::istream& file) noexcept {
       return Status::error(StatusCode::invalid_parameter,
                            "state: " + std::to_string(rd.left) + " bytes after the end of the state");
     if (Status s = check_consistency(store, rows, index_of_id, w.materials.size(), w.walls.size(), next_pid,
-                                     w.config.domain_min, w.config.domain_max);
+                                     w.config.domain_min, w.config.domain_max, w.config.quarter_wedge);
         !s.ok())
       return s;
     // all read and consistent: commit
@@ -377,6 +398,10 @@ Status World::read_state(std::istream& file) noexcept {
     for (std::size_t i = 0; i < angles.size(); ++i)
       w.feature_walls[i]->set_angle_state(angles[i].first, angles[i].second);
     w.store = std::move(store);
+    w.image_count = 0;  // the rebuild below makes a quarter wedge's images again
+    w.image_source.clear();
+    w.image_turns.clear();
+    w.image_of.clear();
     w.pair_rows = std::move(rows[0]);
     w.wall_rows = std::move(rows[1]);
     w.feature_rows = std::move(rows[2]);

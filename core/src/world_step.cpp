@@ -121,7 +121,8 @@ kernels::KickArgs World::Impl::kick_args(double half_dt, bool new_forces, std::s
 
 std::pair<double, double> World::Impl::kick_drift_and_largest_displacements2() {
   detail::ParticleStore& p = store;
-  const std::size_t nblocks = (p.size() + kParticleBlock - 1) / kParticleBlock;
+  const std::size_t n = real_count();  // a quarter wedge's images are copied from their particles after
+  const std::size_t nblocks = (n + kParticleBlock - 1) / kParticleBlock;
   std::vector<double> block_max(nblocks, 0.0), block_second(nblocks, 0.0);
   kernels::DriftArgs frame{p.pos_x.data(),
                            p.pos_y.data(),
@@ -151,7 +152,7 @@ std::pair<double, double> World::Impl::kick_drift_and_largest_displacements2() {
       frame.reference_shift[r] = o[r] - (m[3 * r] * o[0] + m[3 * r + 1] * o[1] + m[3 * r + 2] * o[2]);
     frame.turn_reference = true;
   }
-  for_blocks(p.size(), kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
+  for_blocks(n, kParticleBlock, [&](std::size_t blk, std::size_t begin, std::size_t end) {
     kernels::DriftArgs d = frame;
     d.begin = begin;
     d.end = end;
@@ -159,6 +160,7 @@ std::pair<double, double> World::Impl::kick_drift_and_largest_displacements2() {
     d.second_largest = &block_second[blk];
     block_max[blk] = kernels->drift(d);
   });
+  refresh_images();
   double first = 0.0, second = 0.0;  // the two largest over all blocks (max and min: any order)
   for (std::size_t b = 0; b < nblocks; ++b) {
     second = std::max(second, std::min(first, block_max[b]));
@@ -282,7 +284,7 @@ void World::Impl::add_air_drag(std::size_t begin, std::size_t end) {
 Status World::Impl::check_finite() {
   const detail::ParticleStore& p = store;
   bool bad = false;
-  for (std::size_t i = 0; i < p.size() && !bad; ++i) {
+  for (std::size_t i = 0; i < real_count() && !bad; ++i) {
     const double s = p.pos_x[i] + p.pos_y[i] + p.pos_z[i] + p.vel_x[i] + p.vel_y[i] + p.vel_z[i] + p.omega_x[i] +
                      p.omega_y[i] + p.omega_z[i];
     bad = !std::isfinite(s);
@@ -334,7 +336,9 @@ Status World::Impl::step_once() {
   // a rounding margin far above the distances' rounding (~1e-18 m) and far below any gap that matters
   // (the largest so far: any bound at or above the current one is valid)
   closable_since_rebuild = std::max(closable_since_rebuild, (d1 + d2) * (1.0 + 1e-9) + kGapMargin);
-  if (rebuild_needed || skin == 0.0 || !(d1 + d2 <= reach) || !(d1 + wall_travel <= reach)) rebuild();
+  // a quarter wedge folds (at a rebuild) when a particle is further out than its margin
+  const bool fold = config.quarter_wedge && wedge_outside2() > wedge_fold_margin() * wedge_fold_margin();
+  if (fold || rebuild_needed || skin == 0.0 || !(d1 + d2 <= reach) || !(d1 + wall_travel <= reach)) rebuild();
   phase.neighbour_upkeep += seconds_since(t0);
 
   const bool non_finite = evaluate_forces(true);  // the closing half kick runs inside the sums' pass

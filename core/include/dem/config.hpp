@@ -74,6 +74,16 @@ struct WorldConfig {
   /// Called for warnings (e.g. a coarse time step). The library never prints by itself.
   std::function<void(LogLevel, std::string_view)> log;
   AirDrag air_drag;  ///< off by default
+  /// Quarter wedge: run a vessel that is the same after a quarter turn about the z axis (walls
+  /// centred on it: cylinders, planes and disks normal to it, cross-hatched plates; no meshes) as
+  /// its wedge x > 0, y >= 0, with rotationally periodic sides (MercuryDPM's
+  /// AngledPeriodicBoundary): a particle leaving the wedge comes back turned by 90 degrees with
+  /// its contacts' history, and contacts across the sides are made with exact turned images. Add
+  /// only the wedge's particles; they are turned into it at the first advance. The domain must hold
+  /// the images too (the whole vessel's box will do). Particle ids must stay below 2^30. A particle
+  /// closer to the axis than its radius cannot touch its own half-turn image: such contacts are
+  /// counted and warned of. Off by default.
+  bool quarter_wedge = false;
 };
 
 /// The normal-tangential model of a contact law. Each material pair has its own (ContactLaw::model):
