@@ -54,6 +54,10 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   if (o.piv_like && !cam.has_piv)
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               cam.path + ": a PIV-like camera needs the [piv] table");
+  if (c.quarter_wedge)  // the recording's camera and tracks see the whole vessel's pellets by id
+    return dem::Status::error(dem::StatusCode::invalid_parameter,
+                              "key 'geometry.quarter_wedge': the diagnosis and `record` run the whole vessel (set it "
+                              "to 0)");
   auto built = spheronizer::build_vessel(c);
   if (!built) return built.status();
   spheronizer::Vessel v = std::move(built).value();

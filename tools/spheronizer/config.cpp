@@ -78,6 +78,7 @@ stud = 3.0               # [mm]
 groove = 2.0             # [mm]
 groove_depth = 1.5       # [mm]
 plate_gap = 0.0          # between plate rim and wall [mm]; pellets falling through it are counted as lost
+quarter_wedge = 0        # 1: run the 90-degree wedge with rotationally periodic sides (a quarter of the pellets; hatched or flat plate)
 
 [time]
 steps_per_quarter_period = 10.0  # of the stiffest mode (unloading K2)
@@ -225,6 +226,12 @@ const std::map<std::string, Key>& keys() {
     num("geometry.plate_gap", 0.0, 1e3, 1e-3, &Config::plate_gap);
     num("time.steps_per_quarter_period", 3.0, 1e4, 1.0, &Config::steps_per_quarter_period);
     num("time.dt", 0.0, 1.0, 1.0, &Config::time_step);
+    m["geometry.quarter_wedge"] = {0.0,
+                                   1.0,
+                                   [](Config& c, double v) { c.quarter_wedge = v >= 0.5; },
+                                   [](const Config& c) { return c.quarter_wedge ? 1.0 : 0.0; },
+                                   nullptr,
+                                   nullptr};
     m["time.skin_frame"] = {0.0,
                             1.0,
                             [](Config& c, double v) { c.skin_frame = v >= 0.5; },
@@ -588,6 +595,10 @@ dem::Status check_config(const Config& c) {
   if (c.plate == PlateKind::stl && c.plate_stl.empty()) return bad("geometry.plate_stl", "needed for plate = \"stl\"");
   for (std::size_t i = 1; i < c.piv_delta_r.size(); ++i)
     if (!(c.piv_delta_r[i] > c.piv_delta_r[i - 1])) return bad("piv.delta_r", "must be increasing");
+  if (c.quarter_wedge && c.plate == PlateKind::stl)
+    return bad("geometry.quarter_wedge", "needs plate = \"hatched\" or \"flat\" (a mesh's triangles have no known quarter-turn map)");
+  if (c.quarter_wedge && c.piv_sector_width_deg >= 90.0)
+    return bad("piv.sector_width_deg", "must be below 90 degrees with geometry.quarter_wedge (each pellet is seen once per quarter)");
   if (std::abs(c.piv_sector_centre_deg) + 0.5 * c.piv_sector_width_deg > 180.0)
     return bad("piv.sector_width_deg", "the sector must lie within [-180, 180] degrees around piv.sector_centre_deg");
   if (c.piv_z_split > c.piv_z_max) return bad("piv.z_split", "must not be above piv.z_max");

@@ -105,6 +105,10 @@ struct Config {
   /// the skin criterion in a frame turning with the torus about the vessel axis (fewer rebuilds,
   /// the same results to the bit; WorldConfig::skin_frame_axis); false: displacements as they are
   bool skin_frame = true;
+  /// the 90-degree wedge x > 0, y >= 0 with rotationally periodic sides (WorldConfig::quarter_wedge):
+  /// a quarter of the pellets; the plate's drive is reported for the whole plate (x 4), the camera
+  /// sees each pellet's four quarter-turn copies; hatched or flat plate only
+  bool quarter_wedge = false;
   double settle_s = 0.3;      ///< settling on the static plate [s]
   double ramp_s = 0.0;        ///< plate speed ramp from rest [s]; 0: full speed at once (the seed)
   double spinup_min_s = 0.8;  ///< the seed: steady after about 0.8 s

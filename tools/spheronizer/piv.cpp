@@ -16,7 +16,12 @@ void for_each_seen(const CameraView& cam, const dem::ParticleView& p, F&& seen) 
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double z = p.pos_z[i];
     if (z < cam.z_min || z > cam.z_max) continue;
-    const double theta = std::atan2(p.pos_y[i], p.pos_x[i]);
+    double theta = std::atan2(p.pos_y[i], p.pos_x[i]);
+    if (cam.quarter_copies)  // the copy in the sector, if one is: theta + k pi/2 wrapped to (-pi, pi]
+      for (int k = 0; k < 4 && (theta < cam.theta_min || theta > cam.theta_max); ++k) {
+        const double t = theta + 0.5 * M_PI;
+        theta = t > M_PI ? t - 2.0 * M_PI : t;
+      }
     if (theta < cam.theta_min || theta > cam.theta_max) continue;
     const double r = std::hypot(p.pos_x[i], p.pos_y[i]);
     const double gap = cam.wall_radius - (r + p.radius[i]);  // particle surface to wall
@@ -67,7 +72,7 @@ void observe(const CameraView& cam, const dem::ParticleView& p, std::vector<Spee
   size_to(cam, out);
   for_each_seen(cam, p, [&](std::size_t i, double r, double, std::size_t k) {
     const double c = r > 0 ? p.pos_x[i] / r : 1.0, s = r > 0 ? p.pos_y[i] / r : 0.0;
-    const double v_theta = c * p.vel_y[i] - s * p.vel_x[i];
+    const double v_theta = c * p.vel_y[i] - s * p.vel_x[i];  // the same for every quarter-turn copy
     out[k].speeds.push_back(std::hypot(v_theta, p.vel_z[i]));  // the radial component is not seen
     out[k].speed_heights.push_back(p.pos_z[i]);
     out[k].radii.push_back(p.radius[i]);

@@ -18,6 +18,9 @@ namespace spheronizer {
 struct CameraView {
   double wall_radius = 0.150;                           ///< [m]
   double theta_min = -0.25, theta_max = 0.25;           ///< the wall sector seen [rad], within [-pi, pi]
+  /// a quarter wedge's pellets: each stands for its four quarter-turn copies, the one in the
+  /// sector is seen (the sector narrower than 90 degrees: at most one copy)
+  bool quarter_copies = false;
   double z_min = 0.0, z_max = 0.060;                    ///< [m]
   double z_split = 0.006;                               ///< [m]
   double first_layer_gap = 0.002;                       ///< surface-to-wall gap of the first layer [m]

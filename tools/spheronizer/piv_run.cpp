@@ -54,6 +54,7 @@ dem::Status run_piv(const Config& c, const std::string& measured_path,
   const double centre = c.piv_sector_centre_deg * M_PI / 180.0, half = 0.5 * c.piv_sector_width_deg * M_PI / 180.0;
   cam.theta_min = centre - half;
   cam.theta_max = centre + half;
+  cam.quarter_copies = c.quarter_wedge;
   cam.z_min = 0.0;
   cam.z_max = c.piv_z_max;
   cam.z_split = c.piv_z_split;

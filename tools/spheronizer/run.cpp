@@ -50,6 +50,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   // fast pellets near the plate use up a small skin in a few steps); the skin never changes a result
   wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
   if (c.skin_frame) wc.skin_frame_axis = {0.0, 0.0, 1.0};
+  wc.quarter_wedge = c.quarter_wedge;
   wc.air_drag.enabled = c.air_drag;
   wc.air_drag.density = c.air_density;
   wc.air_drag.viscosity = c.air_viscosity;  // the vessel's axis: every wall is symmetric about it
@@ -110,10 +111,11 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   if (!lid) return lid.status();
   v.lid = *lid;
   v.pellet_mass = c.density * 4.0 / 3.0 * M_PI * std::pow(c.pellet_radius, 3);
-  v.requested_particles = static_cast<std::uint64_t>(std::llround(c.load_kg / v.pellet_mass));
+  const double load = c.quarter_wedge ? 0.25 * c.load_kg : c.load_kg;  // the wedge holds a quarter
+  v.requested_particles = static_cast<std::uint64_t>(std::llround(load / v.pellet_mass));
   if (c.size_distribution != "constant") {  // radii by mass, from a stream of their own (the seed's + 1)
     std::mt19937_64 rng(static_cast<std::uint64_t>(c.seed) + 0x5157ull);
-    v.fill_radii = radii_for_load(RadiusDistribution(c), c.load_kg, c.density, rng);
+    v.fill_radii = radii_for_load(RadiusDistribution(c), load, c.density, rng);
     v.requested_particles = v.fill_radii.size();
   }
   return v;
@@ -137,6 +139,9 @@ dem::Status fill(Vessel& v, const Config& c) {
       for (int i = -half; i <= half && n < v.requested_particles; ++i) {
         const double x = i * a + (k % 2) * 0.5 * a, y = j * a;
         if (std::hypot(x, y) > rmax) continue;
+        // the wedge's sites, half a spacing from its sides: a site and the quarter-turn image of one
+        // by the other side are then a spacing apart
+        if (c.quarter_wedge && !(x >= 0.5 * a && y >= 0.5 * a)) continue;
         const double ri = v.fill_radii.empty() ? r : v.fill_radii[n];
         auto id = v.world.add_sphere({{x + jitter(rng), y + jitter(rng), z}, ri, {}, {}, dem::MaterialId{0}});
         if (!id) return id.status();
@@ -275,6 +280,7 @@ dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<v
   if (dem::Status s = check_initial_state(f, c, warn); !s.ok()) return s;
   for (const DumpAtom& a : f.atoms) {
     const dem::Vec3 x{a.position.x, a.position.y, a.position.z + c.initial_state_dz};
+    if (c.quarter_wedge && !(x.x > 0.0 && x.y >= 0.0)) continue;  // the wedge's quarter of a whole vessel's state
     auto id = v.world.add_sphere({x, a.radius, a.velocity, a.angular_velocity, dem::MaterialId{0}});
     if (!id)
       return dem::Status::error(id.status().code, "run.initial_state '" + c.initial_state + "', atom " +
@@ -497,8 +503,10 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
                       if (!load) return;
                       PlateDrive& b = block_drive[block_of(world.step())];
                       ++b.samples;
-                      b.torque_sum += -load->axial_torque;
-                      b.power_sum += load->power;
+                      // the whole plate's: a quarter wedge's plate carries a quarter of the pellets
+                      const double whole = c.quarter_wedge ? 4.0 : 1.0;
+                      b.torque_sum += -whole * load->axial_torque;
+                      b.power_sum += whole * load->power;
                     },
                     nullptr});
   };
@@ -828,6 +836,7 @@ dem::Result<RunResult> run(const Config& c, const std::function<void(const std::
     << ", \"plate\": " << collisions.fraction_above_breakage(CollisionClass::plate)
     << ", \"wall\": " << collisions.fraction_above_breakage(CollisionClass::wall) << "},\n";
   j << "  \"particles\": " << np << ",\n  \"requested_particles\": " << v.requested_particles << ",\n";
+  j << "  \"quarter_wedge\": " << (c.quarter_wedge ? "true" : "false") << ",\n";
   j << "  \"steps\": " << out.steps << ",\n  \"time_step_s\": " << dt << ",\n";
   j << "  \"steady_state_time_s\": " << out.steady_state_time_s
     << ",\n  \"steady_state_reached\": " << (out.steady ? "true" : "false") << ",\n";
