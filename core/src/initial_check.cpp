@@ -32,7 +32,8 @@ const char* analytic_kind(double kind) {
 /// `mask`: a quarter wedge's image is named by its particle's id (and where the image is)
 std::string at(const detail::ParticleStore& p, std::size_t i, std::uint32_t mask = ~std::uint32_t{0}) {
   std::ostringstream m;
-  m << "particle id " << (p.id[i] & mask) << (p.id[i] & ~mask ? " (its quarter-turn image)" : "") << " at (" << p.pos_x[i] << ", " << p.pos_y[i] << ", " << p.pos_z[i] << ") m";
+  m << "particle id " << (p.id[i] & mask) << (p.id[i] & ~mask ? " (its quarter-turn image)" : "") << " at ("
+    << p.pos_x[i] << ", " << p.pos_y[i] << ", " << p.pos_z[i] << ") m";
   return m.str();
 }
 }  // namespace
@@ -64,10 +65,9 @@ Status World::Impl::check_new_particles() {
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double r_small = std::min(p.radius[a], p.radius[b]), overlap = p.radius[a] + p.radius[b] - d;
     if (d > 0.0 && !(overlap > f * r_small)) continue;
-    const std::uint32_t named = fresh[a] ? a : b, other = named == a ? b : a;  // a new one first
+    const std::uint32_t named = fresh[a] ? a : b, other = named == a ? b : a;             // a new one first
     const std::uint32_t mask = config.quarter_wedge ? kSourceIdMask : ~std::uint32_t{0};  // an image: its particle
-    std::string text =
-        at(p, named, mask) + (d == 0.0 ? " has the same centre as " : " overlaps ") + at(p, other, mask);
+    std::string text = at(p, named, mask) + (d == 0.0 ? " has the same centre as " : " overlaps ") + at(p, other, mask);
     if (d > 0.0) text += " by " + fraction(overlap, r_small) + " of the smaller radius" + limit();
     problems.push_back({p.id[named] & mask, 1, p.id[other] & mask, std::move(text)});
   }

@@ -64,6 +64,12 @@ TEST(SpheronizerConfig, UnknownKeysAndBadValuesAreNamed) {
   EXPECT_NE(error("[piv]\ndelta_r = [0.0]\n").find("piv.delta_r"), std::string::npos);
   EXPECT_NE(error("[piv]\nmode = \"ptv\"\n").find("particles, piv"), std::string::npos);
   EXPECT_NE(error("[piv]\nsector_centre_deg = 170.0\n").find("piv.sector_width_deg"), std::string::npos);
+  EXPECT_NE(
+      error("[geometry]\nquarter_wedge = 1\nplate = \"stl\"\nplate_stl = \"p.stl\"\n").find("geometry.quarter_wedge"),
+      std::string::npos);
+  EXPECT_NE(error("[geometry]\nquarter_wedge = 1\n[piv]\nsector_width_deg = 90.0\n").find("piv.sector_width_deg"),
+            std::string::npos);
+  EXPECT_NE(error("[geometry]\nquarter_wedge = 2\n").find("geometry.quarter_wedge"), std::string::npos);
   EXPECT_NE(error("[material]\nrolling = \"spin\"\n").find("none, cdt, epsd, epsd2"), std::string::npos);
   EXPECT_NE(error("[material]\nrolling_friction = 11\n").find("material.rolling_friction"), std::string::npos);
   EXPECT_NE(error("[material]\nrolling_damping = -1\n").find("[0, 10]"), std::string::npos);

@@ -524,7 +524,8 @@ dem::Status in_range(const std::string& key, const Key& k, double v) {
 
 dem::Status set_number(Config& c, const std::string& key, const Key& k, double v) {
   if (dem::Status s = in_range(key, k, v); !s.ok()) return s;
-  if ((key == "run.threads" || key == "run.seed" || key == "analysis.blocks") && v != std::floor(v))
+  if ((key == "run.threads" || key == "run.seed" || key == "analysis.blocks" || key == "geometry.quarter_wedge") &&
+      v != std::floor(v))
     return bad(key, "must be an integer");
   k.set_number(c, v);
   return dem::Status::success();
@@ -596,9 +597,11 @@ dem::Status check_config(const Config& c) {
   for (std::size_t i = 1; i < c.piv_delta_r.size(); ++i)
     if (!(c.piv_delta_r[i] > c.piv_delta_r[i - 1])) return bad("piv.delta_r", "must be increasing");
   if (c.quarter_wedge && c.plate == PlateKind::stl)
-    return bad("geometry.quarter_wedge", "needs plate = \"hatched\" or \"flat\" (a mesh's triangles have no known quarter-turn map)");
+    return bad("geometry.quarter_wedge",
+               "needs plate = \"hatched\" or \"flat\" (a mesh's triangles have no known quarter-turn map)");
   if (c.quarter_wedge && c.piv_sector_width_deg >= 90.0)
-    return bad("piv.sector_width_deg", "must be below 90 degrees with geometry.quarter_wedge (each pellet is seen once per quarter)");
+    return bad("piv.sector_width_deg",
+               "must be below 90 degrees with geometry.quarter_wedge (each pellet is seen once per quarter)");
   if (std::abs(c.piv_sector_centre_deg) + 0.5 * c.piv_sector_width_deg > 180.0)
     return bad("piv.sector_width_deg", "the sector must lie within [-180, 180] degrees around piv.sector_centre_deg");
   if (c.piv_z_split > c.piv_z_max) return bad("piv.z_split", "must not be above piv.z_max");

@@ -72,7 +72,7 @@ void observe(const CameraView& cam, const dem::ParticleView& p, std::vector<Spee
   size_to(cam, out);
   for_each_seen(cam, p, [&](std::size_t i, double r, double, std::size_t k) {
     const double c = r > 0 ? p.pos_x[i] / r : 1.0, s = r > 0 ? p.pos_y[i] / r : 0.0;
-    const double v_theta = c * p.vel_y[i] - s * p.vel_x[i];  // the same for every quarter-turn copy
+    const double v_theta = c * p.vel_y[i] - s * p.vel_x[i];    // the same for every quarter-turn copy
     out[k].speeds.push_back(std::hypot(v_theta, p.vel_z[i]));  // the radial component is not seen
     out[k].speed_heights.push_back(p.pos_z[i]);
     out[k].radii.push_back(p.radius[i]);

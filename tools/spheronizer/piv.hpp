@@ -16,8 +16,8 @@
 namespace spheronizer {
 
 struct CameraView {
-  double wall_radius = 0.150;                           ///< [m]
-  double theta_min = -0.25, theta_max = 0.25;           ///< the wall sector seen [rad], within [-pi, pi]
+  double wall_radius = 0.150;                  ///< [m]
+  double theta_min = -0.25, theta_max = 0.25;  ///< the wall sector seen [rad], within [-pi, pi]
   /// a quarter wedge's pellets: each stands for its four quarter-turn copies, the one in the
   /// sector is seen (the sector narrower than 90 degrees: at most one copy)
   bool quarter_copies = false;

@@ -278,14 +278,25 @@ dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<v
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               "run.initial_state '" + c.initial_state + "': its last frame has no atoms");
   if (dem::Status s = check_initial_state(f, c, warn); !s.ok()) return s;
+  std::uint64_t near_sides = 0;
   for (const DumpAtom& a : f.atoms) {
     const dem::Vec3 x{a.position.x, a.position.y, a.position.z + c.initial_state_dz};
-    if (c.quarter_wedge && !(x.x > 0.0 && x.y >= 0.0)) continue;  // the wedge's quarter of a whole vessel's state
+    // the wedge takes the quarter x > 0, y >= 0 of a whole vessel's state, without the pellets
+    // within their radius of its sides: the other side's pellets' quarter-turn images would overlap them
+    if (c.quarter_wedge && !(x.x > 0.0 && x.y >= 0.0)) continue;
+    if (c.quarter_wedge && (x.x < a.radius || x.y < a.radius)) {
+      ++near_sides;
+      continue;
+    }
     auto id = v.world.add_sphere({x, a.radius, a.velocity, a.angular_velocity, dem::MaterialId{0}});
     if (!id)
       return dem::Status::error(id.status().code, "run.initial_state '" + c.initial_state + "', atom " +
                                                       std::to_string(a.id) + ": " + id.status().message);
   }
+  if (near_sides > 0)
+    warn("warning: run.initial_state '" + c.initial_state + "' in the quarter wedge: " + std::to_string(near_sides) +
+         " pellets within their radius of the wedge's sides were left out (the other side's images would overlap "
+         "them)");
   return dem::Status::success();
 }
 
