@@ -125,6 +125,11 @@ find_program(PVPYTHON pvpython)
 add_test(NAME Spheronizer.ShortRunVtuSeriesReadsInParaView
          COMMAND bash -c "[ -x '${PVPYTHON}' ] || { echo 'pvpython not found (${PVPYTHON}): the ParaView check is skipped; Debian: apt-get install paraview'; exit 77; }; '${PVPYTHON}' ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_vtu_pvpython.py ${CMAKE_CURRENT_BINARY_DIR}/short-run")
 set_tests_properties(Spheronizer.ShortRunVtuSeriesReadsInParaView PROPERTIES LABELS "slow" TIMEOUT 300 SKIP_RETURN_CODE 77 FIXTURES_REQUIRED short_run)
+# The quarter wedge end to end: a quarter of the pellets, the whole plate's drive against four times
+# the wedge's dissipation, every pellet in the wedge or within its fold margin.
+add_test(NAME Spheronizer.QuarterWedgeShortRunBalancesTheWholePlatesDrive
+         COMMAND bash -c "$<TARGET_FILE:spheronizer> run --set geometry.quarter_wedge=1 --set LOAD=100 --set ROT=1500 --set time.settle_s=0.1 --set time.spinup_min_s=0.1 --set time.spinup_max_s=0.1 --set average_s=0.05 --set analysis.vtu_interval_s=0.01 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/wedge-run && python3 ${CMAKE_CURRENT_SOURCE_DIR}/spheronizer/check_wedge_run.py ${CMAKE_CURRENT_BINARY_DIR}/wedge-run 100")
+set_tests_properties(Spheronizer.QuarterWedgeShortRunBalancesTheWholePlatesDrive PROPERTIES LABELS "slow" TIMEOUT 600)
 # The plate used is the one asked for: flat, an STL file shifted by plate_stl_dz, the hatched STL
 # (pellets settled on a plate at rest, their heights against the plate's surface).
 add_test(NAME Spheronizer.FlatAndStlPlatesAreTheOnesAsked
