@@ -35,6 +35,27 @@ inline void add_box_of_planes(World& w, double h, MaterialId m) {
     }
 }
 
+/// The swirl tests' vessel (skin frame, quarter wedge): a 50 mm cylinder from z = -1.5 mm to a lid
+/// at 100 mm on a cross-hatched plate turning at 600 rpm, all centred on the z axis; one material
+/// (REF's pellet, e 0.5, mu 0.5), returned.
+inline MaterialId add_swirl_vessel(World& w) {
+  MaterialDef mat;
+  mat.density = kDensity;
+  mat.contact.k_load = kLoad;
+  mat.contact.restitution = 0.5;
+  mat.contact.friction = 0.5;
+  const MaterialId m = must(w.add_material(mat));
+  HatchedPlateDef plate;
+  plate.center = {0.0, 0.0, -0.0015};
+  plate.radius = 0.05;
+  plate.angular_velocity = 600.0 * 2.0 * M_PI / 60.0;
+  plate.material = m;
+  must(w.add_hatched_plate(plate).status());
+  must(w.add_cylinder_wall({{0, 0, -0.0015}, {0, 0, 1}, 0.05, 0.1, 0.0, m}).status());
+  must(w.add_disk_wall({{0, 0, 0.1}, {0, 0, -1}, 0.05, 0.0, {}, m}).status());
+  return m;
+}
+
 enum class Target { pair, plane, cylinder, lid, rotating_disk };
 inline const char* name_of(Target t) {
   switch (t) {

@@ -50,20 +50,7 @@ World vessel(bool wedge, int threads, KernelPath path = KernelPath::automatic) {
   cfg.skin = 0.001;
   cfg.quarter_wedge = wedge;
   World w = must(World::create(cfg));
-  MaterialDef mat;
-  mat.density = kDensity;
-  mat.contact.k_load = kLoad;
-  mat.contact.restitution = 0.5;
-  mat.contact.friction = 0.5;
-  const MaterialId m = must(w.add_material(mat));
-  HatchedPlateDef plate;
-  plate.center = {0.0, 0.0, -0.0015};
-  plate.radius = 0.05;
-  plate.angular_velocity = 600.0 * 2.0 * M_PI / 60.0;
-  plate.material = m;
-  must(w.add_hatched_plate(plate).status());
-  must(w.add_cylinder_wall({{0, 0, -0.0015}, {0, 0, 1}, 0.05, 0.1, 0.0, m}).status());
-  must(w.add_disk_wall({{0, 0, 0.1}, {0, 0, -1}, 0.05, 0.0, {}, m}).status());
+  (void)add_swirl_vessel(w);
   return w;
 }
 
@@ -165,7 +152,9 @@ TEST(QuarterWedge, TheWedgeIsTheWholeVesselTurned) {
   EXPECT_EQ(wedge.particles().size(), static_cast<std::size_t>(kPellets)) << "images are not particles";
   for (const ContactView& c : wedge.contacts()) {
     EXPECT_GE(wedge.index_of(c.a), 0);
-    if (c.kind == ContactKind::particle_particle) EXPECT_GE(wedge.index_of(c.b), 0) << "an image named as itself";
+    if (c.kind == ContactKind::particle_particle) {
+      EXPECT_GE(wedge.index_of(c.b), 0) << "an image named as itself";
+    }
   }
 }
 
