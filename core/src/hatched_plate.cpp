@@ -60,8 +60,8 @@ double HatchedPlate::feature_height(std::uint32_t feature) const { return featur
 std::int64_t HatchedPlate::feature_turned(std::uint32_t feature, int quarter_turns) const {
   // a quarter turn about z maps the plate onto itself when its normal is along z and its centre on
   // the axis (the quarter wedge checks both when the plate is added); the floor stays the floor
-  const double along = std::abs(n[2]);
-  if (!(along > 1.0 - 1e-12) || std::abs(center[0]) > 1e-9 || std::abs(center[1]) > 1e-9) return -1;
+  // (facing +z: the frozen sides, kept in the plate's frame, then turn as lab vectors do)
+  if (!(n[2] > 1.0 - 1e-12) || std::abs(center[0]) > 1e-9 || std::abs(center[1]) > 1e-9) return -1;
   if (feature == 0 || (quarter_turns & 3) == 0) return feature;
   const int side = 2 * lattice + 1;
   const int cell = static_cast<int>(feature) - 1, i = cell / side - lattice, j = cell % side - lattice;

@@ -57,6 +57,13 @@ Status validate(const WorldConfig& c) {
       return Status::error(StatusCode::invalid_parameter, std::string("parameter 'config.domain_max.") + axis[d] +
                                                               "' must exceed 'config.domain_min." + axis[d] + "'");
   if (s = check_finite_vec("config.gravity", c.gravity, 1e4); !s.ok()) return s;
+  if (c.quarter_wedge && (c.gravity.x != 0.0 || c.gravity.y != 0.0))
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter 'config.gravity' must be along z with config.quarter_wedge (the same after a "
+                         "quarter turn about z)");
+  if (s = check_range("config.quarter_wedge_margin", c.quarter_wedge_margin, -1.0, Bound::closed, 1.0, Bound::closed);
+      !s.ok())
+    return s;
   if (s = check_range("config.air_drag.density", c.air_drag.density, 0.0, Bound::open, 1e4, Bound::closed); !s.ok())
     return s;
   if (s = check_range("config.air_drag.viscosity", c.air_drag.viscosity, 0.0, Bound::open, 10.0, Bound::closed);

@@ -104,7 +104,7 @@ Status check_symmetric(const World::Impl& w, const WallRecord& r, const WallName
         StatusCode::invalid_parameter,
         std::string("parameter '") + names.kind + "' is a " + features->kind_name() +
             ": config.quarter_wedge takes analytic walls and cross-hatched plates centred on the z axis "
-            "(a mesh's triangles have no known quarter-turn map)");
+            "and facing +z (a mesh's triangles have no known quarter-turn map)");
   return Status::success();
 }
 
@@ -522,6 +522,10 @@ Status World::set_wall_velocity(WallId wall, const Vec3& velocity) noexcept {
   if (w.feature_wall_of[wall.value] >= 0)
     return Status::error(StatusCode::invalid_parameter,
                          "parameter 'wall': a hatched plate or mesh cannot translate (it turns about its axis)");
+  if (w.config.quarter_wedge && (velocity.x != 0.0 || velocity.y != 0.0))
+    return Status::error(StatusCode::invalid_parameter,
+                         "parameter 'velocity' must be along z with config.quarter_wedge (the same after a quarter "
+                         "turn about z)");
   kernels::WallGeometry& g = w.walls[wall.value].at_rest;
   const double t = static_cast<double>(w.step) * w.dt;
   const double v[3] = {velocity.x, velocity.y, velocity.z};

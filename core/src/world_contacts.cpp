@@ -489,7 +489,8 @@ void World::Impl::finish_events() {
   std::sort(events.begin(), events.end(), [](const ContactEvent& l, const ContactEvent& r) {
     if (l.contact.kind != r.contact.kind) return l.contact.kind < r.contact.kind;
     if (l.contact.a != r.contact.a) return l.contact.a < r.contact.a;
-    if (l.contact.kind == ContactKind::particle_particle) return l.contact.b < r.contact.b;
+    if (l.contact.kind == ContactKind::particle_particle)  // a quarter wedge's b and its image: by id
+      return l.contact.b != r.contact.b ? l.contact.b < r.contact.b : l.contact.contact_id < r.contact.contact_id;
     if (l.contact.wall.value != r.contact.wall.value) return l.contact.wall.value < r.contact.wall.value;
     return l.contact.feature < r.contact.feature;
   });

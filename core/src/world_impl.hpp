@@ -315,7 +315,9 @@ struct World::Impl {
   [[nodiscard]] double wedge_outside2();
   /// How far a particle may be outside the wedge before a fold [m]: the skin. Between folds the
   /// images reach this much further.
-  [[nodiscard]] double wedge_fold_margin() const { return skin > 0.0 ? skin : 0.0; }
+  [[nodiscard]] double wedge_fold_margin() const {
+    return config.quarter_wedge_margin >= 0.0 ? config.quarter_wedge_margin : skin > 0.0 ? skin : 0.0;
+  }
   void make_images(double reach);  ///< after the re-sort: every particle within `reach` of the wedge once turned
   void refresh_images();           ///< images copied again from their particles (after each drift)
   void image_pairs(double extra, CellBlockPairs& out);       ///< candidate pairs (particle, image)

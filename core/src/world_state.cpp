@@ -144,7 +144,8 @@ struct Reader {
 /// indices a step dereferences are checked before anything is committed.
 Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&rows)[3],
                          const std::vector<std::int64_t>& index_of_id, std::size_t materials, std::size_t walls,
-                         std::uint32_t next_particle_id, const Vec3& lo, const Vec3& hi, bool quarter_wedge) {
+                         std::uint32_t next_particle_id, const Vec3& lo, const Vec3& hi, bool quarter_wedge,
+                         double wedge_margin) {
   const double domain_min[3] = {lo.x, lo.y, lo.z}, domain_max[3] = {hi.x, hi.y, hi.z};
   auto bad = [](const std::string& why) { return Status::error(StatusCode::invalid_parameter, "state: " + why); };
   const std::size_t n = store.id.size();
@@ -169,6 +170,12 @@ Status check_consistency(detail::ParticleStore& store, detail::LiveContacts (&ro
     for (int d = 0; d < 3; ++d)
       if (!(x[d] >= domain_min[d] && x[d] <= domain_max[d]))  // NaN fails too
         return bad("particle id " + std::to_string(store.id[i]) + ": position outside the domain");
+    // a quarter wedge's state holds its particles within the fold margin of the wedge (not a whole
+    // vessel's, whose particles would fold onto each other's images)
+    const double ox = std::min(x[0], 0.0), oy = std::min(x[1], 0.0);
+    if (quarter_wedge && !(std::sqrt(ox * ox + oy * oy) <= wedge_margin * (1.0 + 1e-9)))
+      return bad("particle id " + std::to_string(store.id[i]) +
+                 ": outside the quarter wedge by more than its fold margin (a whole vessel's state?)");
     if (!std::isfinite(store.vel_x[i] + store.vel_y[i] + store.vel_z[i] + store.omega_x[i] + store.omega_y[i] +
                        store.omega_z[i]))
       return bad("particle id " + std::to_string(store.id[i]) + ": a velocity is not finite");
@@ -228,15 +235,20 @@ Status World::write_state(std::ostream& file) const noexcept {
     // image partner is written as its particle's index (rows re-link by key)
     const std::size_t n_real = w.real_count();
     store.for_each_column([&](const auto& c) { wr.column(c, n_real); });
+    // (from the key: after an edit dropped the images, a row's b may still name one)
+    const bool remap = w.config.quarter_wedge;
     std::vector<std::uint32_t> pair_b;
-    if (w.image_count > 0) {
+    if (remap) {
       pair_b.assign(w.pair_rows.b.begin(), w.pair_rows.b.end());
-      for (std::uint32_t& b : pair_b)
-        if (b >= n_real && b - n_real < w.image_source.size()) b = w.image_source[b - n_real];
+      for (std::size_t r = 0; r < pair_b.size(); ++r) {
+        const auto partner = static_cast<std::uint32_t>(w.pair_rows.key[r] & World::Impl::kSourceIdMask);
+        const std::int64_t i = partner < w.index_of_id.size() ? w.index_of_id[partner] : -1;
+        if (pair_b[r] >= n_real) pair_b[r] = i >= 0 ? static_cast<std::uint32_t>(i) : 0;
+      }
     }
     for (const detail::LiveContacts* rows : {&w.pair_rows, &w.wall_rows, &w.feature_rows})
       const_cast<detail::LiveContacts*>(rows)->for_each_column([&](const auto& c) {
-        if (static_cast<const void*>(&c) == static_cast<const void*>(&w.pair_rows.b) && w.image_count > 0)
+        if (static_cast<const void*>(&c) == static_cast<const void*>(&w.pair_rows.b) && remap)
           wr.column(pair_b);
         else
           wr.column(c);
@@ -380,7 +392,10 @@ Status World::read_state(std::istream& file) noexcept {
       return Status::error(StatusCode::invalid_parameter,
                            "state: " + std::to_string(rd.left) + " bytes after the end of the state");
     if (Status s = check_consistency(store, rows, index_of_id, w.materials.size(), w.walls.size(), next_pid,
-                                     w.config.domain_min, w.config.domain_max, w.config.quarter_wedge);
+                                     w.config.domain_min, w.config.domain_max, w.config.quarter_wedge,
+                                     w.config.quarter_wedge_margin >= 0.0 ? w.config.quarter_wedge_margin
+                                     : w.config.skin >= 0.0               ? w.config.skin
+                                                                          : skin);
         !s.ok())
       return s;
     // all read and consistent: commit

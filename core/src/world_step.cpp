@@ -332,7 +332,11 @@ Status World::Impl::step_once() {
   // sum (and, for a moving wall, the largest displacement plus the wall's travel). With a skin
   // frame, a hair below the skin: its turn is exact to rounding, not bit-exact.
   const double reach = skin * (skin_frame_omega != 0.0 ? 1.0 - 1e-9 : 1.0);
-  const double d1 = std::sqrt(max_d2), d2 = std::sqrt(second_d2);
+  const double d1 = std::sqrt(max_d2);
+  // a quarter wedge's particle and its own quarter-turn image close their gap by up to sqrt(2) d1
+  // (|d - R d| <= sqrt(2) |d| for a quarter turn R): the second largest then counts as d1 (sqrt(2) - 1)
+  const double d2 = config.quarter_wedge ? std::max(std::sqrt(second_d2), (M_SQRT2 - 1.0) * (1.0 + 1e-12) * d1)
+                                         : std::sqrt(second_d2);
   // a rounding margin far above the distances' rounding (~1e-18 m) and far below any gap that matters
   // (the largest so far: any bound at or above the current one is valid)
   closable_since_rebuild = std::max(closable_since_rebuild, (d1 + d2) * (1.0 + 1e-9) + kGapMargin);

@@ -129,6 +129,14 @@ void World::Impl::fold_into_wedge() {
     turn(k, p.contact_x[i], p.contact_y[i]);
     turn(k, p.torque_x[i], p.torque_y[i]);
     turn(k, p.ref_x[i], p.ref_y[i]);
+    // a host's loads by stable id (force, torque): in the particle's frame, turned with it
+    for (std::vector<double>* loads : {&load_kept, &load_next}) {
+      const std::size_t at = 6 * std::size_t{p.id[i]};
+      if (at + 6 <= loads->size()) {
+        turn(k, (*loads)[at], (*loads)[at + 1]);
+        turn(k, (*loads)[at + 3], (*loads)[at + 4]);
+      }
+    }
     ++wedge_crossings;
   }
   if (!any) return;
@@ -297,7 +305,8 @@ void World::Impl::add_image_sums(std::size_t first, std::size_t last) {
 }
 
 void World::Impl::report_wedge_axis() {
-  if (wedge_axis_skipped == wedge_axis_warned) return;
+  // once, then each time the count has doubled (a long run does not fill the warnings)
+  if (wedge_axis_skipped == 0 || wedge_axis_skipped < std::max<std::uint64_t>(1, 2 * wedge_axis_warned)) return;
   wedge_axis_warned = wedge_axis_skipped;
   const std::string m = "quarter wedge: " + std::to_string(wedge_axis_skipped) +
                         " candidate contacts of a particle with its own half-turn image across the axis were left "

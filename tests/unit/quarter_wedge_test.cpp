@@ -210,11 +210,21 @@ TEST(QuarterWedge, WallsWithoutTheQuarterTurnAreRefused) {
   mesh.triangle_count = 1;
   mesh.material = m;
   refused(w.add_mesh_wall(mesh), "");
+  HatchedPlateDef upside_down = plate;
+  upside_down.center = {0.0, 0.0, 0.2};
+  upside_down.normal = {0.0, 0.0, -1.0};
+  refused(w.add_hatched_plate(upside_down), "hatched_plate");
+  WorldConfig tilted = cfg;
+  tilted.gravity = {1.0, 0.0, -9.81};
+  EXPECT_NE(World::create(tilted).status().message.find("config.gravity"), std::string::npos);
   // the same walls centred on the axis are taken
   EXPECT_TRUE(w.add_plane_wall({{0, 0, 0.3}, {0, 0, -1}, {0.0, 0.0, -0.1}, m}).ok());
   EXPECT_TRUE(w.add_cylinder_wall({{0, 0, 0}, {0, 0, 1}, 0.05, 0.1, 0.0, m}).ok());
   plate.center = {0.0, 0.0, 0.0};
   EXPECT_TRUE(w.add_hatched_plate(plate).ok());
+  const WallId cylinder = must(w.add_cylinder_wall({{0, 0, 0}, {0, 0, 1}, 0.06, 0.1, 0.0, m}));
+  EXPECT_EQ(w.set_wall_velocity(cylinder, {0.1, 0.0, 0.0}).code, StatusCode::invalid_parameter);
+  EXPECT_TRUE(w.set_wall_velocity(cylinder, {0.0, 0.0, 0.1}).ok());
 }
 
 TEST(QuarterWedge, AContactWithTheHalfTurnImageAcrossTheAxisIsWarnedOf) {
@@ -234,6 +244,63 @@ TEST(QuarterWedge, AContactWithTheHalfTurnImageAcrossTheAxisIsWarnedOf) {
   bool warned = false;
   for (const std::string& s : w.warnings()) warned = warned || s.find("half-turn image") != std::string::npos;
   EXPECT_TRUE(warned);
+}
+
+// A pellet moving towards the axis along the side y = 0 meets its own quarter-turn image across the
+// other side: their gap closes by sqrt(2) times its displacement, faster than the skin criterion's
+// two-displacement sum (the second largest is 0: one pellet). It starts with that gap 1.1 skins
+// wide (not a candidate) and touches after 0.78 mm, before a rebuild the plain criterion would
+// call. The whole vessel's four copies (the same start turned) are the expected trajectory.
+TEST(QuarterWedge, APelletMeetsItsOwnQuarterTurnImageInTime) {
+  auto world = [](bool wedge) {
+    WorldConfig cfg;
+    cfg.domain_min = {-0.06, -0.06, -0.06};
+    cfg.domain_max = {0.06, 0.06, 0.06};
+    cfg.gravity = {0, 0, 0};
+    cfg.time_step = 1e-5;
+    cfg.skin = 0.001;
+    cfg.quarter_wedge = wedge;
+    World w = must(World::create(cfg));
+    MaterialDef mat;
+    mat.density = kDensity;
+    mat.contact.k_load = kLoad;
+    const MaterialId m = must(w.add_material(mat));
+    const double rho = (2.0 * kRadius + 1.1 * cfg.skin) / std::sqrt(2.0);
+    for (int k = 0; k < (wedge ? 1 : 4); ++k)
+      must(w.add_sphere({turned(k, {rho, 0.0, 0.0}), kRadius, turned(k, {-0.05, 0.0, 0.0}), {}, m}).status());
+    return w;
+  };
+  World wedge = world(true), whole = world(false);
+  std::size_t touched = 0;
+  double worst = 0.0;
+  for (int round = 0; round < 25; ++round) {
+    ASSERT_TRUE(wedge.advance_steps(100).ok());
+    ASSERT_TRUE(whole.advance_steps(100).ok());
+    touched += wedge.contacts().size();
+    worst = std::max(worst, distance(at(wedge.particles(), wedge, 0), at(whole.particles(), whole, 0)));
+  }
+  EXPECT_GT(touched, 0u) << "the pellet met its image";
+  EXPECT_LE(worst, 1e-12) << "the wedge's pellet against the whole vessel's";
+}
+
+TEST(QuarterWedge, AStateWrittenAfterAnEditReadsBack) {
+  World w = wedge_run(1);
+  ASSERT_TRUE(w.advance_steps(600).ok());
+  must(w.add_sphere({{0.03, 0.03, 0.09}, kRadius, {}, {}, MaterialId{0}}).status());  // the images dropped
+  std::stringstream state;
+  ASSERT_TRUE(w.write_state(state).ok());
+  World again = vessel(true, 1);
+  const Status s = again.read_state(state);
+  EXPECT_TRUE(s.ok()) << s.message;
+  // a whole vessel's state is not a wedge's
+  World whole = whole_run(1);
+  ASSERT_TRUE(whole.advance_steps(10).ok());
+  std::stringstream whole_state;
+  ASSERT_TRUE(whole.write_state(whole_state).ok());
+  World wedge = vessel(true, 1);
+  const Status refused = wedge.read_state(whole_state);
+  EXPECT_EQ(refused.code, StatusCode::invalid_parameter);
+  EXPECT_NE(refused.message.find("outside the quarter wedge"), std::string::npos) << refused.message;
 }
 
 TEST(QuarterWedge, IdsStayBelowTwoToTheThirty) {

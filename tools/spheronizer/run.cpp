@@ -51,6 +51,8 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   wc.skin = c.skin >= 0.0 ? c.skin : 1.5 * c.pellet_radius;
   if (c.skin_frame) wc.skin_frame_axis = {0.0, 0.0, 1.0};
   wc.quarter_wedge = c.quarter_wedge;
+  // the fold margin fixed by the pellet, not by time.skin (free on a continuation: folds change bits)
+  wc.quarter_wedge_margin = 1.5 * c.pellet_radius;
   wc.air_drag.enabled = c.air_drag;
   wc.air_drag.density = c.air_density;
   wc.air_drag.viscosity = c.air_viscosity;  // the vessel's axis: every wall is symmetric about it

@@ -84,6 +84,11 @@ struct WorldConfig {
   /// closer to the axis than its radius cannot touch its own half-turn image: such contacts are
   /// counted and warned of. Off by default.
   bool quarter_wedge = false;
+  /// How far outside the wedge [m] a particle may go before the wedge folds it back (with its
+  /// contacts). Folds, unlike rebuilds, change a result's last bits: a continuation keeps every bit
+  /// with the same margin. Negative: the skin as resolved at the first advance (then a continuation
+  /// needs the same skin too). [-1, 1] m.
+  double quarter_wedge_margin = -1.0;
 };
 
 /// The normal-tangential model of a contact law. Each material pair has its own (ContactLaw::model):
