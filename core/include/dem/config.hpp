@@ -82,7 +82,10 @@ struct WorldConfig {
   /// only the wedge's particles; they are turned into it at the first advance. The domain must hold
   /// the images too (the whole vessel's box will do). Particle ids must stay below 2^30. A particle
   /// closer to the axis than its radius cannot touch its own half-turn image: such contacts are
-  /// counted and warned of. Off by default.
+  /// counted and warned of. Views name an image by its particle: a contact with a particle's own
+  /// quarter-turn image has a == b (listed twice in contacts_of). wall_load sums the wedge's
+  /// contacts (the whole vessel's axial torque and power are 4x; its x, y force is not a multiple).
+  /// Off by default.
   bool quarter_wedge = false;
   /// How far outside the wedge [m] a particle may go before the wedge folds it back (with its
   /// contacts). Folds, unlike rebuilds, change a result's last bits: a continuation keeps every bit
