@@ -264,20 +264,20 @@ void World::Impl::image_pairs(double extra, CellBlockPairs& out) {
         for (std::uint32_t i = g.cell_start[static_cast<std::size_t>(first)];
              i < g.cell_start[static_cast<std::size_t>(last)]; ++i) {
           const std::uint32_t ida = p.id[i];
-          if (ida > source_id || (ida == source_id && k != 1)) {  // the mirrored pair holds it (or k = 2, below)
-            if (ida == source_id && k == 2) {
-              const double dx = x - p.pos_x[i], dy2 = y - p.pos_y[i], dz2 = z - p.pos_z[i];
-              const double reach = p.radius[i] + rj;
-              if (dx * dx + dy2 * dy2 + dz2 * dz2 < reach * reach) ++skipped;
-            }
+          // the mirrored pair (b, image -k of a) holds the pair of a lower id; a particle and its own
+          // image: k = 1 only (k = 3 is the same contact; k = 2 cannot be held, counted when touching)
+          const bool own = ida == source_id;
+          if (ida > source_id || (own && k == 3)) continue;
+          const double ex = x - p.pos_x[i], ey = y - p.pos_y[i], ez = z - p.pos_z[i];
+          const double d2 = ex * ex + ey * ey + ez * ez, touch = p.radius[i] + rj, reach = p.radius[i] + extra + rj;
+          if (own && k == 2) {
+            skipped += d2 < touch * touch ? 1 : 0;
             continue;
           }
-          const double dx = x - p.pos_x[i], dy2 = y - p.pos_y[i], dz2 = z - p.pos_z[i];
-          const double d2 = dx * dx + dy2 * dy2 + dz2 * dz2, reach = p.radius[i] + extra + rj;
           if (!(d2 < reach * reach)) continue;
           out.a.push_back(i);
           out.b.push_back(static_cast<std::uint32_t>(j));
-          out.gap.push_back(std::sqrt(d2) - (p.radius[i] + rj));
+          out.gap.push_back(std::sqrt(d2) - touch);
         }
       }
   }
