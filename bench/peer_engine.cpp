@@ -2,7 +2,7 @@
 //   dem_peer_engine spin   --dump SETTLED --plate hatched|stl|flat --threads T --spin-s S --out STATE
 //   dem_peer_engine window --state STATE  --plate hatched|stl|flat --threads T --steps N [--path reference]
 //   dem_peer_engine flow   --dump SETTLED --plate hatched|stl|stl-liggghts|flat --threads T --jitter-seed K --spin-s S
-//                          --average-s A --frame-s F --out FRAMES.dump
+//                          --average-s A --frame-s F --out FRAMES.dump [--rpm R (the plate; default REF's 1000)]
 // --plate stl: the cross-hatched plate as the deck's own triangles (--mesh, default meshes/plate_hatched.stl
 // of the deck: its groove floor at z = 0, moved down 1.5 mm so its stud tops are at our z = 0), the rest
 // as for the analytic plate. --plate flat-stl: the flat plate as the deck's triangles (meshes/plate_flat.stl,
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   std::string dump, state, plate = "hatched", path, mesh = "meshes/plate_hatched.stl";
   int threads = 1;
   double spin_s = 0.5, average_s = 0.5, frame_s = 0.01;
+  std::string rpm;  // the plate's speed [rpm]; REF's 1000 unless given
   unsigned jitter_seed = 0;
   long steps = 3000;
   for (int i = 2; i + 1 < argc; i += 2) {
@@ -67,6 +68,8 @@ int main(int argc, char** argv) {
       average_s = std::atof(v.c_str());
     else if (k == "--frame-s")
       frame_s = std::atof(v.c_str());
+    else if (k == "--rpm")
+      rpm = v;
     else if (k == "--jitter-seed")
       jitter_seed = static_cast<unsigned>(std::atol(v.c_str()));
     else
@@ -90,6 +93,7 @@ int main(int argc, char** argv) {
            "geometry.plate=" + std::string(mesh_plate ? "stl" : plate),
            std::string("threads=") + std::to_string(threads)})
     if (s.ok()) s = spheronizer::apply_set(c, kv);
+  if (s.ok() && !rpm.empty()) s = spheronizer::apply_set(c, "process.ROT=" + rpm);
   // the deck's lid: 0.24 m above its z = 0 (the groove floor of the hatched plate, the flat plate)
   if (s.ok() && hatched) s = spheronizer::apply_set(c, "geometry.lid_height=238.5");
   if (!s.ok()) return fail(s.message);
