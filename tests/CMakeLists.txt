@@ -97,7 +97,8 @@ set_tests_properties(Tools.PlateStlMatchesThePeerDeck PROPERTIES LABELS unit)
 
 # The spheronizer tool's configuration, statistics and filling.
 add_executable(dem_spheronizer_tests spheronizer/config_test.cpp spheronizer/reliability_test.cpp spheronizer/statistics_test.cpp spheronizer/piv_test.cpp spheronizer/dump_test.cpp
-               spheronizer/directions_test.cpp spheronizer/pair_laws_test.cpp spheronizer/size_distribution_test.cpp)
+               spheronizer/directions_test.cpp spheronizer/pair_laws_test.cpp spheronizer/size_distribution_test.cpp
+               spheronizer/fill_state_test.cpp)
 target_link_libraries(dem_spheronizer_tests PRIVATE dem_spheronizer GTest::gtest_main)
 target_compile_definitions(dem_spheronizer_tests PRIVATE DEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the case files
 gtest_discover_tests(dem_spheronizer_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)

@@ -3,9 +3,11 @@
 // quantiles and correlations against hand-made and AR(1) series with known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <utility>
 
 #include "locate.hpp"
 #include "observables.hpp"
@@ -107,6 +109,54 @@ TEST(WallCamera, NoiseHasTheStatedSpreadAndDependsOnlyOnSeedAndFrame) {
   EXPECT_NE(other.observe(17, p.view()).seen[0].u_theta, cam.observe(17, p.view()).seen[0].u_theta);
   EXPECT_EQ(cam.observe_exact(17, p.view()).seen[0].u_theta,
             p.view().vel_x[0] * -std::sin(M_PI / 18) + p.view().vel_y[0] * std::cos(M_PI / 18));
+}
+
+// A quarter wedge's pellets seen through their quarter-turn copies give the frame the camera gives
+// of the whole vessel those copies make (built here by hand: (x, y) -> (-y, x), ids id | k << 30),
+// the noise included; a sector across +x and one inside the second quadrant.
+TEST(WallCamera, AQuarterWedgesPelletsAreSeenAsTheWholeVesselTheyStandFor) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-4.0, 94.0), depth(0.0, 0.007), u(-1.0, 1.0);
+  Particles wedge, whole;
+  for (std::uint32_t i = 0; i < 400; ++i) {
+    const double r = 0.150 - 0.002 - depth(rng), t = angle(rng), z = 0.05 * (1 + u(rng));
+    wedge.add(i, r, t, z, u(rng), 1.5 + u(rng), u(rng));
+  }
+  const std::size_t n = wedge.id.size();
+  for (std::uint32_t k = 0; k < 4; ++k)
+    for (std::size_t i = 0; i < n; ++i) {
+      double x = wedge.x[i], y = wedge.y[i], vx = wedge.vx[i], vy = wedge.vy[i];
+      for (std::uint32_t q = 0; q < k; ++q) x = -std::exchange(y, x), vx = -std::exchange(vy, vx);
+      whole.id.push_back(wedge.id[i] | (k << 30));
+      whole.x.push_back(x), whole.y.push_back(y), whole.z.push_back(wedge.z[i]);
+      whole.vx.push_back(vx), whole.vy.push_back(vy), whole.vz.push_back(wedge.vz[i]);
+      whole.zero.push_back(0.0), whole.radius.push_back(wedge.radius[i]);
+    }
+  for (auto [from, to] : {std::pair{340.0, 400.0}, std::pair{100.0, 185.0}}) {
+    CameraSpec c = camera(from, to);
+    c.noise_known = true;
+    c.noise_abs = 0.02;
+    c.noise_rel = 0.1;
+    const diagnose::WallCamera of_wedge(c, 0.0015, 9, false, true), of_whole(c, 0.0015, 9, false);
+    Frame a = of_wedge.observe(3, wedge.view()), b = of_whole.observe(3, whole.view());
+    auto by_track = [](const Seen& l, const Seen& r) { return l.track < r.track; };
+    std::sort(a.seen.begin(), a.seen.end(), by_track);
+    std::sort(b.seen.begin(), b.seen.end(), by_track);
+    ASSERT_EQ(a.seen.size(), b.seen.size()) << from;
+    ASSERT_GT(a.seen.size(), 50u) << from;  // 400 pellets, 7 mm deep, 60-85 of 360 degrees
+    for (std::size_t j = 0; j < a.seen.size(); ++j) {
+      EXPECT_EQ(a.seen[j].track, b.seen[j].track);
+      EXPECT_EQ(a.seen[j].s, b.seen[j].s);
+      EXPECT_EQ(a.seen[j].z, b.seen[j].z);
+      EXPECT_EQ(a.seen[j].u_theta, b.seen[j].u_theta);
+      EXPECT_EQ(a.seen[j].u_z, b.seen[j].u_z);
+      EXPECT_EQ(a.seen[j].u_r, b.seen[j].u_r);
+      EXPECT_EQ(a.seen[j].depth, b.seen[j].depth);
+    }
+    // and not the wedge's own pellets alone: without the copies it sees others, or none
+    const Frame plain = of_whole.observe(3, wedge.view());
+    EXPECT_NE(plain.seen.size(), a.seen.size()) << from;
+  }
 }
 
 TEST(WallCamera, PivWindowsAverageTheirParticles) {

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The plate the spheronizer uses is the one asked for (geometry.plate = flat | stl, with
-geometry.plate_stl and geometry.plate_stl_dz): 20 pellets (LOAD 1 g) dropped from the fill
+geometry.plate_stl and geometry.plate_stl_dz): 20 pellets (LOAD 1 g; 199, 10 g, on the hatched
+mesh) dropped from the fill
 lattice (centres at z = 1.5 r = 3 mm) onto a plate that does not turn (ROT 0), settled for 0.1 s;
 where they rest is read from the VTU snapshots and compared with where that plate's surface is.
 
@@ -38,17 +39,17 @@ def delta_max(h):
     return (mg + math.sqrt(mg * mg + 2 * K1 * mg * h)) / K1
 
 
-def run(tool, out, *settings):
+def run(tool, out, *settings, load_g=1, pellets=20):
     if os.path.exists(out):
         shutil.rmtree(out)
     args = [tool, "run", "--no-figures", "--out", out]
-    for s in ("ROT=0", "LOAD=1", "threads=1", "time.settle_s=0.05", "time.spinup_min_s=0.05", "time.spinup_max_s=0.05",
+    for s in ("ROT=0", f"LOAD={load_g}", "threads=1", "time.settle_s=0.05", "time.spinup_min_s=0.05", "time.spinup_max_s=0.05",
               "average_s=0.05", "analysis.vtu_interval_s=0.05") + settings:
         args += ["--set", s]
     p = subprocess.run(args, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     summary = json.load(open(os.path.join(out, "summary.json")))
-    assert summary["particles"] == summary["requested_particles"] == 20, summary["particles"]
+    assert summary["particles"] == summary["requested_particles"] == pellets, summary["particles"]
     assert summary["lost_particles"] == 0 and summary["tunnelled_particles"] == 0
     zs = []
     for f in sorted(os.listdir(os.path.join(out, "vtu"))):  # the snapshots at 0.1 s and after
@@ -84,7 +85,10 @@ def main():
     assert 'plate = \"stl\"' in s["configuration"] and "plate_stl_dz = -1\n" in s["configuration"]
     in_band(zs, -1e-3, "plate = stl (flat disk), plate_stl_dz = -1 mm")
 
-    s, zs = run(tool, os.path.join(work, "stl-hatched"), "geometry.plate=stl", "geometry.plate_stl=" + hatched_stl)
+    # 199 pellets: the fill's layer takes its sites in a random order, so some (about 7 %) land in
+    # the rim beyond the last whole studs
+    s, zs = run(tool, os.path.join(work, "stl-hatched"), "geometry.plate=stl", "geometry.plate_stl=" + hatched_stl,
+                load_g=10, pellets=199)
     floor = -1.5e-3
     lo_floor = floor + R - delta_max(1.5 * R - R - floor)
     for snap in zs:

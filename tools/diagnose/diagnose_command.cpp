@@ -246,9 +246,11 @@ int record(const Args& a, const std::function<void(const std::string&)>& progres
     progress("spheronizer: " + s.message);
     return 1;
   }
-  progress("record: " + std::to_string(r->particles) + " pellets, " + std::to_string(r->lost_particles) + " lost, " +
-           std::to_string(cam->frames) + " frames in " + num(std::round(r->wall_time_s * 10) / 10) +
-           " s wall time; the recording in " + a.out + " (the model as model.toml beside it)");
+  progress("record: " + std::to_string(r->particles) + " pellets" +
+           (c->quarter_wedge ? " (the quarter wedge: " + std::to_string(4 * r->particles) + " in the vessel)" : "") +
+           ", " + std::to_string(r->lost_particles) + " lost, " + std::to_string(cam->frames) + " frames in " +
+           num(std::round(r->wall_time_s * 10) / 10) + " s wall time; the recording in " + a.out +
+           " (the model as model.toml beside it)");
   return 0;
 }
 

@@ -54,10 +54,13 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
   if (o.piv_like && !cam.has_piv)
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               cam.path + ": a PIV-like camera needs the [piv] table");
-  if (c.quarter_wedge)  // the recording's camera and tracks see the whole vessel's pellets by id
+  // a wedge's pellet stands for four; the camera sees the copy in its sector, one at most
+  if (c.quarter_wedge && !(cam.sector_to_deg - cam.sector_from_deg <= 90.0))
     return dem::Status::error(dem::StatusCode::invalid_parameter,
-                              "key 'geometry.quarter_wedge': the diagnosis and `record` run the whole vessel (set it "
-                              "to 0)");
+                              "key 'geometry.quarter_wedge': the recording's camera sector_deg = [" +
+                                  fmt(cam.sector_from_deg) + ", " + fmt(cam.sector_to_deg) + "] (" + cam.path +
+                                  ") must span 90 degrees at most in the quarter wedge (set it to 0 to "
+                                  "run the whole vessel)");
   auto built = spheronizer::build_vessel(c);
   if (!built) return built.status();
   spheronizer::Vessel v = std::move(built).value();
@@ -116,7 +119,7 @@ dem::Result<ModelRecording> record_model(const spheronizer::Config& c, const Cam
     }
     return dem::Status::success();
   };
-  const WallCamera camera(cam, recording_z_offset(c, cam), o.noise_seed, o.piv_like);
+  const WallCamera camera(cam, recording_z_offset(c, cam), o.noise_seed, o.piv_like, c.quarter_wedge);
   Recording& r = out.recording;
   r.camera = cam;
   r.kind = o.piv_like ? RecordingKind::piv : RecordingKind::tracks;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace diagnose {
 namespace {
@@ -30,8 +31,12 @@ double uniform_open(std::uint64_t seed, std::uint64_t stream, std::uint64_t inde
   return unit_open(splitmix64(splitmix64(splitmix64(splitmix64(seed) ^ stream) ^ index) ^ 0x2545f4914f6cdd1dULL));
 }
 
-WallCamera::WallCamera(CameraSpec camera, double z_offset, std::uint64_t noise_seed, bool piv_like)
-    : cam_(std::move(camera)), z_offset_(z_offset), seed_(noise_seed), piv_like_(piv_like && cam_.has_piv) {}
+WallCamera::WallCamera(CameraSpec camera, double z_offset, std::uint64_t noise_seed, bool piv_like, bool quarter_copies)
+    : cam_(std::move(camera)),
+      z_offset_(z_offset),
+      seed_(noise_seed),
+      piv_like_(piv_like && cam_.has_piv),
+      quarter_copies_(quarter_copies) {}
 
 Frame WallCamera::observe(std::uint32_t k, const dem::ParticleView& p) const { return look(k, p, cam_.noise_known); }
 Frame WallCamera::observe_exact(std::uint32_t k, const dem::ParticleView& p) const { return look(k, p, false); }
@@ -45,27 +50,32 @@ Frame WallCamera::look(std::uint32_t k, const dem::ParticleView& p, bool noisy) 
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p.id[a] < p.id[b]; });
   std::vector<Seen> seen;
-  std::vector<std::uint32_t> ids;
+  std::vector<std::uint64_t> ids;
   for (std::size_t i : order) {
-    const double x = p.pos_x[i], y = p.pos_y[i];
-    const double r = std::hypot(x, y);
-    if (!(R - r <= cam_.depth_of_view) || r <= 0) continue;
-    const double theta = std::atan2(y, x);
-    double rel = std::fmod(theta - from, 2.0 * M_PI);
-    if (rel < 0) rel += 2.0 * M_PI;
-    if (rel > width) continue;
-    const double c = x / r, s = y / r;
-    Seen o;
-    o.s = R * rel;
-    o.z = p.pos_z[i] + z_offset_;
-    o.u_theta = -s * p.vel_x[i] + c * p.vel_y[i];
-    o.u_z = p.vel_z[i];
-    o.u_r = c * p.vel_x[i] + s * p.vel_y[i];
-    o.depth = std::max(0.0, R - r);
-    o.radius = p.radius[i];
-    o.track = p.id[i];
-    seen.push_back(o);
-    ids.push_back(p.id[i]);
+    double x = p.pos_x[i], y = p.pos_y[i], vx = p.vel_x[i], vy = p.vel_y[i];
+    for (std::uint64_t q = 0; q < (quarter_copies_ ? 4u : 1u); ++q) {
+      if (q > 0) x = -std::exchange(y, x), vx = -std::exchange(vy, vx);  // the next quarter-turn copy
+      const double r = std::hypot(x, y);
+      if (!(R - r <= cam_.depth_of_view) || r <= 0) break;
+      const double theta = std::atan2(y, x);
+      double rel = std::fmod(theta - from, 2.0 * M_PI);
+      if (rel < 0) rel += 2.0 * M_PI;
+      if (rel > width) continue;
+      const double c = x / r, s = y / r;
+      Seen o;
+      o.s = R * rel;
+      o.z = p.pos_z[i] + z_offset_;
+      o.u_theta = -s * vx + c * vy;
+      o.u_z = p.vel_z[i];
+      o.u_r = c * vx + s * vy;
+      o.depth = std::max(0.0, R - r);
+      o.radius = p.radius[i];
+      const std::uint64_t who = static_cast<std::uint64_t>(p.id[i]) | (q << 30);
+      o.track = static_cast<std::int64_t>(who);
+      seen.push_back(o);
+      ids.push_back(who);
+      break;  // a sector of a quarter turn at most holds one copy (two only on its edges)
+    }
   }
   auto noise = [&](std::uint64_t who, int component, double u) {
     const double sigma = cam_.noise_abs + cam_.noise_rel * std::abs(u);

@@ -17,7 +17,10 @@ class WallCamera {
  public:
   /// `z_offset` [m] is added to the model's z (stud tops at 0) to give the recording's z: the
   /// groove depth for z_zero = groove_floor, 0 for stud_tops. `piv_like`: windows (needs [piv]).
-  WallCamera(CameraSpec camera, double z_offset, std::uint64_t noise_seed, bool piv_like);
+  /// `quarter_copies`: the particles are a quarter wedge's, each standing for itself and its three
+  /// quarter-turn copies; the camera sees the first copy inside its sector (a sector of 90 degrees
+  /// at most holds one but on its edges: record_model checks), as the track id | k << 30.
+  WallCamera(CameraSpec camera, double z_offset, std::uint64_t noise_seed, bool piv_like, bool quarter_copies = false);
   /// Frame number `k` (its time is the camera's) of the particles `p`.
   Frame observe(std::uint32_t k, const dem::ParticleView& p) const;
   /// The same frame without noise (the truth the noise is drawn around).
@@ -30,6 +33,7 @@ class WallCamera {
   double z_offset_;
   std::uint64_t seed_;
   bool piv_like_;
+  bool quarter_copies_;
 };
 
 /// A standard normal number from (seed, stream, index): counter-based (SplitMix64 + Box-Muller),

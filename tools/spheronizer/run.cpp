@@ -14,10 +14,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <array>
 #include <map>
 #include <random>
 #include <sstream>
+#include <utility>
 
 namespace spheronizer {
 
@@ -58,7 +60,7 @@ dem::Result<Vessel> build_vessel(const Config& c) {
   wc.air_drag.viscosity = c.air_viscosity;  // the vessel's axis: every wall is symmetric about it
   auto w = dem::World::create(wc);
   if (!w) return w.status();
-  Vessel v{std::move(w).value(), {}, {}, {}, 0, 0, {}};
+  Vessel v{std::move(w).value(), {}, {}, {}, 0, 0, {}, c.quarter_wedge};
   // three materials: the pellets, the bowl's wall with the lid, the plate; each pellet-surface
   // pair its own law (config.hpp: resolved_law, from [pair.*] or the [process] / [material] keys)
   dem::MaterialDef pellet;
@@ -131,24 +133,34 @@ dem::Status fill(Vessel& v, const Config& c) {
   std::uniform_real_distribution<double> jitter(-0.02 * r, 0.02 * r);
   std::uint64_t n = 0;
   const int half = static_cast<int>(rmax / a) + 1;
+  std::vector<std::pair<double, double>> sites;
   for (int k = 0; n < v.requested_particles; ++k) {
     const double z = 1.5 * r + k * a;
     if (z > c.lid_height - 1.5 * r)
       return dem::Status::error(
           dem::StatusCode::invalid_parameter,
           "key 'process.LOAD': " + std::to_string(v.requested_particles) + " pellets do not fit below the lid");
-    for (int j = -half; j <= half && n < v.requested_particles; ++j)
-      for (int i = -half; i <= half && n < v.requested_particles; ++i) {
+    sites.clear();
+    for (int j = -half; j <= half; ++j)
+      for (int i = -half; i <= half; ++i) {
         const double x = i * a + (k % 2) * 0.5 * a, y = j * a;
         if (std::hypot(x, y) > rmax) continue;
         // the wedge's sites, half a spacing from its sides: a site and the quarter-turn image of one
         // by the other side are then a spacing apart
         if (c.quarter_wedge && !(x >= 0.5 * a && y >= 0.5 * a)) continue;
-        const double ri = v.fill_radii.empty() ? r : v.fill_radii[n];
-        auto id = v.world.add_sphere({{x + jitter(rng), y + jitter(rng), z}, ri, {}, {}, dem::MaterialId{0}});
-        if (!id) return id.status();
-        ++n;
+        sites.emplace_back(x, y);
       }
+    // the layer's sites in a random order (Fisher-Yates from the seed's stream, the same on every
+    // standard library): a layer the load fills only in part is spread over the whole plate, not
+    // a half disc, so the bed starts as round as the vessel, in the whole vessel as in the wedge
+    for (std::size_t m = sites.size(); m > 1; --m) std::swap(sites[m - 1], sites[rng() % m]);
+    for (const auto& [x, y] : sites) {
+      if (n == v.requested_particles) break;
+      const double ri = v.fill_radii.empty() ? r : v.fill_radii[n];
+      auto id = v.world.add_sphere({{x + jitter(rng), y + jitter(rng), z}, ri, {}, {}, dem::MaterialId{0}});
+      if (!id) return id.status();
+      ++n;
+    }
   }
   return dem::Status::success();
 }
@@ -272,6 +284,33 @@ dem::Status check_initial_state(const DumpFrame& f, const Config& c,
                             text + "\n(set run.initial_state_check = \"warn\" to run it anyway)");
 }
 
+namespace {
+/// Whether every atom's quarter-turn copy (x, y) -> (-y, x), with its velocity and spin turned the
+/// same way, its z, vz, wz and radius, is in the frame bit for bit (so all three are).
+bool four_fold_symmetric(const DumpFrame& f) {
+  if (f.atoms.size() % 4 != 0) return false;
+  auto key = [](const DumpAtom& a) {
+    return std::array<double, 10>{a.position.x,         a.position.y, a.position.z,         a.velocity.x,
+                                  a.velocity.y,         a.velocity.z, a.angular_velocity.x, a.angular_velocity.y,
+                                  a.angular_velocity.z, a.radius};
+  };
+  std::vector<std::array<double, 10>> all;
+  all.reserve(f.atoms.size());
+  for (const DumpAtom& a : f.atoms) {
+    all.push_back(key(a));
+    for (double x : all.back())
+      if (!std::isfinite(x)) return false;
+  }
+  std::sort(all.begin(), all.end());
+  for (const DumpAtom& a : f.atoms) {
+    const std::array<double, 10> k = key(a);
+    const std::array<double, 10> turned{-k[1], k[0], k[2], -k[4], k[3], k[5], -k[7], k[6], k[8], k[9]};
+    if (!std::binary_search(all.begin(), all.end(), turned)) return false;
+  }
+  return true;
+}
+}  // namespace
+
 dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<void(const std::string&)>& warn) {
   auto frames = read_liggghts_dump(c.initial_state);
   if (!frames) return frames.status();
@@ -280,13 +319,16 @@ dem::Status load_initial_state(Vessel& v, const Config& c, const std::function<v
     return dem::Status::error(dem::StatusCode::invalid_parameter,
                               "run.initial_state '" + c.initial_state + "': its last frame has no atoms");
   if (dem::Status s = check_initial_state(f, c, warn); !s.ok()) return s;
+  // a four-fold state (each atom's three quarter-turn copies in it, exactly: a wedge's own, or any
+  // symmetric start) gives the wedge its quarter whole; any other loses the pellets near the sides
+  const bool four_fold = c.quarter_wedge && four_fold_symmetric(f);
   std::uint64_t near_sides = 0;
   for (const DumpAtom& a : f.atoms) {
     const dem::Vec3 x{a.position.x, a.position.y, a.position.z + c.initial_state_dz};
     // the wedge takes the quarter x > 0, y >= 0 of a whole vessel's state, without the pellets
     // within their radius of its sides: the other side's pellets' quarter-turn images would overlap them
     if (c.quarter_wedge && !(x.x > 0.0 && x.y >= 0.0)) continue;
-    if (c.quarter_wedge && (x.x < a.radius || x.y < a.radius)) {
+    if (c.quarter_wedge && !four_fold && (x.x < a.radius || x.y < a.radius)) {
       ++near_sides;
       continue;
     }
@@ -333,15 +375,25 @@ dem::Status write_spun_up_state(const std::string& path, const Vessel& v) {
   const dem::Result<double> angle = v.world.wall_angle(v.plate);  // a flat disk keeps none: it needs none
   const double a = angle.ok() ? -*angle : 0.0, ca = std::cos(a), sa = std::sin(a);
   const dem::ParticleView p = v.world.particles();
-  const std::size_t n = p.size();
-  std::vector<double> x(n), y(n), vx(n), vy(n), wx(n), wy(n);
+  const std::size_t n = p.size(), copies = v.quarter_wedge ? 4 : 1;
+  std::vector<std::uint32_t> id(n * copies);
+  std::vector<double> x(n * copies), y(n * copies), vx(n * copies), vy(n * copies), wx(n * copies), wy(n * copies);
+  std::vector<double> z(n * copies), vz(n * copies), wz(n * copies), radius(n * copies);
   for (std::size_t i = 0; i < n; ++i) {
-    x[i] = ca * p.pos_x[i] - sa * p.pos_y[i], y[i] = sa * p.pos_x[i] + ca * p.pos_y[i];
-    vx[i] = ca * p.vel_x[i] - sa * p.vel_y[i], vy[i] = sa * p.vel_x[i] + ca * p.vel_y[i];
-    wx[i] = ca * p.omega_x[i] - sa * p.omega_y[i], wy[i] = sa * p.omega_x[i] + ca * p.omega_y[i];
+    double xi = ca * p.pos_x[i] - sa * p.pos_y[i], yi = sa * p.pos_x[i] + ca * p.pos_y[i];
+    double vxi = ca * p.vel_x[i] - sa * p.vel_y[i], vyi = sa * p.vel_x[i] + ca * p.vel_y[i];
+    double wxi = ca * p.omega_x[i] - sa * p.omega_y[i], wyi = sa * p.omega_x[i] + ca * p.omega_y[i];
+    for (std::size_t k = 0; k < copies; ++k) {  // copy k: k quarter turns, (x, y) -> (-y, x) each
+      const std::size_t j = i * copies + k;
+      id[j] = static_cast<std::uint32_t>(copies * p.id[i] + k);
+      x[j] = xi, y[j] = yi, vx[j] = vxi, vy[j] = vyi, wx[j] = wxi, wy[j] = wyi;
+      z[j] = p.pos_z[i], vz[j] = p.vel_z[i], wz[j] = p.omega_z[i], radius[j] = p.radius[i];
+      xi = -std::exchange(yi, xi), vxi = -std::exchange(vyi, vxi), wxi = -std::exchange(wyi, wxi);
+    }
   }
-  dem::ParticleView turned = p;
-  turned.pos_x = x, turned.pos_y = y, turned.vel_x = vx, turned.vel_y = vy, turned.omega_x = wx, turned.omega_y = wy;
+  dem::ParticleView turned;
+  turned.id = id, turned.pos_x = x, turned.pos_y = y, turned.pos_z = z, turned.vel_x = vx, turned.vel_y = vy;
+  turned.vel_z = vz, turned.omega_x = wx, turned.omega_y = wy, turned.omega_z = wz, turned.radius = radius;
   return write_liggghts_dump(path, turned, v.world.step(), 0.0);
 }
 

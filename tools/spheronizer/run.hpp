@@ -20,17 +20,22 @@ struct Vessel {
   double pellet_mass = 0;  ///< of a pellet of radius PS [kg]
   std::uint64_t requested_particles = 0;
   std::vector<double> fill_radii;  ///< the pellets' radii filling LOAD ([size]; empty: all PS) [m]
+  bool quarter_wedge = false;      ///< geometry.quarter_wedge: the world holds the wedge x > 0, y >= 0
 };
 
 /// The world of a case: materials, the plate (stud tops at z = 0), the cylinder and the lid.
 dem::Result<Vessel> build_vessel(const Config& c);
 /// Inserts round(LOAD / m_p) pellets (a size distribution: radii drawn until within one pellet of
-/// LOAD, size_distribution.hpp) on a jittered lattice of the largest diameter, none overlapping.
+/// LOAD, size_distribution.hpp) on a jittered lattice of the largest diameter, none overlapping,
+/// layer by layer from the plate up, each layer's sites in a random order from run.seed (a layer
+/// filled in part is spread over the plate, not a half disc).
 dem::Status fill(Vessel& v, const Config& c);
 /// The state as a LIGGGHTS dump, turned back about the vessel axis by the plate's angle: a run
 /// that loads it (run.initial_state) starts with its plate at angle 0, so the pellets meet the
 /// studs as they were (the vessel is symmetric about its axis; only the plate's pattern is not).
-/// The contact history is not in it.
+/// The contact history is not in it. A quarter wedge's state is written as the whole vessel it
+/// stands for: each pellet and its three quarter-turn copies (exact: swaps and signs; ids 4 i + k),
+/// a state any run takes, the wedge again without losing a pellet (load_initial_state).
 dem::Status write_spun_up_state(const std::string& path, const Vessel& v);
 /// Checks a loaded state before the first step: duplicate ids, radii outside PS +- the tolerance,
 /// centres outside the vessel, below the plate or above the lid, wall and pair overlaps deeper than
