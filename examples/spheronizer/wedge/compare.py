@@ -3,7 +3,10 @@
 shape and the plate's drive from `spheronizer run` summaries, replicas of each (other seeds: other
 packings), with the run-to-run scatter.
 
-  compare.py --whole DIR... --wedge DIR... [--out FILE.md] [--csv FILE.csv]
+  compare.py --whole DIR... --wedge DIR... [--out FILE.md] [--csv FILE.csv] [--names A B]
+
+--names: what the two groups are called in the table (default "whole" and "wedge"; e.g. two fills
+of the whole vessel).
 
 Each DIR holds a summary.json. For each quantity: the whole vessel's mean over its replicas, the
 wedge's, their difference, the run-to-run scatter (the replicas' standard deviation pooled over
@@ -45,12 +48,16 @@ def main():
     args = sys.argv[1:]
     groups = {"--whole": [], "--wedge": []}
     out_md = out_csv = None
+    names = []
     key = None
     for a in args:
         if a in groups:
             key = a
-        elif a == "--out" or a == "--csv":
+        elif a in ("--out", "--csv", "--names"):
             key = a
+        elif key == "--names":
+            names.append(a)
+            key = "--names" if len(names) < 2 else None
         elif key == "--out":
             out_md, key = a, None
         elif key == "--csv":
@@ -59,6 +66,9 @@ def main():
             groups[key].append(a)
         else:
             sys.exit(__doc__)
+    if names and len(names) != 2:
+        sys.exit("compare.py: --names takes two names")
+    na, nb = names or ["whole", "wedge"]
     whole = [json.load(open(d + "/summary.json")) for d in groups["--whole"]]
     wedge = [json.load(open(d + "/summary.json")) for d in groups["--wedge"]]
     if len(whole) < 2 or len(wedge) < 2:
@@ -73,10 +83,10 @@ def main():
         se = sd * math.sqrt(1 / len(a) + 1 / len(b))
         z = (mb - ma) / se if se > 0 else (0.0 if mb == ma else math.inf)
         rows.append((label, unit, a, b, ma, mb, sd, z))
-    lines = [f"Whole vessel: {len(whole)} runs ({whole[0]['particles']} pellets); quarter wedge: {len(wedge)} runs "
+    lines = [f"{na}: {len(whole)} runs ({whole[0]['particles']} pellets); {nb}: {len(wedge)} runs "
              f"({wedge[0]['particles']} pellets). Scatter: the replicas' standard deviation pooled over both groups; "
-             "z: the difference over its standard error (pooled sd x sqrt(1/n_whole + 1/n_wedge)).", "",
-             "| quantity | unit | whole (runs) | wedge (runs) | whole mean | wedge mean | difference | scatter (sd) | z | agrees (abs z <= 2) |",
+             f"z: the difference over its standard error (pooled sd x sqrt(1/n_{na} + 1/n_{nb})).", "",
+             f"| quantity | unit | {na} (runs) | {nb} (runs) | {na} mean | {nb} mean | difference | scatter (sd) | z | agrees (abs z <= 2) |",
              "|---|---|---|---|---|---|---|---|---|---|"]
     fmt = lambda v: f"{v:.4g}"
     for label, unit, a, b, ma, mb, sd, z in rows:
@@ -85,15 +95,15 @@ def main():
                      f"{fmt(mb - ma)}{rel} | {fmt(sd)} | {z:+.2f} | {'yes' if abs(z) <= 2 else 'NO'} |")
     agree = sum(1 for r in rows if abs(r[7]) <= 2)
     lines += ["", f"{agree} of {len(rows)} quantities agree within 2 standard errors of the run-to-run scatter.",
-              "Wall time (2 threads): whole " + ", ".join(f"{j['wall_time_s']:.0f} s" for j in whole) +
-              "; wedge " + ", ".join(f"{j['wall_time_s']:.0f} s" for j in wedge) + "."]
+              f"Wall time (2 threads): {na} " + ", ".join(f"{j['wall_time_s']:.0f} s" for j in whole) +
+              f"; {nb} " + ", ".join(f"{j['wall_time_s']:.0f} s" for j in wedge) + "."]
     text = "\n".join(lines) + "\n"
     print(text)
     if out_md:
         open(out_md, "w").write(text)
     if out_csv:
         with open(out_csv, "w") as f:
-            f.write("quantity,unit,whole_mean,wedge_mean,difference,scatter_sd,z\n")
+            f.write(f"quantity,unit,{na}_mean,{nb}_mean,difference,scatter_sd,z\n")
             for label, unit, a, b, ma, mb, sd, z in rows:
                 f.write(f"{label},{unit},{ma!r},{mb!r},{mb - ma!r},{sd!r},{z!r}\n")
 
