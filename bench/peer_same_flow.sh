@@ -47,8 +47,11 @@ esac
 suffix=""; [ "$ours_plate" = "$plate" ] || suffix="-ours-$ours_plate"
 case "$lig_flat" in surface | moving) ;; *) echo "--liggghts-flat must be surface or moving" >&2; exit 2 ;; esac
 lig_suffix=""; [ "$plate" = flat ] && [ "$lig_flat" = moving ] && lig_suffix="-moving"
-python3 -c "import sys; g, r = float('$load'), float('$rpm'); sys.exit(0 if 10 <= g <= 2000 and 0 <= r <= 5000 else 1)" 2> /dev/null ||
-  { echo "--load must be 10-2000 g and --rpm 0-5000 (got '$load', '$rpm')" >&2; exit 2; }
+# the values as numbers (600.0 is 600): the cache's and the results' names are made of them
+canon=$(python3 -c "import sys; g, r, s, a = map(float, sys.argv[1:]); ok = 10 <= g <= 2000 and 0 < r <= 5000 and s > 0 and a > 0
+print(f'{g:g} {r:g} {s:g} {a:g}' if ok else '')" "$load" "$rpm" "$spin" "$average" 2> /dev/null || true)
+[ -n "$canon" ] || { echo "--load must be 10-2000 g, --rpm in (0, 5000], --spin and --average > 0 (got '$load', '$rpm', '$spin', '$average')" >&2; exit 2; }
+read -r load rpm spin average <<< "$canon"
 if [ "$plate" = flat ] && [ "$lig_flat" = surface ] && [ "$rpm" != 1000 ]; then
   echo "--rpm other than 1000 on the flat plate needs --liggghts-flat moving (the deck's surface velocity is 1000 rpm)" >&2
   exit 2
@@ -62,6 +65,7 @@ if [ ! -f "restart/${tag}_settled.dump" ]; then
     -echo none > logs/settle_$tag.screen 2>&1
 fi
 speed=""; [ "$rpm" = 1000 ] || speed="_rpm$rpm"
+[ "$spin" = 0.8 ] && [ "$average" = 0.5 ] || speed="${speed}_spin${spin}_avg${average}"
 extra="-var rpm $rpm"; [ $plate = flat ] && [ -z "$lig_suffix" ] && extra="$extra -var surfvel 1 -var rot 0"
 nframe=$(python3 -c "print(round(0.01 / 1.8561093e-5))")
 runs=()

@@ -58,7 +58,7 @@ TEST(Fill, APartLayerIsSpreadOverThePlate) {
       EXPECT_NEAR(below_x, 0.5 * n, 4 * sd);
       EXPECT_NEAR(below_y, 0.5 * n, 4 * sd);
     } else {
-      EXPECT_GT(below_y, 0.2 * n);  // the wedge's first rows alone would be y < 40 mm
+      EXPECT_GT(below_y, 0.2 * n);  // the rows fill put every one below y = 63 mm (15 rows)
       EXPECT_LT(below_y, 0.8 * n);
     }
     EXPECT_NEAR(inner, 0.5 * n, 4 * sd) << wedge;

@@ -19,7 +19,10 @@ class WallCamera {
   /// groove depth for z_zero = groove_floor, 0 for stud_tops. `piv_like`: windows (needs [piv]).
   /// `quarter_copies`: the particles are a quarter wedge's, each standing for itself and its three
   /// quarter-turn copies; the camera sees the first copy inside its sector (a sector of 90 degrees
-  /// at most holds one but on its edges: record_model checks), as the track id | k << 30.
+  /// at most holds one but on its edges: record_model checks), as the track id | k << 30. Frame by
+  /// frame that is the whole vessel; a track is not: when the engine folds a pellet back into the
+  /// wedge its copy in the sector gets another k, so the track id changes mid-track (nothing in
+  /// the diagnosis reads track ids).
   WallCamera(CameraSpec camera, double z_offset, std::uint64_t noise_seed, bool piv_like, bool quarter_copies = false);
   /// Frame number `k` (its time is the camera's) of the particles `p`.
   Frame observe(std::uint32_t k, const dem::ParticleView& p) const;

@@ -150,9 +150,9 @@ dem::Status fill(Vessel& v, const Config& c) {
         if (c.quarter_wedge && !(x >= 0.5 * a && y >= 0.5 * a)) continue;
         sites.emplace_back(x, y);
       }
-    // the layer's sites in a random order (Fisher-Yates from the seed's stream, the same on every
-    // standard library): a layer the load fills only in part is spread over the whole plate, not
-    // a half disc, so the bed starts as round as the vessel, in the whole vessel as in the wedge
+    // the layer's sites in a random order (Fisher-Yates on the fill's stream from run.seed): a layer the load fills
+    // only in part is spread over the whole plate, not a half disc, so the bed starts as round as the vessel, in the
+    // whole vessel as in the wedge
     for (std::size_t m = sites.size(); m > 1; --m) std::swap(sites[m - 1], sites[rng() % m]);
     for (const auto& [x, y] : sites) {
       if (n == v.requested_particles) break;

@@ -34,7 +34,7 @@ dem::Status fill(Vessel& v, const Config& c);
 /// that loads it (run.initial_state) starts with its plate at angle 0, so the pellets meet the
 /// studs as they were (the vessel is symmetric about its axis; only the plate's pattern is not).
 /// The contact history is not in it. A quarter wedge's state is written as the whole vessel it
-/// stands for: each pellet and its three quarter-turn copies (exact: swaps and signs; ids 4 i + k),
+/// stands for: each pellet and its three quarter-turn copies (exact: swaps and signs; the dump's ids 4 i + k + 1),
 /// a state any run takes, the wedge again without losing a pellet (load_initial_state).
 dem::Status write_spun_up_state(const std::string& path, const Vessel& v);
 /// Checks a loaded state before the first step: duplicate ids, radii outside PS +- the tolerance,
