@@ -294,16 +294,11 @@ bool four_fold_symmetric(const DumpFrame& f) {
                                   a.velocity.y,         a.velocity.z, a.angular_velocity.x, a.angular_velocity.y,
                                   a.angular_velocity.z, a.radius};
   };
-  std::vector<std::array<double, 10>> all;
+  std::vector<std::array<double, 10>> all;  // finite: read_liggghts_dump refuses anything else
   all.reserve(f.atoms.size());
-  for (const DumpAtom& a : f.atoms) {
-    all.push_back(key(a));
-    for (double x : all.back())
-      if (!std::isfinite(x)) return false;
-  }
+  for (const DumpAtom& a : f.atoms) all.push_back(key(a));
   std::sort(all.begin(), all.end());
-  for (const DumpAtom& a : f.atoms) {
-    const std::array<double, 10> k = key(a);
+  for (const std::array<double, 10>& k : all) {
     const std::array<double, 10> turned{-k[1], k[0], k[2], -k[4], k[3], k[5], -k[7], k[6], k[8], k[9]};
     if (!std::binary_search(all.begin(), all.end(), turned)) return false;
   }
